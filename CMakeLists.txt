@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.25)
+project(quadtwist VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(QUADTWIST_WERROR "Treat warnings as errors" OFF)
+option(QUADTWIST_BUILD_TESTS "Build the tests" ON)
+option(QUADTWIST_BUILD_BENCH "Build the benchmarks" ON)
+option(QUADTWIST_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(TBB REQUIRED)
+
+add_library(quadtwist_warnings INTERFACE)
+target_compile_options(quadtwist_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(QUADTWIST_WERROR)
+  target_compile_options(quadtwist_warnings INTERFACE -Werror)
+endif()
+if(QUADTWIST_SANITIZE)
+  target_compile_options(quadtwist_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(quadtwist_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_library(quadtwist
+  src/model/quadrotor.cpp
+  src/reference/reference.cpp
+  src/disturbance/disturbance.cpp
+  src/control/attitude_command.cpp
+  src/control/controller.cpp
+  src/sim/simulator.cpp
+  src/metrics/metrics.cpp
+  src/control/theory.cpp
+  src/io/scenario_io.cpp
+  src/io/presets.cpp
+  src/io/results.cpp
+)
+target_include_directories(quadtwist PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(quadtwist
+  PUBLIC Eigen3::Eigen fmt::fmt
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json quadtwist_warnings)
+target_compile_definitions(quadtwist PUBLIC QUADTWIST_VERSION="${PROJECT_VERSION}")
+
+add_executable(quadtwist_cli app/main.cpp)
+set_target_properties(quadtwist_cli PROPERTIES OUTPUT_NAME quadtwist)
+target_link_libraries(quadtwist_cli PRIVATE quadtwist CLI11::CLI11 TBB::tbb quadtwist_warnings)
+
+if(QUADTWIST_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(QUADTWIST_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()

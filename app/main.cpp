@@ -1,0 +1,262 @@
+// quadtwist — the command-line tool: a thin layer over the library.
+//   quadtwist run SCENARIO [--controller TYPE] [--set KEY=VALUE]... [--out DIR]
+//                 [--no-timeseries] [--no-plots]
+//   quadtwist presets | show SCENARIO | check SCENARIO [--delta V]
+// Exit codes (SPEC §7): 0 ok; 1 a theory condition fails (check); 2 bad input; 3 diverged.
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "quadtwist/control/theory.hpp"
+#include "quadtwist/io/presets.hpp"
+#include "quadtwist/io/results.hpp"
+#include "quadtwist/io/scenario_io.hpp"
+#include "quadtwist/sim/simulator.hpp"
+
+namespace fs = std::filesystem;
+using namespace quadtwist;
+
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitCheckFailed = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kExitDiverged = 3;
+
+struct BadInput {
+  std::string message;
+};
+
+std::string fmt_opt(const std::optional<double>& v, const char* unit) {
+  return v ? fmt::format("{:.3f} {}", *v, unit) : std::string("never");
+}
+
+LoadedScenario load(const std::string& spec, std::vector<std::string> sets,
+                    const std::string& controller) {
+  if (!controller.empty()) sets.push_back("controller.type=" + controller);
+  return load_scenario(spec, sets);
+}
+
+void print_summary(const LoadedScenario& ls, const RunResult& r, const fs::path& dir,
+                   bool timeseries) {
+  const Scenario& sc = ls.scenario;
+  const RunMetrics& m = r.metrics;
+  fmt::print("{} — {} on {}, coupling {}, {:g} s at Ts = {:g} s\n", ls.name,
+             to_string(sc.controller.type), ls.source,
+             sc.coupling == Coupling::kAttitude ? "attitude" : "none", sc.duration, sc.sample_time);
+  if (r.status == RunStatus::kOk) {
+    fmt::print("  status          ok\n");
+  } else {
+    fmt::print("  status          DIVERGED at t = {:.3f} s: {}\n", r.diverged_at, r.reason);
+  }
+  fmt::print("  settling time   {} (‖e_p‖ ≤ {:g} m to the end)\n", fmt_opt(m.settling_time, "s"),
+             sc.metrics.settle_band);
+  fmt::print("  RMSE [m]        x {:.4g}  y {:.4g}  z {:.4g}   (t ≥ {:g} s: x {:.4g}  y {:.4g}  z {:.4g})\n",
+             m.axes[0].rmse, m.axes[1].rmse, m.axes[2].rmse, sc.metrics.steady_after,
+             m.axes[0].rmse_steady, m.axes[1].rmse_steady, m.axes[2].rmse_steady);
+  fmt::print("  chattering [/s] u1 {:.4g} N  u2 {:.4g} N·m  u3 {:.4g} N·m  u4 {:.4g} N·m\n",
+             m.chattering[0], m.chattering[1], m.chattering[2], m.chattering[3]);
+  if (r.has_gains) {
+    fmt::print("  final λ1        x {:.4g}  y {:.4g}  z {:.4g}  φ {:.4g}  θ {:.4g}  ψ {:.4g}\n",
+               m.lambda1_final[0], m.lambda1_final[1], m.lambda1_final[2], m.lambda1_final[3],
+               m.lambda1_final[4], m.lambda1_final[5]);
+  }
+  fmt::print("  events          thrust floor {}, asin clamp {}, max tilt {}\n", r.events.thrust_floor,
+             r.events.asin_clamp, r.events.max_tilt_phi + r.events.max_tilt_theta);
+  fmt::print("  wrote           {}/{{{}summary.json, scenario.yaml}}\n", dir.string(),
+             timeseries ? "timeseries.csv, " : "");
+}
+
+int cmd_run(const std::string& spec, const std::vector<std::string>& sets,
+            const std::string& controller, std::string out_dir, bool no_timeseries) {
+  const LoadedScenario ls = load(spec, sets, controller);
+  if (out_dir.empty()) out_dir = (fs::path("results") / ls.name).string();
+  const fs::path dir(out_dir);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) {
+    throw BadInput{fmt::format("--out {}: cannot create the directory: {}", out_dir,
+                               ec ? ec.message() : "a file of that name exists")};
+  }
+  RunResult r;
+  if (no_timeseries) {
+    fs::remove(dir / "timeseries.csv", ec);  // never leave a stale series beside a new summary
+    r = simulate(ls.scenario, nullptr);
+  } else {
+    // Columns of quantities a controller does not have stay empty (SPEC §7).
+    const auto probe = make_controller(ls.scenario.controller);
+    CsvSink real(dir / "timeseries.csv", probe->has_surface(), probe->has_gains());
+    r = simulate(ls.scenario, &real);
+    real.finish();
+  }
+  write_file_atomic(dir / "scenario.yaml", to_yaml(ls.scenario));
+  write_file_atomic(dir / "summary.json",
+                    summary_json(ls.scenario, r, {ls.name, ls.source, QUADTWIST_VERSION}));
+  print_summary(ls, r, dir, !no_timeseries);
+  return r.status == RunStatus::kOk ? kExitOk : kExitDiverged;
+}
+
+std::optional<Vec6> parse_delta(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  std::string s = text;
+  for (char& ch : s) {
+    if (ch == '[' || ch == ']') ch = ' ';
+  }
+  std::vector<double> vals;
+  std::size_t pos = 0;
+  while (pos <= s.size()) {
+    const std::size_t comma = s.find(',', pos);
+    const std::string part = s.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
+    char* end = nullptr;
+    const double v = std::strtod(part.c_str(), &end);
+    bool only_space = end != part.c_str();
+    for (const char* p = end; only_space && *p; ++p) only_space = std::isspace(static_cast<unsigned char>(*p));
+    if (!only_space || !std::isfinite(v) || v < 0.0) {
+      throw BadInput{fmt::format("--delta {}: expected a non-negative number or 6 of them "
+                                 "(x, y, z, phi, theta, psi), got '{}'",
+                                 text, part)};
+    }
+    vals.push_back(v);
+    if (comma == std::string::npos) break;
+    pos = comma + 1;
+  }
+  if (vals.size() == 1) return Vec6::Constant(vals[0]);
+  if (vals.size() != 6) {
+    throw BadInput{fmt::format("--delta {}: expected 1 or 6 values, got {}", text, vals.size())};
+  }
+  Vec6 d;
+  for (int i = 0; i < 6; ++i) d[i] = vals[static_cast<std::size_t>(i)];
+  return d;
+}
+
+int cmd_check(const std::string& spec, const std::vector<std::string>& sets,
+              const std::string& controller, const std::string& delta_text) {
+  const std::optional<Vec6> delta = parse_delta(delta_text);
+  const LoadedScenario ls = load(spec, sets, controller);
+  const Scenario& sc = ls.scenario;
+  const TheoryReport rep = check_theory(sc, delta);
+  fmt::print("{} — theory checks for {} (SPEC §8)\n", ls.name, to_string(sc.controller.type));
+  for (const Condition& c : rep.conditions) {
+    fmt::print("  [{}] {}: {}\n", c.holds ? " ok " : "FAIL", c.name, c.value);
+  }
+  const char* sym[6] = {"x", "y", "z", "phi", "theta", "psi"};
+  fmt::print("  disturbance-derivative bound delta ({}):\n   ",
+             rep.delta_from_scenario ? "from the scenario's disturbances: sum |a*w| over sines"
+                                     : "from --delta");
+  for (int i = 0; i < 6; ++i) {
+    fmt::print(" {} {}", sym[i],
+               std::isfinite(rep.delta[i]) ? fmt::format("{:.4g}", rep.delta[i]) : "unbounded");
+  }
+  fmt::print("\n");
+  if (!rep.delta.allFinite()) {
+    fmt::print("  note: a step disturbance has no bounded derivative, so eq. (24) gives no finite "
+               "bound on those axes; pass --delta V to assume one\n");
+  }
+  if (rep.has_bound) {
+    fmt::print("  eq. (24) lower bound on lambda1, and when the adaptive lambda1 first exceeds it:\n");
+    for (int i = 0; i < 6; ++i) {
+      std::string bound, met;
+      if (std::isnan(rep.bound[i])) {
+        bound = "none (epsilon <= 4)";
+      } else if (!std::isfinite(rep.bound[i])) {
+        bound = "unbounded";
+      } else {
+        bound = fmt::format("{:.3f}", rep.bound[i]);
+      }
+      const auto& m = rep.met_at[static_cast<std::size_t>(i)];
+      if (m) {
+        met = fmt::format("met at t = {:.2f} s", *m);
+      } else if (rep.diverged) {
+        met = fmt::format("not met before the run diverged at t = {:.3f} s (max lambda1 {:.3f})",
+                          rep.diverged_at, rep.lambda1_max[i]);
+      } else {
+        met = fmt::format("not met within {:g} s (max lambda1 {:.3f})", sc.duration, rep.lambda1_max[i]);
+      }
+      fmt::print("    {:<6} lambda1 > {:<10} {}\n", sym[i], bound, met);
+    }
+  } else {
+    fmt::print("  eq. (24) applies to astsmc only (its lambda2 follows eq. 22)\n");
+  }
+  const bool ok = rep.all_hold();
+  fmt::print("  verdict: {}\n", ok ? "every condition holds" : "a condition fails: the proof does not apply");
+  return ok ? kExitOk : kExitCheckFailed;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"quadtwist — adaptive super-twisting sliding-mode control of a quadrotor "
+               "(reference implementation of SPEC.md)"};
+  app.set_version_flag("--version", std::string("quadtwist ") + QUADTWIST_VERSION);
+  app.require_subcommand(1);
+
+  std::string scenario, out_dir, controller, delta;
+  std::vector<std::string> sets;
+  bool no_timeseries = false, no_plots = false;
+
+  auto add_scenario = [&](CLI::App* sub) {
+    sub->add_option("SCENARIO", scenario, "YAML file, '-' for standard input, or a preset name")
+        ->required();
+    sub->add_option("--controller", controller, "controller type: astsmc | stsmc | smc | pid");
+    sub->add_option("--set", sets, "override a key: KEY=VALUE (dotted path, YAML value)")
+        ->type_name("KEY=VALUE");
+  };
+
+  CLI::App* run = app.add_subcommand("run", "simulate a scenario and write its outputs (SPEC §7)");
+  add_scenario(run);
+  run->add_option("--out", out_dir, "output directory (default results/<scenario name>)");
+  run->add_flag("--no-timeseries", no_timeseries, "write only summary.json and scenario.yaml");
+  run->add_flag("--no-plots", no_plots, "do not draw figures");
+
+  CLI::App* list = app.add_subcommand("presets", "list the built-in presets");
+  CLI::App* show = app.add_subcommand("show", "print the fully resolved scenario as YAML");
+  add_scenario(show);
+  CLI::App* check = app.add_subcommand("check", "check a scenario against the paper's conditions (SPEC §8)");
+  add_scenario(check);
+  check->add_option("--delta", delta,
+                    "bound on |d'| per axis: one value or 6 comma-separated (default: implied by "
+                    "the scenario's disturbances)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "error: " << e.what() << " (see quadtwist --help)\n";
+    return kExitBadInput;
+  }
+
+  try {
+    if (*run) return cmd_run(scenario, sets, controller, out_dir, no_timeseries);
+    if (*list) {
+      for (const Preset& p : presets()) fmt::print("{:<16} {}\n", p.name, p.description);
+      return kExitOk;
+    }
+    if (*show) {
+      fmt::print("{}", to_yaml(load(scenario, sets, controller).scenario));
+      return kExitOk;
+    }
+    if (*check) return cmd_check(scenario, sets, controller, delta);
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const BadInput& e) {
+    std::cerr << "error: " << e.message << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 4;
+  }
+  (void)no_plots;
+  return kExitOk;
+}

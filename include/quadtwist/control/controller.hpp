@@ -1,0 +1,124 @@
+// quadtwist — the cascade controllers (SPEC §4).
+//
+// Every controller is the paper's Fig. 2 cascade: a position law gives u_p = (u_x, u_y, u_z);
+// eq. (2) (attitude_command.hpp) turns it into u1 and the raw φ_d, θ_d; the command filter
+// gives Θ_d, Θ̇_d, Θ̈_d; an attitude law gives (u2, u3, u4). The laws differ per axis only:
+//
+//   u_i = M_i (q̈_d,i + h_i + v_i)
+//
+// with M = m (position) or J_i (attitude) of the controller's nominal model, the model
+// compensation h_p = (k_f/m) V − G and h_a = J⁻¹(Ω × JΩ + k_r Ω) of eq. (10), and v_i the
+// law's acceleration:
+//   sliding family (§4.1): v = −A(e, ė) + u_sw/M with the surface s = ė + I, İ = A (eq. 8–9):
+//     astsmc (§4.3)  u_sw/M = −λ1 sig(s)^½ + z,  ż = −λ2 sign(s)   (integral form)
+//                    u_sw/M = −λ1 sig(s)^½ − λ2 w,  ẇ = sign(s)   (literal form)
+//                    λ̇1 = ω1 √(γ1/2) while |s| > μ else 0 (paper), or the Shtessel law;
+//                    λ2 = χ + ε²/4 + λ1 ε/4 (eq. 13/22)
+//     stsmc (§4.4)   u_sw/M = −λ1 sig(s)^½ + z,  ż = −λ2 sign(s), constant λ1, λ2
+//     smc   (§4.5)   u_sw/M = −k sign(s), or −k sat(s/Φ) with Φ > 0
+//   pid (§4.6):      v = −Kp e − Kd ė − Ki ∫e
+//
+// The step (`compute` then `advance`) is noexcept and allocation-free; states are updated
+// by forward Euler in `advance` (SPEC §5 step 7).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string_view>
+
+#include "quadtwist/control/attitude_command.hpp"
+#include "quadtwist/model/quadrotor.hpp"
+#include "quadtwist/reference/reference.hpp"
+
+namespace quadtwist {
+
+enum class ControllerType { kAstsmc, kStsmc, kSmc, kPid };
+enum class Adaptation { kPaper, kShtessel };
+enum class SwitchingForm { kIntegral, kLiteral };
+
+[[nodiscard]] std::string_view to_string(ControllerType t) noexcept;
+
+/// Every controller parameter (SPEC §9). Keys of another controller type are kept, unused.
+struct ControllerParams {
+  ControllerType type = ControllerType::kAstsmc;
+  VehicleParams model;  ///< nominal parameters the controller believes (default = vehicle)
+  // Surface (eqs. 8–9), shared by astsmc, stsmc, smc.
+  double alpha1 = 0.5;
+  Vec6 beta1 = (Vec6() << 1, 1, 1, 10, 10, 10).finished();
+  Vec6 beta2 = (Vec6() << 2, 2, 2, 20, 20, 20).finished();
+  Vec6 beta3 = (Vec6() << 1, 1, 1, 100, 100, 100).finished();
+  // astsmc (§4.3).
+  Vec6 omega1 = (Vec6() << 5, 5, 5, 10, 10, 5).finished();
+  Vec6 gamma1 = Vec6::Constant(2.0);
+  Vec6 chi = Vec6::Constant(1.0);
+  Vec6 epsilon = Vec6::Constant(5.0);
+  Vec6 lambda1_init = Vec6::Zero();
+  Vec6 mu = Vec6::Zero();
+  Adaptation adaptation = Adaptation::kPaper;
+  Vec6 lambda1_min = Vec6::Constant(0.01);
+  Vec6 eta = Vec6::Constant(0.1);
+  SwitchingForm switching_form = SwitchingForm::kIntegral;
+  // stsmc (§4.4).
+  Vec6 lambda1 = (Vec6() << 2, 2, 2, 10, 10, 10).finished();
+  Vec6 lambda2 = (Vec6() << 1, 1, 1, 20, 20, 20).finished();
+  // smc (§4.5).
+  Vec6 k = Vec6::Constant(2.0);
+  Vec6 boundary_layer = Vec6::Zero();
+  // pid (§4.6).
+  Vec6 kp = (Vec6() << 6, 6, 6, 100, 100, 100).finished();
+  Vec6 ki = (Vec6() << 2, 2, 2, 0, 0, 0).finished();
+  Vec6 kd = (Vec6() << 4, 4, 4, 20, 20, 20).finished();
+  // Attitude-command path (§4.2).
+  CommandFilterParams command_filter;
+  double thrust_floor = 0.981;  ///< [N]; the loader resolves the default 0.1·m·g (nominal)
+  double max_tilt = 0.0;        ///< [rad]; 0 = none
+};
+
+/// What a controller produces at sample k, with what the log needs (SPEC §7).
+struct ControlOutput {
+  PlantInput input;           ///< u1, (u2, u3, u4), floored (u_x, u_y, u_z)
+  double phi_raw = 0.0;       ///< raw φ_d of eq. (2) [rad]
+  double theta_raw = 0.0;     ///< raw θ_d of eq. (2) [rad]
+  Vec6 desired = Vec6::Zero();  ///< (x_d, y_d, z_d, filtered φ_d, filtered θ_d, ψ_d)
+  Vec6 desired_rate = Vec6::Zero();
+  Vec6 s = Vec6::Zero();        ///< sliding variables (sliding family only)
+  Vec6 lambda1 = Vec6::Zero();  ///< gains in use at k (astsmc, stsmc)
+  Vec6 lambda2 = Vec6::Zero();
+};
+
+/// Interface of every controller; the simulation loop knows only this.
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  /// Back to the initial state (integrals, z, λ1, filter, events).
+  virtual void reset() noexcept = 0;
+  /// SPEC §5 steps 2–4 at sample time t with measured state x and reference r.
+  virtual void compute(double t, const Vec12& x, const ReferenceSample& r,
+                       ControlOutput& out) noexcept = 0;
+  /// SPEC §5 step 7: forward-Euler update of every controller state with the values of
+  /// the last `compute`.
+  virtual void advance(double ts) noexcept = 0;
+  [[nodiscard]] virtual const EventCounts& events() const noexcept = 0;
+  /// Gains after the last update (for the summary's final λ1, λ2).
+  [[nodiscard]] virtual Vec6 lambda1() const noexcept = 0;
+  [[nodiscard]] virtual Vec6 lambda2() const noexcept = 0;
+  [[nodiscard]] virtual bool has_surface() const noexcept = 0;
+  [[nodiscard]] virtual bool has_gains() const noexcept = 0;
+};
+
+/// Builds the controller of `p.type`. Parameters must be valid (io validates them).
+[[nodiscard]] std::unique_ptr<Controller> make_controller(const ControllerParams& p);
+
+/// Surface acceleration A = β1 sig(e)^α1 + β2 sig(ė)^α2 + β3 e, α2 = 2α1/(1+α1) (eq. 9).
+[[nodiscard]] inline double surface_accel(double e, double de, double alpha1, double b1, double b2,
+                                          double b3) noexcept {
+  const double alpha2 = 2.0 * alpha1 / (1.0 + alpha1);
+  return b1 * sig(e, alpha1) + b2 * sig(de, alpha2) + b3 * e;
+}
+
+/// λ2 = χ + ε²/4 + λ1 ε/4 (eq. 13 / 22).
+[[nodiscard]] inline double lambda2_of(double lambda1, double chi, double eps) noexcept {
+  return chi + eps * eps / 4.0 + lambda1 * eps / 4.0;
+}
+
+}  // namespace quadtwist

@@ -1,0 +1,56 @@
+// quadtwist — run metrics, accumulated online sample by sample (SPEC §7): memory does not
+// grow with the duration.
+//   RMSE (whole run, t ≥ steady_after), IAE = Σ|e|Ts, ITAE = Σ t|e|Ts, max |e| for
+//   t ≥ steady_after, settling time (first t after which the error stays in the band to the
+//   end; ‖e_p‖ for position, per axis too), chattering index of each input
+//   Σ|u_{k+1} − u_k| / simulated time, control energy Σu²Ts, final and maximum λ1, λ2.
+// Sums are left Riemann sums over k = 0 … N−1, logged or not.
+#pragma once
+
+#include <optional>
+
+#include "quadtwist/types.hpp"
+
+namespace quadtwist {
+
+struct AxisMetrics {
+  double rmse = 0.0, rmse_steady = 0.0, iae = 0.0, itae = 0.0, max_abs_steady = 0.0;
+  std::optional<double> settling_time;
+};
+
+struct RunMetrics {
+  std::array<AxisMetrics, 6> axes;
+  std::optional<double> settling_time;  ///< position norm ‖e_p‖
+  Vec4 chattering = Vec4::Zero();       ///< per input u1..u4 [unit/s]
+  Vec4 energy = Vec4::Zero();           ///< Σ u² Ts
+  Vec6 lambda1_final = Vec6::Zero(), lambda1_max = Vec6::Zero();
+  Vec6 lambda2_final = Vec6::Zero(), lambda2_max = Vec6::Zero();
+  double simulated_time = 0.0;          ///< samples × Ts [s]
+  std::int64_t samples = 0;
+  std::int64_t steady_samples = 0;  ///< samples with t ≥ steady_after
+};
+
+class MetricsAccumulator {
+ public:
+  MetricsAccumulator(double ts, double steady_after, double settle_band) noexcept
+      : ts_(ts), steady_after_(steady_after), band_(settle_band) {}
+  /// Sample k at time t: error e = q − q_d (6 axes), inputs u, gains in use.
+  void add(double t, const Vec6& e, const Vec4& u, const Vec6& lambda1,
+           const Vec6& lambda2) noexcept;
+  /// Closes the run: `samples` taken, gains after the last update.
+  [[nodiscard]] RunMetrics finish(const Vec6& lambda1_final, const Vec6& lambda2_final) const;
+
+ private:
+  double ts_, steady_after_, band_;
+  std::int64_t n_ = 0, n_steady_ = 0;
+  Vec6 sq_ = Vec6::Zero(), sq_steady_ = Vec6::Zero(), iae_ = Vec6::Zero(), itae_ = Vec6::Zero(),
+       max_steady_ = Vec6::Zero();
+  // Settling: time of the first sample of the current run of in-band samples (or -1).
+  Vec6 settle_axis_ = Vec6::Constant(-1.0);
+  double settle_norm_ = -1.0;
+  Vec4 u_prev_ = Vec4::Zero(), tv_ = Vec4::Zero(), energy_ = Vec4::Zero();
+  Vec6 l1_max_ = Vec6::Constant(-std::numeric_limits<double>::infinity());
+  Vec6 l2_max_ = Vec6::Constant(-std::numeric_limits<double>::infinity());
+};
+
+}  // namespace quadtwist

@@ -1,0 +1,53 @@
+// quadtwist — a fully resolved scenario (SPEC §9): every value the run uses.
+// io/scenario_io.hpp loads, validates and prints it.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "quadtwist/control/controller.hpp"
+#include "quadtwist/disturbance/disturbance.hpp"
+#include "quadtwist/model/quadrotor.hpp"
+#include "quadtwist/reference/reference.hpp"
+
+namespace quadtwist {
+
+struct InitialState {
+  Vec3 position = Vec3::Zero();  ///< [m]
+  Vec3 velocity = Vec3::Zero();  ///< [m/s]
+  Vec3 attitude = Vec3::Zero();  ///< (φ, θ, ψ) [rad]
+  Vec3 rates = Vec3::Zero();     ///< (φ̇, θ̇, ψ̇) [rad/s]
+  [[nodiscard]] Vec12 state() const {
+    Vec12 x;
+    x << position, attitude, velocity, rates;
+    return x;
+  }
+};
+
+struct MetricsParams {
+  double steady_after = 5.0;  ///< [s]
+  double settle_band = 0.05;  ///< [m] (rad for angles)
+};
+
+struct Scenario {
+  std::string name;         ///< optional label (figures, summaries)
+  std::string description;  ///< optional free text
+  double duration = 20.0;      ///< [s]
+  double sample_time = 0.001;  ///< Ts [s]
+  std::int64_t substeps = 1;   ///< RK4 steps per sample
+  VehicleParams vehicle;
+  Coupling coupling = Coupling::kAttitude;
+  InitialState initial_state;
+  ReferenceParams reference;
+  std::vector<DisturbanceTerm> disturbance;
+  ControllerParams controller;
+  MetricsParams metrics;
+  std::int64_t decimation = 1;  ///< log every n-th sample
+
+  /// N = round(duration / Ts) (SPEC §5).
+  [[nodiscard]] std::int64_t samples() const {
+    return static_cast<std::int64_t>(std::llround(duration / sample_time));
+  }
+};
+
+}  // namespace quadtwist

@@ -1,0 +1,47 @@
+// quadtwist — the closed loop in discrete time (SPEC §5). At sample k, t_k = k·Ts:
+//   1. read X_k; evaluate the reference at t_k          (divergence check on X_k)
+//   2. position loop → u_p
+//   3. eq. (2) → u1, raw φ_d, θ_d; command filter outputs at k
+//   4. attitude loop → u2, u3, u4                        (divergence check on U_k)
+//   5. log row k (every `decimation`-th sample; metrics take every sample)
+//   6. integrate the plant over [t_k, t_k + Ts] with U_k held (RK4, `substeps` steps)
+//   7. update every controller state by forward Euler with Ts
+// N = round(duration/Ts) samples, rows k = 0 … N−1; X_N and the gains after the last
+// update go to the summary only. Divergence (SPEC §7): non-finite state or input,
+// ‖e_p‖ > 1e3 m, or |angle| > 10 rad; the run stops at that sample, which is not logged.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "quadtwist/metrics/metrics.hpp"
+#include "quadtwist/sim/scenario.hpp"
+
+namespace quadtwist {
+
+/// Receives the logged rows. Implementations live at the edge (io); `on_row` is called
+/// from the sample loop.
+class RowSink {
+ public:
+  virtual ~RowSink() = default;
+  virtual void on_row(std::int64_t k, double t, const Vec12& x, const ControlOutput& c) = 0;
+};
+
+enum class RunStatus { kOk, kDiverged };
+
+struct RunResult {
+  RunStatus status = RunStatus::kOk;
+  double diverged_at = 0.0;  ///< t_k of the sample that failed the check [s]
+  std::string reason;        ///< why it diverged
+  std::int64_t samples_run = 0;
+  double final_time = 0.0;   ///< t of `final_state`
+  Vec12 final_state = Vec12::Zero();
+  RunMetrics metrics;
+  EventCounts events;
+  bool has_surface = true, has_gains = true;
+};
+
+/// Runs the scenario (which must be valid). `sink` may be null (no time series).
+[[nodiscard]] RunResult simulate(const Scenario& sc, RowSink* sink = nullptr);
+
+}  // namespace quadtwist

@@ -1,0 +1,203 @@
+#include "quadtwist/io/results.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <system_error>
+
+#include "quadtwist/io/scenario_io.hpp"
+
+namespace quadtwist {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::vector<std::string>& timeseries_columns() {
+  static const std::vector<std::string> kCols = [] {
+    std::vector<std::string> c = {"t",   "x",     "y",    "z",  "phi",    "theta", "psi",
+                                  "vx",  "vy",    "vz",   "dphi", "dtheta", "dpsi",
+                                  "x_d", "y_d",   "z_d",  "phi_d", "theta_d", "psi_d",
+                                  "u1",  "u2",    "u3",   "u4"};
+    for (const char* prefix : {"s_", "lambda1_", "lambda2_"}) {
+      for (std::string_view a : kAxisNames) c.push_back(prefix + std::string(a));
+    }
+    for (const char* extra : {"phi_cmd", "theta_cmd", "u_x", "u_y", "u_z"}) c.emplace_back(extra);
+    return c;
+  }();
+  return kCols;
+}
+
+CsvSink::CsvSink(const fs::path& path, bool has_surface, bool has_gains)
+    : path_(path), tmp_(path.string() + ".partial"), has_surface_(has_surface), has_gains_(has_gains) {
+  file_ = std::fopen(tmp_.c_str(), "wb");
+  if (file_ == nullptr) throw std::runtime_error(fmt::format("cannot write {}", tmp_.string()));
+  buf_.reserve(1 << 21);
+  const auto& cols = timeseries_columns();
+  for (std::size_t i = 0; i < cols.size(); ++i) {
+    if (i) buf_.push_back(',');
+    fmt::format_to(std::back_inserter(buf_), "{}", cols[i]);
+  }
+  buf_.push_back('\n');
+}
+
+CsvSink::~CsvSink() {
+  if (file_ != nullptr) std::fclose(file_);  // left as .partial: never looks complete
+}
+
+void CsvSink::on_row(std::int64_t /*k*/, double t, const Vec12& x, const ControlOutput& c) {
+  auto out = std::back_inserter(buf_);
+  fmt::format_to(out, "{}", t);
+  for (int i = 0; i < 12; ++i) fmt::format_to(out, ",{}", x[i]);
+  for (int i = 0; i < 6; ++i) fmt::format_to(out, ",{}", c.desired[i]);
+  fmt::format_to(out, ",{},{},{},{}", c.input.u1, c.input.torque[0], c.input.torque[1],
+                 c.input.torque[2]);
+  auto group = [&](const Vec6& v, bool present) {
+    for (int i = 0; i < 6; ++i) {
+      if (present) {
+        fmt::format_to(out, ",{}", v[i]);
+      } else {
+        buf_.push_back(',');
+      }
+    }
+  };
+  group(c.s, has_surface_);
+  group(c.lambda1, has_gains_);
+  group(c.lambda2, has_gains_);
+  fmt::format_to(out, ",{},{},{},{},{}\n", c.phi_raw, c.theta_raw, c.input.force[0],
+                 c.input.force[1], c.input.force[2]);
+  if (buf_.size() > (1u << 20)) flush();
+}
+
+void CsvSink::flush() {
+  if (buf_.size() > 0 && std::fwrite(buf_.data(), 1, buf_.size(), file_) != buf_.size()) {
+    throw std::runtime_error(fmt::format("write error on {}", tmp_.string()));
+  }
+  buf_.clear();
+}
+
+void CsvSink::finish() {
+  flush();
+  if (std::fclose(file_) != 0) {
+    file_ = nullptr;
+    throw std::runtime_error(fmt::format("write error on {}", tmp_.string()));
+  }
+  file_ = nullptr;
+  fs::rename(tmp_, path_);
+}
+
+void write_file_atomic(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + ".partial";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error(fmt::format("cannot write {}", tmp.string()));
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error(fmt::format("write error on {}", tmp.string()));
+  }
+  fs::rename(tmp, path);
+}
+
+namespace {
+
+json yaml_to_json(const YAML::Node& n) {
+  if (n.IsMap()) {
+    json j = json::object();
+    for (const auto& kv : n) j[kv.first.Scalar()] = yaml_to_json(kv.second);
+    return j;
+  }
+  if (n.IsSequence()) {
+    json j = json::array();
+    for (const auto& v : n) j.push_back(yaml_to_json(v));
+    return j;
+  }
+  if (n.IsNull() || !n.IsDefined()) return nullptr;
+  const std::string& s = n.Scalar();
+  if (n.Tag() != "!") {  // plain scalar: number if it reads as one
+    try {
+      std::size_t pos = 0;
+      const long long i = std::stoll(s, &pos);
+      if (pos == s.size()) return i;
+    } catch (...) {
+    }
+    try {
+      std::size_t pos = 0;
+      const double d = std::stod(s, &pos);
+      if (pos == s.size()) return d;
+    } catch (...) {
+    }
+  }
+  return s;
+}
+
+json axes_json(const Vec6& v) {
+  json j = json::object();
+  for (int i = 0; i < 6; ++i) j[std::string(kAxisNames[static_cast<std::size_t>(i)])] = v[i];
+  return j;
+}
+
+json opt(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+
+}  // namespace
+
+std::string scenario_json(const Scenario& sc) { return yaml_to_json(YAML::Load(to_yaml(sc))).dump(); }
+
+std::string summary_json(const Scenario& sc, const RunResult& r, const RunInfo& info) {
+  json j;
+  j["quadtwist_version"] = info.version;
+  j["scenario_name"] = info.scenario_name;
+  j["source"] = info.source;
+  j["controller"] = std::string(to_string(sc.controller.type));
+  j["status"] = r.status == RunStatus::kOk ? "ok" : "diverged";
+  if (r.status == RunStatus::kDiverged) {
+    j["divergence"] = {{"time", r.diverged_at}, {"reason", r.reason}};
+  } else {
+    j["divergence"] = nullptr;
+  }
+  j["samples"] = sc.samples();
+  j["samples_run"] = r.samples_run;
+  j["sample_time"] = sc.sample_time;
+  j["final_time"] = r.final_time;
+  const char* names[12] = {"x", "y", "z", "phi", "theta", "psi", "vx", "vy", "vz", "dphi", "dtheta", "dpsi"};
+  json fs_json = json::object();
+  for (int i = 0; i < 12; ++i) fs_json[names[i]] = r.final_state[i];
+  j["final_state"] = fs_json;
+  j["events"] = {{"thrust_floor", r.events.thrust_floor},
+                 {"asin_clamp", r.events.asin_clamp},
+                 {"max_tilt_phi", r.events.max_tilt_phi},
+                 {"max_tilt_theta", r.events.max_tilt_theta}};
+  const RunMetrics& m = r.metrics;
+  json axes = json::object();
+  for (int i = 0; i < 6; ++i) {
+    const AxisMetrics& a = m.axes[static_cast<std::size_t>(i)];
+    axes[std::string(kAxisNames[static_cast<std::size_t>(i)])] = {
+        {"rmse", a.rmse},
+        {"rmse_steady", m.steady_samples > 0 ? json(a.rmse_steady) : json(nullptr)},
+        {"iae", a.iae},
+        {"itae", a.itae},
+        {"max_abs_steady", m.steady_samples > 0 ? json(a.max_abs_steady) : json(nullptr)},
+        {"settling_time", opt(a.settling_time)}};
+  }
+  json metrics;
+  metrics["settling_time"] = opt(m.settling_time);
+  metrics["settle_band"] = sc.metrics.settle_band;
+  metrics["steady_after"] = sc.metrics.steady_after;
+  metrics["simulated_time"] = m.simulated_time;
+  metrics["axes"] = axes;
+  metrics["chattering"] = {{"u1", m.chattering[0]}, {"u2", m.chattering[1]}, {"u3", m.chattering[2]},
+                           {"u4", m.chattering[3]}};
+  metrics["energy"] = {{"u1", m.energy[0]}, {"u2", m.energy[1]}, {"u3", m.energy[2]}, {"u4", m.energy[3]}};
+  if (r.has_gains) {
+    metrics["lambda1"] = {{"final", axes_json(m.lambda1_final)}, {"max", axes_json(m.lambda1_max)}};
+    metrics["lambda2"] = {{"final", axes_json(m.lambda2_final)}, {"max", axes_json(m.lambda2_max)}};
+  } else {
+    metrics["lambda1"] = nullptr;
+    metrics["lambda2"] = nullptr;
+  }
+  j["metrics"] = metrics;
+  j["scenario"] = yaml_to_json(YAML::Load(to_yaml(sc)));
+  return j.dump(2) + "\n";
+}
+
+}  // namespace quadtwist

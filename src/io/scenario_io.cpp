@@ -1,0 +1,768 @@
+#include "quadtwist/io/scenario_io.hpp"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <numbers>
+#include <sstream>
+#include <string_view>
+
+#include "quadtwist/io/presets.hpp"
+
+namespace quadtwist {
+
+InputError::InputError(std::string file, std::string key, std::string reason)
+    : std::runtime_error(key.empty() ? fmt::format("{}: {}", file, reason)
+                                     : fmt::format("{}: {}: {}", file, key, reason)),
+      file_(std::move(file)),
+      key_(std::move(key)),
+      reason_(std::move(reason)) {}
+
+namespace {
+
+using Keys = std::initializer_list<std::string_view>;
+
+std::string join(Keys keys) {
+  std::string out;
+  for (std::string_view k : keys) {
+    if (!out.empty()) out += ", ";
+    out += k;
+  }
+  return out;
+}
+
+std::string describe_node(const YAML::Node& n) {
+  if (n.IsNull()) return "null";
+  if (n.IsScalar()) return fmt::format("'{}'", n.Scalar());
+  if (n.IsSequence()) return fmt::format("a list of {}", n.size());
+  if (n.IsMap()) return "a map";
+  return "nothing";
+}
+
+/// Reads typed values out of YAML with the key path for error messages. `overrides` are the
+/// dotted keys given with --set, so an error on one of them names --set as its source.
+class Reader {
+ public:
+  Reader(std::string file, std::vector<std::pair<std::string, std::string>> overrides)
+      : file_(std::move(file)), overrides_(std::move(overrides)) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& reason) const {
+    for (const auto& [k, text] : overrides_) {
+      if (key == k || key.starts_with(k + ".") || key.starts_with(k + "[") ||
+          k.starts_with(key + ".")) {
+        throw InputError(fmt::format("{} (--set {})", file_, text), key, reason);
+      }
+    }
+    throw InputError(file_, key, reason);
+  }
+
+  void require_map(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsMap()) fail(key, fmt::format("expected a map, got {}", describe_node(n)));
+  }
+
+  /// Every key of map `n` must be in `allowed`.
+  void check_keys(const YAML::Node& n, const std::string& path, Keys allowed,
+                  const std::string& what = "") const {
+    require_map(n, path.empty() ? "<root>" : path);
+    for (const auto& kv : n) {
+      const std::string key = kv.first.Scalar();
+      bool ok = false;
+      for (std::string_view a : allowed) ok = ok || key == a;
+      if (!ok) {
+        fail(sub(path, key), fmt::format("unknown key{} (allowed: {})", what, join(allowed)));
+      }
+    }
+  }
+
+  static std::string sub(const std::string& path, std::string_view key) {
+    return path.empty() ? std::string(key) : fmt::format("{}.{}", path, key);
+  }
+
+  double number(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) fail(key, fmt::format("expected a number, got {}", describe_node(n)));
+    double v = 0.0;
+    try {
+      v = n.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(key, fmt::format("expected a number, got {}", describe_node(n)));
+    }
+    if (!std::isfinite(v)) fail(key, fmt::format("must be finite, got {}", n.Scalar()));
+    return v;
+  }
+
+  std::int64_t positive_int(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) {
+      fail(key, fmt::format("expected a positive integer, got {}", describe_node(n)));
+    }
+    long long v = 0;
+    try {
+      v = n.as<long long>();
+    } catch (const YAML::Exception&) {
+      fail(key, fmt::format("must be a positive integer, got {}", describe_node(n)));
+    }
+    if (v < 1) fail(key, fmt::format("must be a positive integer, got {}", v));
+    return v;
+  }
+
+  std::string string(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) fail(key, fmt::format("expected a string, got {}", describe_node(n)));
+    return n.Scalar();
+  }
+
+  template <int N>
+  Eigen::Matrix<double, N, 1> vec(const YAML::Node& n, const std::string& key, bool scalar_ok,
+                                  std::string_view names) const {
+    Eigen::Matrix<double, N, 1> v;
+    if (n.IsScalar() && scalar_ok) {
+      v.setConstant(number(n, key));
+      return v;
+    }
+    if (!n.IsSequence() || static_cast<int>(n.size()) != N) {
+      fail(key, fmt::format("expected {}{} numbers ({}), got {}", scalar_ok ? "a number or " : "",
+                            N, names, describe_node(n)));
+    }
+    for (int i = 0; i < N; ++i) {
+      v[i] = number(n[static_cast<std::size_t>(i)], fmt::format("{}[{}]", key, i));
+    }
+    return v;
+  }
+
+  Vec6 axes(const YAML::Node& n, const std::string& key) const {
+    return vec<6>(n, key, true, "x, y, z, phi, theta, psi");
+  }
+
+ private:
+  std::string file_;
+  std::vector<std::pair<std::string, std::string>> overrides_;
+};
+
+// Range checks --------------------------------------------------------------------------
+
+void positive(const Reader& r, const std::string& key, double v) {
+  if (!(v > 0.0)) r.fail(key, fmt::format("must be positive, got {}", v));
+}
+void non_negative(const Reader& r, const std::string& key, double v) {
+  if (v < 0.0) r.fail(key, fmt::format("must be non-negative, got {}", v));
+}
+template <int N>
+void positive(const Reader& r, const std::string& key, const Eigen::Matrix<double, N, 1>& v) {
+  for (int i = 0; i < N; ++i) {
+    if (!(v[i] > 0.0)) r.fail(fmt::format("{}[{}]", key, i), fmt::format("must be positive, got {}", v[i]));
+  }
+}
+void non_negative(const Reader& r, const std::string& key, const Vec6& v) {
+  for (int i = 0; i < 6; ++i) {
+    if (v[i] < 0.0) {
+      r.fail(fmt::format("{}[{}]", key, i),
+             fmt::format("must be non-negative ({} axis), got {}", kAxisNames[i], v[i]));
+    }
+  }
+}
+
+// Sections ------------------------------------------------------------------------------
+
+/// Reads the vehicle-parameter keys of `n` into `p`; returns whether rot_drag was given.
+bool read_vehicle_params(const Reader& r, const YAML::Node& n, const std::string& path,
+                         VehicleParams& p, bool& drag_given) {
+  bool rot_given = false;
+  drag_given = false;
+  if (auto v = n["mass"]) {
+    p.mass = r.number(v, path + ".mass");
+    positive(r, path + ".mass", p.mass);
+  }
+  if (auto v = n["drag"]) {
+    p.drag = r.number(v, path + ".drag");
+    non_negative(r, path + ".drag", p.drag);
+    drag_given = true;
+  }
+  if (auto v = n["rot_drag"]) {
+    p.rot_drag = r.number(v, path + ".rot_drag");
+    non_negative(r, path + ".rot_drag", p.rot_drag);
+    rot_given = true;
+  }
+  if (auto v = n["inertia"]) {
+    p.inertia = r.vec<3>(v, path + ".inertia", false, "I_x, I_y, I_z in kg·m²");
+    positive<3>(r, path + ".inertia", p.inertia);
+  }
+  if (auto v = n["gravity"]) {
+    p.gravity = r.number(v, path + ".gravity");
+    non_negative(r, path + ".gravity", p.gravity);
+  }
+  return rot_given;
+}
+
+void read_vehicle(const Reader& r, const YAML::Node& n, Scenario& sc) {
+  r.check_keys(n, "vehicle", {"mass", "drag", "rot_drag", "inertia", "gravity", "coupling"});
+  bool drag_given = false;
+  const bool rot_given = read_vehicle_params(r, n, "vehicle", sc.vehicle, drag_given);
+  if (!rot_given) sc.vehicle.rot_drag = sc.vehicle.drag;  // SPEC §2: rot_drag follows drag
+  if (auto v = n["coupling"]) {
+    const std::string c = r.string(v, "vehicle.coupling");
+    if (c == "attitude") {
+      sc.coupling = Coupling::kAttitude;
+    } else if (c == "none") {
+      sc.coupling = Coupling::kNone;
+    } else {
+      r.fail("vehicle.coupling", fmt::format("unknown coupling '{}' (allowed: attitude, none)", c));
+    }
+  }
+}
+
+void read_initial_state(const Reader& r, const YAML::Node& n, Scenario& sc) {
+  r.check_keys(n, "initial_state", {"position", "velocity", "attitude", "rates"});
+  InitialState& s = sc.initial_state;
+  if (auto v = n["position"]) s.position = r.vec<3>(v, "initial_state.position", false, "x, y, z in m");
+  if (auto v = n["velocity"]) s.velocity = r.vec<3>(v, "initial_state.velocity", false, "m/s");
+  if (auto v = n["attitude"]) {
+    s.attitude = r.vec<3>(v, "initial_state.attitude", false, "phi, theta, psi in rad");
+  }
+  if (auto v = n["rates"]) s.rates = r.vec<3>(v, "initial_state.rates", false, "rad/s");
+}
+
+void read_yaw(const Reader& r, const YAML::Node& n, YawParams& y) {
+  const std::string path = "reference.yaw";
+  r.require_map(n, path);
+  if (auto t = n["type"]) {
+    const std::string type = r.string(t, path + ".type");
+    YawParams fresh;
+    if (type == "constant") {
+      fresh.type = YawType::kConstant;
+    } else if (type == "sine") {
+      fresh.type = YawType::kSine;
+    } else {
+      r.fail(path + ".type", fmt::format("unknown yaw type '{}' (allowed: constant, sine)", type));
+    }
+    if (fresh.type != y.type) y = fresh;  // SPEC §9: a new type starts from its defaults
+  }
+  if (y.type == YawType::kConstant) {
+    r.check_keys(n, path, {"type", "value"}, " for yaw type constant");
+    if (auto v = n["value"]) y.value = r.number(v, path + ".value");
+  } else {
+    r.check_keys(n, path, {"type", "offset", "amplitude", "omega"}, " for yaw type sine");
+    if (auto v = n["offset"]) y.offset = r.number(v, path + ".offset");
+    if (auto v = n["amplitude"]) y.amplitude = r.number(v, path + ".amplitude");
+    if (auto v = n["omega"]) y.omega = r.number(v, path + ".omega");
+  }
+}
+
+void read_reference(const Reader& r, const YAML::Node& n, Scenario& sc) {
+  const std::string path = "reference";
+  r.require_map(n, path);
+  ReferenceParams& ref = sc.reference;
+  if (auto t = n["type"]) {
+    const std::string type = r.string(t, path + ".type");
+    ReferenceParams fresh;
+    if (type == "helix") {
+      fresh.type = ReferenceType::kHelix;
+    } else if (type == "lemniscate") {
+      fresh.type = ReferenceType::kLemniscate;
+    } else if (type == "setpoint") {
+      fresh.type = ReferenceType::kSetpoint;
+    } else {
+      r.fail(path + ".type",
+             fmt::format("unknown reference type '{}' (allowed: helix, lemniscate, setpoint)", type));
+    }
+    if (fresh.type != ref.type) ref = fresh;
+  }
+  switch (ref.type) {
+    case ReferenceType::kHelix:
+      r.check_keys(n, path, {"type", "center", "radius", "omega", "z0", "climb_rate", "yaw"},
+                   " for reference type helix");
+      if (auto v = n["radius"]) {
+        ref.radius = r.number(v, path + ".radius");
+        non_negative(r, path + ".radius", ref.radius);
+      }
+      if (auto v = n["climb_rate"]) ref.climb_rate = r.number(v, path + ".climb_rate");
+      break;
+    case ReferenceType::kLemniscate:
+      r.check_keys(n, path, {"type", "center", "amplitude", "omega", "z0", "yaw"},
+                   " for reference type lemniscate");
+      if (auto v = n["amplitude"]) {
+        ref.amplitude = r.number(v, path + ".amplitude");
+        non_negative(r, path + ".amplitude", ref.amplitude);
+      }
+      break;
+    case ReferenceType::kSetpoint:
+      r.check_keys(n, path, {"type", "position", "yaw"}, " for reference type setpoint");
+      if (auto v = n["position"]) ref.position = r.vec<3>(v, path + ".position", false, "x, y, z in m");
+      break;
+  }
+  if (ref.type != ReferenceType::kSetpoint) {
+    if (auto v = n["center"]) ref.center = r.vec<2>(v, path + ".center", false, "c_x, c_y in m");
+    if (auto v = n["omega"]) ref.omega = r.number(v, path + ".omega");
+    if (auto v = n["z0"]) ref.z0 = r.number(v, path + ".z0");
+  }
+  if (auto v = n["yaw"]) read_yaw(r, v, ref.yaw);
+}
+
+void read_disturbance(const Reader& r, const YAML::Node& n, Scenario& sc) {
+  sc.disturbance.clear();  // SPEC §9: lists replace
+  if (n.IsNull()) return;
+  if (!n.IsSequence()) {
+    r.fail("disturbance", fmt::format("expected a list of terms, got {}", describe_node(n)));
+  }
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const YAML::Node t = n[i];
+    const std::string path = fmt::format("disturbance[{}]", i);
+    r.require_map(t, path);
+    if (!t["type"]) r.fail(path + ".type", "missing (allowed: sine, step)");
+    const std::string type = r.string(t["type"], path + ".type");
+    DisturbanceTerm term;
+    if (type == "sine") {
+      term.type = DisturbanceType::kSine;
+      r.check_keys(t, path, {"type", "amplitude", "omega", "phase", "offset"}, " for a sine term");
+      if (auto v = t["amplitude"]) term.amplitude = r.axes(v, path + ".amplitude");
+      if (auto v = t["omega"]) term.omega = r.axes(v, path + ".omega");
+      if (auto v = t["phase"]) term.phase = r.axes(v, path + ".phase");
+      if (auto v = t["offset"]) term.offset = r.axes(v, path + ".offset");
+    } else if (type == "step") {
+      term.type = DisturbanceType::kStep;
+      r.check_keys(t, path, {"type", "offset", "t_on", "t_off"}, " for a step term");
+      if (auto v = t["offset"]) term.offset = r.axes(v, path + ".offset");
+      if (auto v = t["t_on"]) term.t_on = r.axes(v, path + ".t_on");
+      if (auto v = t["t_off"]; v && !v.IsNull()) {
+        term.t_off = r.axes(v, path + ".t_off");
+        for (int a = 0; a < 6; ++a) {
+          if (!(term.t_off[a] > term.t_on[a])) {
+            r.fail(fmt::format("{}.t_off[{}]", path, a),
+                   fmt::format("must be greater than t_on ({} <= {})", term.t_off[a], term.t_on[a]));
+          }
+        }
+      }
+    } else {
+      r.fail(path + ".type", fmt::format("unknown disturbance type '{}' (allowed: sine, step)", type));
+    }
+    sc.disturbance.push_back(term);
+  }
+}
+
+void read_controller(const Reader& r, const YAML::Node& n, Scenario& sc, bool& floor_given) {
+  const std::string path = "controller";
+  r.check_keys(n, path,
+               {"type", "model", "alpha1", "beta1", "beta2", "beta3", "omega1", "gamma1", "chi",
+                "epsilon", "lambda1_init", "mu", "adaptation", "lambda1_min", "eta",
+                "switching_form", "command_filter", "thrust_floor", "max_tilt", "lambda1",
+                "lambda2", "k", "boundary_layer", "kp", "ki", "kd"});
+  ControllerParams& c = sc.controller;
+  if (auto v = n["type"]) {
+    const std::string t = r.string(v, path + ".type");
+    if (t == "astsmc") {
+      c.type = ControllerType::kAstsmc;
+    } else if (t == "stsmc") {
+      c.type = ControllerType::kStsmc;
+    } else if (t == "smc") {
+      c.type = ControllerType::kSmc;
+    } else if (t == "pid") {
+      c.type = ControllerType::kPid;
+    } else {
+      r.fail(path + ".type",
+             fmt::format("unknown controller type '{}' (allowed: astsmc, stsmc, smc, pid)", t));
+    }
+  }
+  if (auto v = n["alpha1"]) {
+    c.alpha1 = r.number(v, path + ".alpha1");
+    if (!(c.alpha1 > 0.0 && c.alpha1 < 1.0)) {
+      r.fail(path + ".alpha1", fmt::format("must lie in (0, 1) (eq. 9), got {}", c.alpha1));
+    }
+  }
+  struct Gain {
+    std::string_view key;
+    Vec6* value;
+  };
+  const Gain gains[] = {{"beta1", &c.beta1},
+                        {"beta2", &c.beta2},
+                        {"beta3", &c.beta3},
+                        {"omega1", &c.omega1},
+                        {"gamma1", &c.gamma1},
+                        {"chi", &c.chi},
+                        {"epsilon", &c.epsilon},
+                        {"lambda1_init", &c.lambda1_init},
+                        {"mu", &c.mu},
+                        {"lambda1_min", &c.lambda1_min},
+                        {"eta", &c.eta},
+                        {"lambda1", &c.lambda1},
+                        {"lambda2", &c.lambda2},
+                        {"k", &c.k},
+                        {"boundary_layer", &c.boundary_layer},
+                        {"kp", &c.kp},
+                        {"ki", &c.ki},
+                        {"kd", &c.kd}};
+  for (const Gain& g : gains) {
+    if (auto v = n[std::string(g.key)]) {
+      const std::string key = Reader::sub(path, g.key);
+      *g.value = r.axes(v, key);
+      non_negative(r, key, *g.value);
+    }
+  }
+  if (auto v = n["adaptation"]) {
+    const std::string a = r.string(v, path + ".adaptation");
+    if (a == "paper") {
+      c.adaptation = Adaptation::kPaper;
+    } else if (a == "shtessel") {
+      c.adaptation = Adaptation::kShtessel;
+    } else {
+      r.fail(path + ".adaptation", fmt::format("unknown adaptation '{}' (allowed: paper, shtessel)", a));
+    }
+  }
+  if (auto v = n["switching_form"]) {
+    const std::string f = r.string(v, path + ".switching_form");
+    if (f == "integral") {
+      c.switching_form = SwitchingForm::kIntegral;
+    } else if (f == "literal") {
+      c.switching_form = SwitchingForm::kLiteral;
+    } else {
+      r.fail(path + ".switching_form",
+             fmt::format("unknown switching form '{}' (allowed: integral, literal)", f));
+    }
+  }
+  if (auto f = n["command_filter"]) {
+    const std::string fp = path + ".command_filter";
+    r.check_keys(f, fp, {"omega_n", "zeta"});
+    if (auto v = f["omega_n"]) {
+      c.command_filter.omega_n = r.number(v, fp + ".omega_n");
+      positive(r, fp + ".omega_n", c.command_filter.omega_n);
+    }
+    if (auto v = f["zeta"]) {
+      c.command_filter.zeta = r.number(v, fp + ".zeta");
+      positive(r, fp + ".zeta", c.command_filter.zeta);
+    }
+  }
+  floor_given = false;
+  if (auto v = n["thrust_floor"]; v && !v.IsNull()) {
+    c.thrust_floor = r.number(v, path + ".thrust_floor");
+    positive(r, path + ".thrust_floor", c.thrust_floor);
+    floor_given = true;
+  }
+  c.max_tilt = 0.0;
+  if (auto v = n["max_tilt"]; v && !v.IsNull()) {
+    c.max_tilt = r.number(v, path + ".max_tilt");
+    if (!(c.max_tilt > 0.0 && c.max_tilt <= std::numbers::pi / 2)) {
+      r.fail(path + ".max_tilt", fmt::format("must lie in (0, pi/2] rad, got {}", c.max_tilt));
+    }
+  }
+}
+
+void read_model(const Reader& r, const YAML::Node& n, Scenario& sc) {
+  // SPEC §4.1: absent keys take the vehicle's values; rot_drag follows the model's own drag
+  // when only drag is given (SPEC §2's rule applied within the block).
+  VehicleParams& m = sc.controller.model;
+  m = sc.vehicle;
+  if (!n) return;
+  r.check_keys(n, "controller.model", {"mass", "drag", "rot_drag", "inertia", "gravity"});
+  bool drag_given = false;
+  const bool rot_given = read_vehicle_params(r, n, "controller.model", m, drag_given);
+  if (drag_given && !rot_given) m.rot_drag = m.drag;
+}
+
+/// Deep merge: maps merge key by key, everything else replaces (SPEC §9).
+YAML::Node merged(const YAML::Node& base, const YAML::Node& over) {
+  if (!base.IsMap() || !over.IsMap()) return YAML::Clone(over);
+  YAML::Node out(YAML::NodeType::Map);
+  for (const auto& kv : base) out[kv.first.Scalar()] = YAML::Clone(kv.second);
+  for (const auto& kv : over) {
+    const std::string key = kv.first.Scalar();
+    const YAML::Node b = base[key];
+    out[key] = b ? merged(b, kv.second) : YAML::Clone(kv.second);
+  }
+  return out;
+}
+
+YAML::Node load_yaml(const std::string& text, const std::string& source) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(source, "",
+                     fmt::format("malformed YAML at line {}, column {}: {}", e.mark.line + 1,
+                                 e.mark.column + 1, e.msg));
+  }
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
+                        const std::vector<std::string>& overrides) {
+  YAML::Node root = load_yaml(yaml_text, source);
+  if (root.IsNull() || !root.IsDefined()) root = YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap()) {
+    throw InputError(source, "", fmt::format("a scenario must be a YAML map, got {}", describe_node(root)));
+  }
+  std::vector<std::pair<std::string, std::string>> set_keys;
+  for (const std::string& o : overrides) {
+    const auto eq = o.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw InputError("--set " + o, "", "expected KEY=VALUE, e.g. controller.mu=0.05");
+    }
+    const std::string key = o.substr(0, eq);
+    const std::string value = o.substr(eq + 1);
+    YAML::Node v;
+    try {
+      v = YAML::Load(value);
+    } catch (const YAML::ParserException& e) {
+      throw InputError("--set " + o, key, fmt::format("value is not valid YAML: {}", e.msg));
+    }
+    // Build {a: {b: {c: v}}} and merge it in.
+    YAML::Node tree = v;
+    std::string_view rest = key;
+    std::vector<std::string> parts;
+    while (true) {
+      const auto dot = rest.find('.');
+      parts.emplace_back(rest.substr(0, dot));
+      if (parts.back().empty()) throw InputError("--set " + o, key, "empty key segment");
+      if (dot == std::string_view::npos) break;
+      rest = rest.substr(dot + 1);
+    }
+    for (auto it = parts.rbegin(); it != parts.rend(); ++it) {
+      YAML::Node m(YAML::NodeType::Map);
+      m[*it] = tree;
+      tree = m;
+    }
+    root = merged(root, tree);
+    set_keys.emplace_back(key, o);
+  }
+
+  const Reader r(source, set_keys);
+  Scenario sc;
+  r.check_keys(root, "",
+               {"name", "description", "duration", "sample_time", "substeps", "vehicle",
+                "initial_state", "reference", "disturbance", "controller", "metrics", "output"});
+  if (auto v = root["name"]) sc.name = r.string(v, "name");
+  if (auto v = root["description"]) sc.description = r.string(v, "description");
+  if (auto v = root["duration"]) {
+    sc.duration = r.number(v, "duration");
+    positive(r, "duration", sc.duration);
+  }
+  if (auto v = root["sample_time"]) {
+    sc.sample_time = r.number(v, "sample_time");
+    positive(r, "sample_time", sc.sample_time);
+  }
+  if (sc.samples() < 1) {
+    r.fail("duration", fmt::format("gives no sample: round({} / {}) = 0", sc.duration, sc.sample_time));
+  }
+  if (sc.duration / sc.sample_time > 1e10) {
+    r.fail("duration", fmt::format("{} / {} is more than 1e10 samples", sc.duration, sc.sample_time));
+  }
+  if (auto v = root["substeps"]) sc.substeps = r.positive_int(v, "substeps");
+  if (auto v = root["vehicle"]) read_vehicle(r, v, sc);
+  if (auto v = root["initial_state"]) read_initial_state(r, v, sc);
+  if (auto v = root["reference"]) read_reference(r, v, sc);
+  if (auto v = root["disturbance"]) {
+    read_disturbance(r, v, sc);
+  } else {
+    DisturbanceTerm paper;  // SPEC §9 default: one sine term
+    paper.amplitude.setConstant(0.5);
+    paper.omega << 0.5, 0.5, 0.5, 1.0, 1.0, 1.0;
+    sc.disturbance = {paper};
+  }
+  bool floor_given = false;
+  YAML::Node ctrl = root["controller"];
+  if (ctrl) {
+    read_controller(r, ctrl, sc, floor_given);
+    read_model(r, ctrl["model"], sc);
+  } else {
+    sc.controller.model = sc.vehicle;
+  }
+  if (!floor_given) {
+    // SPEC §4.2: default floor 0.1·m·g of the nominal model.
+    sc.controller.thrust_floor = 0.1 * sc.controller.model.mass * sc.controller.model.gravity;
+    if (!(sc.controller.thrust_floor > 0.0)) {
+      r.fail("controller.thrust_floor",
+             "the default 0.1·m·g is 0 because gravity is 0: set a positive thrust_floor");
+    }
+  }
+  if (auto m = root["metrics"]) {
+    r.check_keys(m, "metrics", {"steady_after", "settle_band"});
+    if (auto v = m["steady_after"]) {
+      sc.metrics.steady_after = r.number(v, "metrics.steady_after");
+      non_negative(r, "metrics.steady_after", sc.metrics.steady_after);
+    }
+    if (auto v = m["settle_band"]) {
+      sc.metrics.settle_band = r.number(v, "metrics.settle_band");
+      positive(r, "metrics.settle_band", sc.metrics.settle_band);
+    }
+  }
+  if (auto o = root["output"]) {
+    r.check_keys(o, "output", {"decimation"});
+    if (auto v = o["decimation"]) sc.decimation = r.positive_int(v, "output.decimation");
+  }
+  return sc;
+}
+
+LoadedScenario load_scenario(const std::string& spec, const std::vector<std::string>& overrides) {
+  LoadedScenario out;
+  std::string text;
+  if (spec == "-") {
+    out.source = "<stdin>";
+    std::ostringstream ss;
+    ss << std::cin.rdbuf();
+    text = ss.str();
+    out.name = "stdin";
+  } else if (auto preset = find_preset(spec)) {
+    out.source = fmt::format("preset {}", spec);
+    text = std::string(preset->yaml);
+    out.name = spec;
+  } else {
+    const std::filesystem::path p(spec);
+    std::error_code ec;
+    if (!std::filesystem::exists(p, ec)) {
+      std::string names;
+      for (const Preset& pr : presets()) names += (names.empty() ? "" : ", ") + std::string(pr.name);
+      throw InputError(spec, "", fmt::format("no such file, and not a preset ({})", names));
+    }
+    if (std::filesystem::is_directory(p, ec)) throw InputError(spec, "", "is a directory, not a scenario file");
+    std::ifstream in(p, std::ios::binary);
+    if (!in) throw InputError(spec, "", "cannot be read");
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    text = ss.str();
+    out.source = spec;
+    out.name = p.stem().string();
+  }
+  out.scenario = parse_scenario(text, out.source, overrides);
+  if (!out.scenario.name.empty()) out.name = out.scenario.name;
+  out.scenario.name = out.name;
+  return out;
+}
+
+// Printing --------------------------------------------------------------------------------
+
+namespace {
+
+std::string num(double v) { return fmt::format("{}", v); }
+
+template <int N>
+std::string list(const Eigen::Matrix<double, N, 1>& v) {
+  std::string s = "[";
+  for (int i = 0; i < N; ++i) s += (i ? ", " : "") + num(v[i]);
+  return s + "]";
+}
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') out += '\\';
+    if (ch == '\n') {
+      out += "\\n";
+      continue;
+    }
+    out += ch;
+  }
+  return out + "\"";
+}
+
+std::string vehicle_block(const VehicleParams& v) {
+  return fmt::format("mass: {}, drag: {}, rot_drag: {}, inertia: {}, gravity: {}", num(v.mass),
+                     num(v.drag), num(v.rot_drag), list<3>(v.inertia), num(v.gravity));
+}
+
+}  // namespace
+
+std::string to_yaml(const Scenario& sc) {
+  std::string y;
+  auto line = [&y](const std::string& s) { y += s + "\n"; };
+  if (!sc.name.empty()) line("name: " + quoted(sc.name));
+  if (!sc.description.empty()) line("description: " + quoted(sc.description));
+  line("duration: " + num(sc.duration));
+  line("sample_time: " + num(sc.sample_time));
+  line(fmt::format("substeps: {}", sc.substeps));
+  line(fmt::format("vehicle: {{{}, coupling: {}}}", vehicle_block(sc.vehicle),
+                   sc.coupling == Coupling::kAttitude ? "attitude" : "none"));
+  const InitialState& is = sc.initial_state;
+  line(fmt::format("initial_state: {{position: {}, velocity: {}, attitude: {}, rates: {}}}",
+                   list<3>(is.position), list<3>(is.velocity), list<3>(is.attitude),
+                   list<3>(is.rates)));
+  const ReferenceParams& r = sc.reference;
+  line("reference:");
+  switch (r.type) {
+    case ReferenceType::kHelix:
+      line("  type: helix");
+      line("  center: " + list<2>(r.center));
+      line("  radius: " + num(r.radius));
+      line("  omega: " + num(r.omega));
+      line("  z0: " + num(r.z0));
+      line("  climb_rate: " + num(r.climb_rate));
+      break;
+    case ReferenceType::kLemniscate:
+      line("  type: lemniscate");
+      line("  center: " + list<2>(r.center));
+      line("  amplitude: " + num(r.amplitude));
+      line("  omega: " + num(r.omega));
+      line("  z0: " + num(r.z0));
+      break;
+    case ReferenceType::kSetpoint:
+      line("  type: setpoint");
+      line("  position: " + list<3>(r.position));
+      break;
+  }
+  if (r.yaw.type == YawType::kConstant) {
+    line(fmt::format("  yaw: {{type: constant, value: {}}}", num(r.yaw.value)));
+  } else {
+    line(fmt::format("  yaw: {{type: sine, offset: {}, amplitude: {}, omega: {}}}", num(r.yaw.offset),
+                     num(r.yaw.amplitude), num(r.yaw.omega)));
+  }
+  if (sc.disturbance.empty()) {
+    line("disturbance: []");
+  } else {
+    line("disturbance:");
+    for (const DisturbanceTerm& t : sc.disturbance) {
+      if (t.type == DisturbanceType::kSine) {
+        line(fmt::format("  - {{type: sine, amplitude: {}, omega: {}, phase: {}, offset: {}}}",
+                         list<6>(t.amplitude), list<6>(t.omega), list<6>(t.phase), list<6>(t.offset)));
+      } else {
+        std::string off = t.t_off.allFinite() ? ", t_off: " + list<6>(t.t_off) : "";
+        line(fmt::format("  - {{type: step, offset: {}, t_on: {}{}}}", list<6>(t.offset),
+                         list<6>(t.t_on), off));
+      }
+    }
+  }
+  const ControllerParams& c = sc.controller;
+  line("controller:");
+  line(fmt::format("  type: {}", to_string(c.type)));
+  line(fmt::format("  model: {{{}}}", vehicle_block(c.model)));
+  if (c.type != ControllerType::kPid) {
+    line("  alpha1: " + num(c.alpha1));
+    line("  beta1: " + list<6>(c.beta1));
+    line("  beta2: " + list<6>(c.beta2));
+    line("  beta3: " + list<6>(c.beta3));
+  }
+  switch (c.type) {
+    case ControllerType::kAstsmc:
+      line("  omega1: " + list<6>(c.omega1));
+      line("  gamma1: " + list<6>(c.gamma1));
+      line("  chi: " + list<6>(c.chi));
+      line("  epsilon: " + list<6>(c.epsilon));
+      line("  lambda1_init: " + list<6>(c.lambda1_init));
+      line("  mu: " + list<6>(c.mu));
+      line(fmt::format("  adaptation: {}", c.adaptation == Adaptation::kPaper ? "paper" : "shtessel"));
+      line("  lambda1_min: " + list<6>(c.lambda1_min));
+      line("  eta: " + list<6>(c.eta));
+      line(fmt::format("  switching_form: {}",
+                       c.switching_form == SwitchingForm::kIntegral ? "integral" : "literal"));
+      break;
+    case ControllerType::kStsmc:
+      line("  lambda1: " + list<6>(c.lambda1));
+      line("  lambda2: " + list<6>(c.lambda2));
+      break;
+    case ControllerType::kSmc:
+      line("  k: " + list<6>(c.k));
+      line("  boundary_layer: " + list<6>(c.boundary_layer));
+      break;
+    case ControllerType::kPid:
+      line("  kp: " + list<6>(c.kp));
+      line("  ki: " + list<6>(c.ki));
+      line("  kd: " + list<6>(c.kd));
+      break;
+  }
+  line(fmt::format("  command_filter: {{omega_n: {}, zeta: {}}}", num(c.command_filter.omega_n),
+                   num(c.command_filter.zeta)));
+  line("  thrust_floor: " + num(c.thrust_floor));
+  line(c.max_tilt > 0.0 ? "  max_tilt: " + num(c.max_tilt) : "  max_tilt: null  # none");
+  line(fmt::format("metrics: {{steady_after: {}, settle_band: {}}}", num(sc.metrics.steady_after),
+                   num(sc.metrics.settle_band)));
+  line(fmt::format("output: {{decimation: {}}}", sc.decimation));
+  return y;
+}
+
+}  // namespace quadtwist

@@ -1,0 +1,105 @@
+#include "quadtwist/sim/simulator.hpp"
+
+#include <fmt/format.h>
+
+namespace quadtwist {
+
+namespace {
+
+enum class Fault { kNone, kNonFiniteState, kNonFiniteInput, kPositionError, kAngle };
+
+struct FaultInfo {
+  Fault fault = Fault::kNone;
+  double value = 0.0;
+  int axis = 0;
+};
+
+// SPEC §7: non-finite state, ‖e_p‖ > 1e3 m, or |angle| > 10 rad.
+FaultInfo check_state(const Vec12& x, const Vec3& p_d) noexcept {
+  if (!x.allFinite()) return {Fault::kNonFiniteState, 0.0, 0};
+  const double ep = (x.head<3>() - p_d).norm();
+  if (ep > 1e3) return {Fault::kPositionError, ep, 0};
+  for (int i = 3; i < 6; ++i) {
+    if (std::abs(x[i]) > 10.0) return {Fault::kAngle, x[i], i};
+  }
+  return {};
+}
+
+std::string describe(const FaultInfo& f) {
+  switch (f.fault) {
+    case Fault::kNonFiniteState: return "non-finite state";
+    case Fault::kNonFiniteInput: return "non-finite control input";
+    case Fault::kPositionError: return fmt::format("position error {:.6g} m exceeds 1e3 m", f.value);
+    case Fault::kAngle:
+      return fmt::format("|{}| = {:.6g} rad exceeds 10 rad", kAxisNames[static_cast<std::size_t>(f.axis)],
+                         std::abs(f.value));
+    case Fault::kNone: break;
+  }
+  return {};
+}
+
+}  // namespace
+
+RunResult simulate(const Scenario& sc, RowSink* sink) {
+  RunResult res;
+  const std::int64_t n = sc.samples();
+  const double ts = sc.sample_time;
+  const double h = ts / static_cast<double>(sc.substeps);
+  const DisturbanceModel dist(sc.disturbance);
+  auto ctrl = make_controller(sc.controller);
+  res.has_surface = ctrl->has_surface();
+  res.has_gains = ctrl->has_gains();
+  MetricsAccumulator acc(ts, sc.metrics.steady_after, sc.metrics.settle_band);
+  Vec12 x = sc.initial_state.state();
+  ControlOutput out;
+  FaultInfo fault;
+  double fault_t = 0.0;
+  std::int64_t k = 0;
+  for (; k < n; ++k) {
+    const double t = static_cast<double>(k) * ts;
+    // 1. state and reference at t_k.
+    const ReferenceSample r = evaluate_reference(sc.reference, t);
+    fault = check_state(x, r.pos);
+    if (fault.fault != Fault::kNone) {
+      fault_t = t;
+      break;
+    }
+    // 2–4. the controller.
+    ctrl->compute(t, x, r, out);
+    if (!std::isfinite(out.input.u1) || !out.input.torque.allFinite() ||
+        !out.input.force.allFinite()) {
+      fault = {Fault::kNonFiniteInput, 0.0, 0};
+      fault_t = t;
+      break;
+    }
+    // 5. log and metrics.
+    const Vec4 u(out.input.u1, out.input.torque[0], out.input.torque[1], out.input.torque[2]);
+    const Vec6 e = x.head<6>() - out.desired;
+    acc.add(t, e, u, out.lambda1, out.lambda2);
+    if (sink != nullptr && k % sc.decimation == 0) sink->on_row(k, t, x, out);
+    // 6. the plant over [t_k, t_k + Ts], U_k held.
+    for (std::int64_t j = 0; j < sc.substeps; ++j) {
+      x = rk4_step(sc.vehicle, sc.coupling, x, out.input, t + static_cast<double>(j) * h, h, dist);
+    }
+    // 7. controller states.
+    ctrl->advance(ts);
+  }
+  res.samples_run = k;
+  if (fault.fault == Fault::kNone) {
+    const double t_n = static_cast<double>(n) * ts;
+    fault = check_state(x, evaluate_reference(sc.reference, t_n).pos);
+    fault_t = t_n;
+  }
+  res.final_time = static_cast<double>(k) * ts;
+  res.final_state = x;
+  if (fault.fault != Fault::kNone) {
+    res.status = RunStatus::kDiverged;
+    res.diverged_at = fault_t;
+    res.reason = describe(fault);
+  }
+  res.events = ctrl->events();
+  res.metrics = acc.finish(ctrl->lambda1(), ctrl->lambda2());
+  return res;
+}
+
+}  // namespace quadtwist
