@@ -1,1 +1,15 @@
+# Tests mirror the sources: tests/<concept>/*_test.cpp. Every file found is one gtest
+# executable's source; CTest discovers each TEST as its own case.
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+file(GLOB_RECURSE QUADTWIST_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(quadtwist_tests ${QUADTWIST_TEST_SOURCES})
+target_include_directories(quadtwist_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(quadtwist_tests PRIVATE quadtwist GTest::gtest GTest::gtest_main quadtwist_warnings)
+target_compile_definitions(quadtwist_tests PRIVATE
+  QUADTWIST_BIN="$<TARGET_FILE:quadtwist_cli>"
+  QUADTWIST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  QUADTWIST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(quadtwist_tests quadtwist_cli)
+gtest_discover_tests(quadtwist_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
