@@ -42,6 +42,9 @@ add_library(quadtwist
   src/io/scenario_io.cpp
   src/io/presets.cpp
   src/io/results.cpp
+  src/io/run_output.cpp
+  src/io/plot.cpp
+  src/metrics/windows.cpp
 )
 target_include_directories(quadtwist PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(quadtwist
@@ -49,9 +52,9 @@ target_link_libraries(quadtwist
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json quadtwist_warnings)
 target_compile_definitions(quadtwist PUBLIC QUADTWIST_VERSION="${PROJECT_VERSION}")
 
-add_executable(quadtwist_cli app/main.cpp)
+add_executable(quadtwist_cli app/main.cpp app/compare.cpp app/reproduce.cpp)
 set_target_properties(quadtwist_cli PROPERTIES OUTPUT_NAME quadtwist)
-target_link_libraries(quadtwist_cli PRIVATE quadtwist CLI11::CLI11 TBB::tbb quadtwist_warnings)
+target_link_libraries(quadtwist_cli PRIVATE quadtwist CLI11::CLI11 TBB::tbb nlohmann_json::nlohmann_json quadtwist_warnings)
 
 if(QUADTWIST_BUILD_TESTS)
   enable_testing()

@@ -10,10 +10,14 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "commands.hpp"
 #include "quadtwist/control/theory.hpp"
+#include "quadtwist/io/plot.hpp"
+#include "quadtwist/io/run_output.hpp"
 #include "quadtwist/io/presets.hpp"
 #include "quadtwist/io/results.hpp"
 #include "quadtwist/io/scenario_io.hpp"
@@ -21,17 +25,10 @@
 
 namespace fs = std::filesystem;
 using namespace quadtwist;
+using namespace quadtwist::app;
 
 namespace {
 
-constexpr int kExitOk = 0;
-constexpr int kExitCheckFailed = 1;
-constexpr int kExitBadInput = 2;
-constexpr int kExitDiverged = 3;
-
-struct BadInput {
-  std::string message;
-};
 
 std::string fmt_opt(const std::optional<double>& v, const char* unit) {
   return v ? fmt::format("{:.3f} {}", *v, unit) : std::string("never");
@@ -74,31 +71,19 @@ void print_summary(const LoadedScenario& ls, const RunResult& r, const fs::path&
 }
 
 int cmd_run(const std::string& spec, const std::vector<std::string>& sets,
-            const std::string& controller, std::string out_dir, bool no_timeseries) {
+            const std::string& controller, std::string out_dir, bool no_timeseries, bool no_plots) {
   const LoadedScenario ls = load(spec, sets, controller);
   if (out_dir.empty()) out_dir = (fs::path("results") / ls.name).string();
   const fs::path dir(out_dir);
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) {
-    throw BadInput{fmt::format("--out {}: cannot create the directory: {}", out_dir,
-                               ec ? ec.message() : "a file of that name exists")};
-  }
-  RunResult r;
-  if (no_timeseries) {
-    fs::remove(dir / "timeseries.csv", ec);  // never leave a stale series beside a new summary
-    r = simulate(ls.scenario, nullptr);
-  } else {
-    // Columns of quantities a controller does not have stay empty (SPEC §7).
-    const auto probe = make_controller(ls.scenario.controller);
-    CsvSink real(dir / "timeseries.csv", probe->has_surface(), probe->has_gains());
-    r = simulate(ls.scenario, &real);
-    real.finish();
-  }
-  write_file_atomic(dir / "scenario.yaml", to_yaml(ls.scenario));
-  write_file_atomic(dir / "summary.json",
-                    summary_json(ls.scenario, r, {ls.name, ls.source, QUADTWIST_VERSION}));
+  const RunResult r = run_and_write(ls, dir, !no_timeseries);
   print_summary(ls, r, dir, !no_timeseries);
+  if (!no_plots) {
+    if (no_timeseries) {
+      fmt::print("  figures         none (--no-timeseries: figures need the time series)\n");
+    } else if (plot_run_safe(dir)) {
+      fmt::print("  figures         {}/figures/ (PNG and SVG)\n", dir.string());
+    }
+  }
   return r.status == RunStatus::kOk ? kExitOk : kExitDiverged;
 }
 
@@ -214,6 +199,31 @@ int main(int argc, char** argv) {
   run->add_flag("--no-timeseries", no_timeseries, "write only summary.json and scenario.yaml");
   run->add_flag("--no-plots", no_plots, "do not draw figures");
 
+  CLI::App* plot = app.add_subcommand("plot", "redraw a finished run's figures from its files");
+  std::string plot_dir;
+  plot->add_option("DIR", plot_dir, "a run directory (with timeseries.csv and scenario.yaml)")->required();
+
+  CompareArgs cmp;
+  std::string cmp_controllers = "astsmc,stsmc,smc,pid";
+  CLI::App* compare = app.add_subcommand("compare", "run several controllers on the identical scenario");
+  compare->add_option("SCENARIO", cmp.scenario, "YAML file, '-' for standard input, or a preset name")->required();
+  compare->add_option("--controllers", cmp_controllers, "comma-separated: astsmc,stsmc,smc,pid")
+      ->capture_default_str();
+  compare->add_option("--set", cmp.sets, "override a key: KEY=VALUE (dotted path, YAML value)")->type_name("KEY=VALUE");
+  compare->add_option("--out", cmp.out, "output directory (default results/compare-<scenario name>)");
+  compare->add_flag("--no-timeseries", cmp.no_timeseries, "write only summaries and the comparison");
+  compare->add_flag("--no-plots", cmp.no_plots, "do not draw figures");
+  compare->add_option("--jobs,-j", cmp.jobs, "threads (default: all cores); results do not depend on it")
+      ->check(CLI::NonNegativeNumber);
+
+  ReproduceArgs rep;
+  CLI::App* reproduce = app.add_subcommand("reproduce", "the main job: the paper's scenario, the fix, the baselines, report.md");
+  reproduce->add_option("--out", rep.out, "output directory (default results/reproduce)");
+  reproduce->add_option("--set", rep.sets, "override a key in every scenario: KEY=VALUE")->type_name("KEY=VALUE");
+  reproduce->add_flag("--no-plots", rep.no_plots, "do not draw figures");
+  reproduce->add_option("--jobs,-j", rep.jobs, "threads (default: all cores); results do not depend on it")
+      ->check(CLI::NonNegativeNumber);
+
   CLI::App* list = app.add_subcommand("presets", "list the built-in presets");
   CLI::App* show = app.add_subcommand("show", "print the fully resolved scenario as YAML");
   add_scenario(show);
@@ -237,7 +247,21 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*run) return cmd_run(scenario, sets, controller, out_dir, no_timeseries);
+    if (*run) return cmd_run(scenario, sets, controller, out_dir, no_timeseries, no_plots);
+    if (*plot) {
+      const auto files = quadtwist::plot_run(plot_dir);
+      fmt::print("wrote {} figures into {}/figures/\n", files.size(), plot_dir);
+      return kExitOk;
+    }
+    if (*compare) {
+      std::string item;
+      std::stringstream ss(cmp_controllers);
+      while (std::getline(ss, item, ',')) {
+        if (!item.empty()) cmp.controllers.push_back(item);
+      }
+      return cmd_compare(cmp);
+    }
+    if (*reproduce) return cmd_reproduce(rep);
     if (*list) {
       for (const Preset& p : presets()) fmt::print("{:<16} {}\n", p.name, p.description);
       return kExitOk;
@@ -250,6 +274,9 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const PlotError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
   } catch (const BadInput& e) {
     std::cerr << "error: " << e.message << "\n";
     return kExitBadInput;
@@ -257,6 +284,5 @@ int main(int argc, char** argv) {
     std::cerr << "error: " << e.what() << "\n";
     return 4;
   }
-  (void)no_plots;
   return kExitOk;
 }

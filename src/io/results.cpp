@@ -187,6 +187,14 @@ std::string summary_json(const Scenario& sc, const RunResult& r, const RunInfo& 
   metrics["axes"] = axes;
   metrics["chattering"] = {{"u1", m.chattering[0]}, {"u2", m.chattering[1]}, {"u3", m.chattering[2]},
                            {"u4", m.chattering[3]}};
+  metrics["rise_time"] = opt(m.rise_time);
+  metrics["hf_cutoff"] = m.hf_cutoff;
+  if (m.hf_fraction) {
+    const Vec4& f = *m.hf_fraction;
+    metrics["hf_fraction"] = {{"u1", f[0]}, {"u2", f[1]}, {"u3", f[2]}, {"u4", f[3]}};
+  } else {
+    metrics["hf_fraction"] = nullptr;
+  }
   metrics["energy"] = {{"u1", m.energy[0]}, {"u2", m.energy[1]}, {"u3", m.energy[2]}, {"u4", m.energy[3]}};
   if (r.has_gains) {
     metrics["lambda1"] = {{"final", axes_json(m.lambda1_final)}, {"max", axes_json(m.lambda1_max)}};

@@ -573,7 +573,11 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
     }
   }
   if (auto m = root["metrics"]) {
-    r.check_keys(m, "metrics", {"steady_after", "settle_band"});
+    r.check_keys(m, "metrics", {"steady_after", "settle_band", "hf_cutoff"});
+    if (auto v = m["hf_cutoff"]) {
+      sc.metrics.hf_cutoff = r.number(v, "metrics.hf_cutoff");
+      positive(r, "metrics.hf_cutoff", sc.metrics.hf_cutoff);
+    }
     if (auto v = m["steady_after"]) {
       sc.metrics.steady_after = r.number(v, "metrics.steady_after");
       non_negative(r, "metrics.steady_after", sc.metrics.steady_after);
@@ -759,8 +763,9 @@ std::string to_yaml(const Scenario& sc) {
                    num(c.command_filter.zeta)));
   line("  thrust_floor: " + num(c.thrust_floor));
   line(c.max_tilt > 0.0 ? "  max_tilt: " + num(c.max_tilt) : "  max_tilt: null  # none");
-  line(fmt::format("metrics: {{steady_after: {}, settle_band: {}}}", num(sc.metrics.steady_after),
-                   num(sc.metrics.settle_band)));
+  line(fmt::format("metrics: {{steady_after: {}, settle_band: {}, hf_cutoff: {}}}",
+                   num(sc.metrics.steady_after), num(sc.metrics.settle_band),
+                   num(sc.metrics.hf_cutoff)));
   line(fmt::format("output: {{decimation: {}}}", sc.decimation));
   return y;
 }

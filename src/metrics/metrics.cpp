@@ -1,6 +1,25 @@
 #include "quadtwist/metrics/metrics.hpp"
 
+#include <numbers>
+
 namespace quadtwist {
+
+MetricsAccumulator::MetricsAccumulator(double ts, double steady_after, double settle_band,
+                                       double hf_cutoff) noexcept
+    : ts_(ts), steady_after_(steady_after), band_(settle_band), hf_cutoff_(hf_cutoff) {
+  const double fs = 1.0 / ts;
+  hf_valid_ = hf_cutoff > 0.0 && hf_cutoff < 0.5 * fs;
+  if (hf_valid_) {
+    const double w0 = 2.0 * std::numbers::pi * hf_cutoff / fs;
+    const double cw = std::cos(w0), alpha = std::sin(w0) / std::numbers::sqrt2;  // Q = 1/√2
+    const double a0 = 1.0 + alpha;
+    b0_ = (1.0 + cw) / 2.0 / a0;
+    b1_ = -(1.0 + cw) / a0;
+    b2_ = b0_;
+    a1_ = -2.0 * cw / a0;
+    a2_ = (1.0 - alpha) / a0;
+  }
+}
 
 void MetricsAccumulator::add(double t, const Vec6& e, const Vec4& u, const Vec6& lambda1,
                              const Vec6& lambda2) noexcept {
@@ -26,6 +45,27 @@ void MetricsAccumulator::add(double t, const Vec6& e, const Vec4& u, const Vec6&
   } else {
     settle_norm_ = -1.0;
   }
+  const double ep = e.head<3>().norm();
+  if (n_ == 0) e0_ = ep;
+  if (e0_ > 0.0) {
+    if (t90_ < 0.0 && ep <= 0.9 * e0_) t90_ = t;
+    if (t10_ < 0.0 && ep <= 0.1 * e0_) t10_ = t;
+  }
+  if (n_ == 0) {
+    x1_ = u;  // start the high-pass at rest on the first input: no start-up transient
+    x2_ = u;
+  }
+  if (hf_valid_) {
+    const Vec4 y = b0_ * u + b1_ * x1_ + b2_ * x2_ - a1_ * y1_ - a2_ * y2_;
+    x2_ = x1_;
+    x1_ = u;
+    y2_ = y1_;
+    y1_ = y;
+    hp_energy_ += y.cwiseProduct(y);
+  }
+  const Vec4 delta = u - mean_;
+  mean_ += delta / static_cast<double>(n_ + 1);
+  m2_ += delta.cwiseProduct(u - mean_);
   if (n_ > 0) tv_ += (u - u_prev_).cwiseAbs();
   u_prev_ = u;
   energy_ += u.cwiseProduct(u) * ts_;
@@ -51,6 +91,13 @@ RunMetrics MetricsAccumulator::finish(const Vec6& lambda1_final, const Vec6& lam
   if (settle_norm_ >= 0.0) m.settling_time = settle_norm_;
   if (m.simulated_time > 0.0) m.chattering = tv_ / m.simulated_time;
   m.energy = energy_;
+  if (t90_ >= 0.0 && t10_ >= 0.0) m.rise_time = t10_ - t90_;
+  m.hf_cutoff = hf_cutoff_;
+  if (hf_valid_ && n_ > 1) {
+    Vec4 f;
+    for (int i = 0; i < 4; ++i) f[i] = m2_[i] > 0.0 ? hp_energy_[i] / m2_[i] : 0.0;
+    m.hf_fraction = f;
+  }
   m.lambda1_final = lambda1_final;
   m.lambda2_final = lambda2_final;
   m.lambda1_max = n_ > 0 ? l1_max_.cwiseMax(lambda1_final) : lambda1_final;

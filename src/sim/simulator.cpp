@@ -49,7 +49,7 @@ RunResult simulate(const Scenario& sc, RowSink* sink) {
   auto ctrl = make_controller(sc.controller);
   res.has_surface = ctrl->has_surface();
   res.has_gains = ctrl->has_gains();
-  MetricsAccumulator acc(ts, sc.metrics.steady_after, sc.metrics.settle_band);
+  MetricsAccumulator acc(ts, sc.metrics.steady_after, sc.metrics.settle_band, sc.metrics.hf_cutoff);
   Vec12 x = sc.initial_state.state();
   ControlOutput out;
   FaultInfo fault;

@@ -4,9 +4,14 @@
 //   t ≥ steady_after, settling time (first t after which the error stays in the band to the
 //   end; ‖e_p‖ for position, per axis too), chattering index of each input
 //   Σ|u_{k+1} − u_k| / simulated time, control energy Σu²Ts, final and maximum λ1, λ2.
+//   Response speed beyond SPEC §7 (docs/metrics.md): rise time t(‖e_p‖ ≤ 0.1 e0) −
+//   t(‖e_p‖ ≤ 0.9 e0), e0 = ‖e_p(0)‖; and the high-frequency fraction of each input: the
+//   energy of a 2nd-order Butterworth high-pass (bilinear, cut-off `hf_cutoff`, default
+//   50 Hz) of u over the energy of u − mean(u).
 // Sums are left Riemann sums over k = 0 … N−1, logged or not.
 #pragma once
 
+#include <limits>
 #include <optional>
 
 #include "quadtwist/types.hpp"
@@ -23,6 +28,9 @@ struct RunMetrics {
   std::optional<double> settling_time;  ///< position norm ‖e_p‖
   Vec4 chattering = Vec4::Zero();       ///< per input u1..u4 [unit/s]
   Vec4 energy = Vec4::Zero();           ///< Σ u² Ts
+  std::optional<double> rise_time;      ///< 90 % → 10 % of the initial ‖e_p‖ [s]
+  std::optional<Vec4> hf_fraction;      ///< share of input variance above hf_cutoff [-]
+  double hf_cutoff = 50.0;              ///< [Hz]
   Vec6 lambda1_final = Vec6::Zero(), lambda1_max = Vec6::Zero();
   Vec6 lambda2_final = Vec6::Zero(), lambda2_max = Vec6::Zero();
   double simulated_time = 0.0;          ///< samples × Ts [s]
@@ -32,8 +40,8 @@ struct RunMetrics {
 
 class MetricsAccumulator {
  public:
-  MetricsAccumulator(double ts, double steady_after, double settle_band) noexcept
-      : ts_(ts), steady_after_(steady_after), band_(settle_band) {}
+  MetricsAccumulator(double ts, double steady_after, double settle_band,
+                     double hf_cutoff = 50.0) noexcept;
   /// Sample k at time t: error e = q − q_d (6 axes), inputs u, gains in use.
   void add(double t, const Vec6& e, const Vec4& u, const Vec6& lambda1,
            const Vec6& lambda2) noexcept;
@@ -49,6 +57,14 @@ class MetricsAccumulator {
   Vec6 settle_axis_ = Vec6::Constant(-1.0);
   double settle_norm_ = -1.0;
   Vec4 u_prev_ = Vec4::Zero(), tv_ = Vec4::Zero(), energy_ = Vec4::Zero();
+  // Rise time.
+  double e0_ = 0.0, t90_ = -1.0, t10_ = -1.0;
+  // High-pass biquad per input (RBJ high-pass, Q = 1/√2) and Welford variance of u.
+  double hf_cutoff_;
+  bool hf_valid_ = false;
+  double b0_ = 0, b1_ = 0, b2_ = 0, a1_ = 0, a2_ = 0;
+  Vec4 x1_ = Vec4::Zero(), x2_ = Vec4::Zero(), y1_ = Vec4::Zero(), y2_ = Vec4::Zero();
+  Vec4 hp_energy_ = Vec4::Zero(), mean_ = Vec4::Zero(), m2_ = Vec4::Zero();
   Vec6 l1_max_ = Vec6::Constant(-std::numeric_limits<double>::infinity());
   Vec6 l2_max_ = Vec6::Constant(-std::numeric_limits<double>::infinity());
 };

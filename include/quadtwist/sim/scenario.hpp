@@ -27,6 +27,7 @@ struct InitialState {
 struct MetricsParams {
   double steady_after = 5.0;  ///< [s]
   double settle_band = 0.05;  ///< [m] (rad for angles)
+  double hf_cutoff = 50.0;    ///< [Hz] for the high-frequency input fraction
 };
 
 struct Scenario {

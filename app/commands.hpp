@@ -1,0 +1,80 @@
+// quadtwist CLI — the commands beyond `run`, and what they share.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "quadtwist/io/scenario_io.hpp"
+#include "quadtwist/metrics/windows.hpp"
+#include "quadtwist/sim/simulator.hpp"
+
+namespace quadtwist::app {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitCheckFailed = 1;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitDiverged = 3;
+
+/// The whole content of a text file ("" if unreadable).
+std::string read_text_file(const std::filesystem::path& p);
+
+/// Bad command-line input: printed on one line, exit 2.
+struct BadInput {
+  std::string message;
+};
+
+/// One finished run of a comparison or a reproduction.
+struct RunRecord {
+  std::string label;       ///< e.g. "astsmc" or "paper / astsmc"
+  std::string colour_key;  ///< figure colour (default: the controller type)
+  std::string scenario;    ///< scenario name
+  LoadedScenario loaded;   ///< what ran
+  std::filesystem::path dir;
+  RunResult result;
+  WindowStats windows;
+};
+
+/// Runs every record (its `loaded` and `dir` set) on up to `jobs` threads (0 = all cores);
+/// results are the same as a sequential run. Progress goes to stderr.
+void run_all(std::vector<RunRecord>& runs, bool timeseries, int jobs);
+
+/// ‖(rmse_steady_x, _y, _z)‖ or +∞ when diverged / no steady samples.
+double steady_rmse_norm(const RunRecord& r);
+
+/// Writes DIR/comparison.{csv,json,md}.
+void write_comparison(const std::filesystem::path& dir, const std::string& title,
+                      const std::vector<RunRecord>& runs);
+
+/// Draws the comparison figures; a missing gnuplot is one warning line. Returns the
+/// figure stems written (without extension), empty when none.
+std::vector<std::string> plot_comparison_safe(const std::filesystem::path& dir,
+                                              const std::string& prefix, const std::string& title,
+                                              const std::vector<RunRecord>& runs);
+
+/// Draws a run's figures; a missing gnuplot is one warning line. True when drawn.
+bool plot_run_safe(const std::filesystem::path& dir);
+
+/// Draws several runs' figures in parallel (each gnuplot is its own process). True when all drawn.
+bool plot_runs_parallel(const std::vector<RunRecord>& runs, int jobs);
+bool plot_runs_parallel(const std::vector<const RunRecord*>& runs, int jobs);
+
+struct CompareArgs {
+  std::string scenario;
+  std::vector<std::string> sets;
+  std::vector<std::string> controllers;
+  std::string out;
+  bool no_timeseries = false, no_plots = false;
+  int jobs = 0;
+};
+int cmd_compare(const CompareArgs& a);
+
+struct ReproduceArgs {
+  std::vector<std::string> sets;
+  std::string out;
+  bool no_plots = false;
+  int jobs = 0;
+};
+int cmd_reproduce(const ReproduceArgs& a);
+
+}  // namespace quadtwist::app

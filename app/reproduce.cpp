@@ -1,0 +1,379 @@
+// quadtwist reproduce — the main job: the paper's scenario under both readings of the model,
+// the dead-band fix, the baselines, and report.md with a verdict on each claim. Every number
+// in the report is computed from these runs.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <numbers>
+
+#include "commands.hpp"
+#include "quadtwist/control/theory.hpp"
+#include "quadtwist/io/presets.hpp"
+#include "quadtwist/io/results.hpp"
+
+namespace quadtwist::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string f3(double v) { return std::isfinite(v) ? fmt::format("{:.3f}", v) : "—"; }
+std::string g4(double v) { return std::isfinite(v) ? fmt::format("{:.4g}", v) : "—"; }
+std::string g3(double v) { return std::isfinite(v) ? fmt::format("{:.3g}", v) : "—"; }
+std::string opt3(const std::optional<double>& v, const char* none = "never") {
+  return v ? fmt::format("{:.3f} s", *v) : std::string(none);
+}
+std::string vec6(const Vec6& v) {
+  return fmt::format("[{:g} {:g} {:g} {:g} {:g} {:g}]", v[0], v[1], v[2], v[3], v[4], v[5]);
+}
+std::string status(const RunRecord& r) {
+  return r.result.status == RunStatus::kOk ? "ok" : fmt::format("**diverged** at {:.3f} s", r.result.diverged_at);
+}
+std::string verdict(bool attitude, bool none) {
+  if (attitude) return "**holds**";
+  if (none) return "**holds only in the as-printed model** (`coupling: none`)";
+  return "**does not hold**";
+}
+double settle_or_inf(const RunRecord& r) { return r.result.metrics.settling_time.value_or(kInf); }
+
+/// λ1 (position x) at the end of the window containing t (the last window if beyond).
+double lambda1_at(const RunRecord& r, double t, int axis = 0) {
+  const auto& w = r.windows.windows();
+  if (w.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::size_t i = static_cast<std::size_t>(std::max(0.0, std::floor(t)));
+  if (i >= w.size()) i = w.size() - 1;
+  return w[i].lambda1_end[axis];
+}
+
+/// Growth of λ1 (max over position axes) over the second half of the run, relative to its
+/// maximum: ≈ 0 when the gain settles, ≈ 0.5 when it grows linearly.
+double late_growth(const RunRecord& r) {
+  const double t_end = r.result.final_time;
+  double worst = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    const double l_end = r.result.metrics.lambda1_final[a];
+    const double l_half = lambda1_at(r, 0.5 * t_end - 1.0, a);
+    const double l_max = r.result.metrics.lambda1_max[a];
+    if (l_max > 0.0) worst = std::max(worst, (l_end - l_half) / l_max);
+  }
+  return worst;
+}
+
+double max_abs_s_last_second(const RunRecord& r) {
+  const auto& w = r.windows.windows();
+  return w.empty() ? kInf : w.back().max_abs_s_pos;
+}
+
+bool less_chattering(const RunRecord& a, const RunRecord& b, double factor) {
+  for (int u = 0; u < 4; ++u) {
+    if (!(a.result.metrics.chattering[u] * factor <= b.result.metrics.chattering[u])) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+int cmd_reproduce(const ReproduceArgs& a) {
+  const fs::path out = a.out.empty() ? fs::path("results/reproduce") : fs::path(a.out);
+  struct Plan {
+    std::string preset, controller, label;
+  };
+  const std::vector<Plan> plan = {
+      {"paper-eq1", "astsmc", "paper-eq1 · astsmc"},        // 0: as printed
+      {"paper", "astsmc", "paper · astsmc"},                // 1: physical cascade
+      {"paper-deadband", "astsmc", "paper-deadband · astsmc"},  // 2: the fix
+      {"paper", "stsmc", "paper · stsmc"},                  // 3
+      {"paper", "smc", "paper · smc"},                      // 4
+      {"paper", "pid", "paper · pid"},                      // 5
+      {"paper-eq1", "stsmc", "paper-eq1 · stsmc"},          // 6
+      {"paper-eq1", "smc", "paper-eq1 · smc"},              // 7
+      {"paper-eq1", "pid", "paper-eq1 · pid"},              // 8
+  };
+  std::vector<RunRecord> runs;
+  for (const Plan& p : plan) {
+    std::vector<std::string> sets = a.sets;
+    sets.push_back("controller.type=" + p.controller);
+    RunRecord r;
+    r.loaded = load_scenario(p.preset, sets);
+    r.label = p.label;
+    r.scenario = p.preset;
+    r.dir = out / "runs" / p.preset / p.controller;
+    runs.push_back(std::move(r));
+  }
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec || !fs::is_directory(out)) throw BadInput{fmt::format("--out {}: cannot create the directory", out.string())};
+  std::cerr << fmt::format("reproduce: {} runs into {}\n", runs.size(), out.string());
+  run_all(runs, true, a.jobs);
+
+  const RunRecord& eq1 = runs[0];
+  const RunRecord& paper = runs[1];
+  const RunRecord& fix = runs[2];
+  const RunRecord& smc_att = runs[4];
+  const RunRecord& smc_none = runs[7];
+  const Scenario& sc = paper.loaded.scenario;
+  const ControllerParams& c = sc.controller;
+
+  // Figures.
+  std::vector<std::string> fig_att, fig_none;
+  bool run_figs = false;
+  if (!a.no_plots) {
+    std::cerr << "reproduce: drawing figures\n";
+    run_figs = plot_runs_parallel(std::vector<const RunRecord*>{&eq1, &paper, &fix}, a.jobs);
+    std::vector<RunRecord> att = {runs[1], runs[2], runs[3], runs[4], runs[5]};
+    att[1].label = "astsmc dead band";
+    att[1].colour_key = "astsmc-deadband";
+    std::vector<RunRecord> none = {runs[0], runs[6], runs[7], runs[8]};
+    for (RunRecord* r : {&att[0], &att[2], &att[3], &att[4]}) r->label = std::string(to_string(r->loaded.scenario.controller.type));
+    for (RunRecord& r : none) r.label = std::string(to_string(r.loaded.scenario.controller.type));
+    fig_att = plot_comparison_safe(out, "attitude", "coupling: attitude (physical cascade)", att);
+    fig_none = plot_comparison_safe(out, "none", "coupling: none (eq. 1 as printed)", none);
+  }
+  write_comparison(out, "quadtwist reproduce: every run", runs);
+
+  // ---------------------------------------------------------------------------------------
+  std::string md;
+  auto add = [&md](const std::string& s) { md += s; };
+  std::string overrides;
+  for (const std::string& s : a.sets) overrides += " --set " + s;
+  add("# Reproducing *Trajectory Control of Quadrotor UAV Based on Adaptive Super-twisting Sliding Mode*\n\n");
+  add(fmt::format("Generated by quadtwist {} with `quadtwist reproduce{}`. Every number below is computed "
+                  "from the {} runs under `runs/` (each with its `summary.json`, `timeseries.csv` and "
+                  "`scenario.yaml`); `comparison.md` lists them all. Metric definitions: `docs/metrics.md`.\n\n",
+                  QUADTWIST_VERSION, overrides, runs.size()));
+
+  // 1. Setup.
+  const double lambda2_0 = lambda2_of(c.lambda1_init[0], c.chi[0], c.epsilon[0]);
+  const Vec6 delta = DisturbanceModel(sc.disturbance).derivative_bound();
+  add("## 1. Setup: what the paper gives and what we chose\n\n");
+  add("| item | the paper | this run (spec) |\n|---|---|---|\n");
+  add(fmt::format("| model | eq. (1), m = 1 kg, k_f = 0.02, I = (0.005445, 0.005445, 0.010890) kg·m², g = 9.81 | "
+                  "m = {:g}, k_f = {:g}, k_r = {:g}, I = ({:g}, {:g}, {:g}), g = {:g} (SPEC §2) |\n",
+                  sc.vehicle.mass, sc.vehicle.drag, sc.vehicle.rot_drag, sc.vehicle.inertia[0], sc.vehicle.inertia[1],
+                  sc.vehicle.inertia[2], sc.vehicle.gravity));
+  add("| how thrust reaches translation | eq. (1) with u_x, u_y, u_z (ambiguous) | both: `coupling: attitude` (physical, "
+      "default) and `coupling: none` (as printed) (SPEC §2) |\n");
+  add(fmt::format("| step | 1 ms (Simulink) | Ts = {:g} s, RK4 with {} substep(s), ZOH (SPEC §5) |\n", sc.sample_time,
+                  sc.substeps));
+  add(fmt::format("| adaptive law | ω1 = [5 5 5 10 10 5], γ1 = 2, χ = 1, ε = 5, λ(0) = 0 | ω1 = {}, γ1 = {}, χ = {}, "
+                  "ε = {}, λ1(0) = {} (SPEC §4.3) |\n",
+                  vec6(c.omega1), vec6(c.gamma1), vec6(c.chi), vec6(c.epsilon), vec6(c.lambda1_init)));
+  add(fmt::format("| λ2(0) | \"all λ are 0\" (contradicts eq. 13) | χ + ε²/4 + λ1(0)ε/4 = {:g} (SPEC §10) |\n", lambda2_0));
+  add(fmt::format("| surface gains | not given | α1 = {:g}, β1 = {}, β2 = {}, β3 = {} (SPEC §9, chosen by a sweep) |\n",
+                  c.alpha1, vec6(c.beta1), vec6(c.beta2), vec6(c.beta3)));
+  add(fmt::format("| trajectory | not given (a helix in Fig. 3) | helix r = {:g} m, w = {:g} rad/s, z0 = {:g} m, climb {:g} m/s, "
+                  "ψ_d = {:g} rad (SPEC §3, §9) |\n",
+                  sc.reference.radius, sc.reference.omega, sc.reference.z0, sc.reference.climb_rate, sc.reference.yaw.value));
+  add(fmt::format("| disturbance | \"uncertainties\", not given | {} deterministic term(s); implied bound on |ḋ|: {} (SPEC §6) |\n",
+                  sc.disturbance.size(), vec6(delta)));
+  add(fmt::format("| attitude-command derivatives | not given | 2nd-order filter ωn = {:g} rad/s, ζ = {:g} (SPEC §4.2) |\n",
+                  c.command_filter.omega_n, c.command_filter.zeta));
+  add(fmt::format("| eq. (2) guards | none | thrust floor u_z ≥ {:g} N, asin clamp, max_tilt {} (SPEC §4.2) |\n",
+                  c.thrust_floor, c.max_tilt > 0 ? fmt::format("{:g} rad", c.max_tilt) : std::string("none")));
+  add(fmt::format("| baselines | \"traditional SMC\", not specified | smc k = {}, Φ = {}; stsmc λ1 = {}, λ2 = {}; pid "
+                  "Kp = {}, Ki = {}, Kd = {} (SPEC §4.4–4.6) |\n",
+                  vec6(c.k), vec6(c.boundary_layer), vec6(c.lambda1), vec6(c.lambda2), vec6(c.kp), vec6(c.ki), vec6(c.kd)));
+  add(fmt::format("| duration | not given | {:g} s; metrics: settle band {:g} m, steady window t ≥ {:g} s |\n\n", sc.duration,
+                  sc.metrics.settle_band, sc.metrics.steady_after));
+
+  // 2. Runs.
+  add("## 2. The runs\n\n");
+  add(fmt::format("| run | coupling | status | settling [s] | rise [s] | steady RMSE ‖e_p‖ [m] | chattering u1 [N/s] | "
+                  "u2 [N·m/s] | HF > {:g} Hz u2 | final max λ1 |\n|---|---|---|---|---|---|---|---|---|---|\n",
+                  sc.metrics.hf_cutoff));
+  for (const RunRecord& r : runs) {
+    const RunMetrics& m = r.result.metrics;
+    add(fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", r.label,
+                    r.loaded.scenario.coupling == Coupling::kAttitude ? "attitude" : "none", status(r),
+                    opt3(m.settling_time, "never"), opt3(m.rise_time, "—"), g3(steady_rmse_norm(r)), g4(m.chattering[0]),
+                    g4(m.chattering[1]), m.hf_fraction ? fmt::format("{:.3f}", (*m.hf_fraction)[1]) : "—",
+                    r.result.has_gains ? g4(m.lambda1_final.head<3>().maxCoeff()) : "—"));
+  }
+  add("\n");
+
+  // 3. Claims.
+  add("## 3. The paper's claims, tested\n\n");
+  const double s_tol = 1e-2, s_tol_fine = 1e-3;
+  const auto s_conv_none = eq1.windows.s_converged(s_tol);
+  const auto s_conv_att = paper.result.status == RunStatus::kOk ? paper.windows.s_converged(s_tol) : std::nullopt;
+  const auto s_conv_fix = fix.windows.s_converged(s_tol);
+  auto fine = [&](const RunRecord& r) {
+    return r.result.status == RunStatus::kOk ? opt3(r.windows.s_converged(s_tol_fine)) : std::string("never (diverged)");
+  };
+  double mu_fix = fix.loaded.scenario.controller.mu.maxCoeff();
+  const auto s_conv_fix_band = fix.windows.s_converged(2.0 * mu_fix);
+  add("### Claim 1 — the sliding variables converge to zero in finite time\n\n");
+  add(fmt::format("In sampled time s never reaches exactly 0; we measure practical convergence: the first time after "
+                  "which max over the six axes of |s| stays ≤ {:g} (and ≤ {:g}) to the end of the run, and max |s| "
+                  "over x, y, z in the last second.\n\n", s_tol, s_tol_fine));
+  add(fmt::format("| run | max|s| ≤ {:g} from | max|s| ≤ {:g} from | max |s_p| in the last second |\n|---|---|---|---|\n",
+                  s_tol, s_tol_fine));
+  add(fmt::format("| {} | {} | {} | {} |\n", eq1.label, opt3(s_conv_none), fine(eq1), g3(max_abs_s_last_second(eq1))));
+  add(fmt::format("| {} | {} | {} | {} |\n", paper.label,
+                  paper.result.status == RunStatus::kOk ? opt3(s_conv_att) : "never (diverged)", fine(paper),
+                  g3(max_abs_s_last_second(paper))));
+  add(fmt::format("| {} | {} | {} | {} |\n\n", fix.label, opt3(s_conv_fix), fine(fix), g3(max_abs_s_last_second(fix))));
+  add(fmt::format("Verdict (tolerance {:g}): {}. In the cascade the paper's law never stays on the sliding set: it "
+                  "diverges. As printed, the residual |s| grows with λ1 (the discrete super-twisting band scales with "
+                  "the gain). With the dead-band fix s reaches |s| ≤ 2μ = {:g} at {} and stays near the band |s| ≈ μ, "
+                  "not at zero (practical sliding by design).\n\n",
+                  s_tol, verdict(s_conv_att.has_value(), s_conv_none.has_value()), 2.0 * mu_fix, opt3(s_conv_fix_band)));
+
+  add("### Claim 2 — faster response than traditional sliding mode\n\n");
+  add("| coupling | astsmc settling | smc settling | astsmc rise | smc rise |\n|---|---|---|---|---|\n");
+  add(fmt::format("| attitude | {} | {} | {} | {} |\n", opt3(paper.result.metrics.settling_time),
+                  opt3(smc_att.result.metrics.settling_time), opt3(paper.result.metrics.rise_time, "—"),
+                  opt3(smc_att.result.metrics.rise_time, "—")));
+  add(fmt::format("| none | {} | {} | {} | {} |\n\n", opt3(eq1.result.metrics.settling_time),
+                  opt3(smc_none.result.metrics.settling_time), opt3(eq1.result.metrics.rise_time, "—"),
+                  opt3(smc_none.result.metrics.rise_time, "—")));
+  const bool c2_att = paper.result.metrics.settling_time && settle_or_inf(paper) < settle_or_inf(smc_att);
+  const bool c2_none = eq1.result.metrics.settling_time && settle_or_inf(eq1) < settle_or_inf(smc_none);
+  add(fmt::format("Verdict: {} (settling time to ‖e_p‖ ≤ {:g} m). The dead-band fix settles in {} in the cascade.\n\n",
+                  verdict(c2_att, c2_none), sc.metrics.settle_band, opt3(fix.result.metrics.settling_time)));
+
+  add("### Claim 3 — higher tracking accuracy\n\n");
+  add("| coupling | astsmc steady RMSE ‖e_p‖ [m] | smc steady RMSE ‖e_p‖ [m] |\n|---|---|---|\n");
+  add(fmt::format("| attitude | {} | {} |\n", g3(steady_rmse_norm(paper)), g3(steady_rmse_norm(smc_att))));
+  add(fmt::format("| none | {} | {} |\n\n", g3(steady_rmse_norm(eq1)), g3(steady_rmse_norm(smc_none))));
+  const bool c3_att = steady_rmse_norm(paper) < steady_rmse_norm(smc_att);
+  const bool c3_none = steady_rmse_norm(eq1) < steady_rmse_norm(smc_none);
+  add(fmt::format("Verdict: {}. With the dead-band fix the cascade's steady RMSE is {} m.\n\n", verdict(c3_att, c3_none),
+                  g3(steady_rmse_norm(fix))));
+
+  add("### Claim 4 — significantly less chattering\n\n");
+  add("Chattering index: total variation per second of each input (SPEC §7). \"Significantly less\" is read as at least "
+      "a factor of 2 below smc on every input.\n\n");
+  add("| run | u1 [N/s] | u2 [N·m/s] | u3 [N·m/s] | u4 [N·m/s] |\n|---|---|---|---|---|\n");
+  for (const RunRecord* r : {&paper, &smc_att, &fix, &eq1, &smc_none}) {
+    const Vec4& ch = r->result.metrics.chattering;
+    add(fmt::format("| {} | {} | {} | {} | {} |\n", r->label, g4(ch[0]), g4(ch[1]), g4(ch[2]), g4(ch[3])));
+  }
+  auto ratios = [](const RunRecord& a, const RunRecord& b) {
+    const Vec4& x = a.result.metrics.chattering;
+    const Vec4& y = b.result.metrics.chattering;
+    return fmt::format("{} | {} | {} | {}", g3(y[0] / x[0]), g3(y[1] / x[1]), g3(y[2] / x[2]), g3(y[3] / x[3]));
+  };
+  add(fmt::format("| smc ÷ astsmc, attitude | {} |\n| smc ÷ astsmc, none | {} |\n| smc ÷ dead band, attitude | {} |\n",
+                  ratios(paper, smc_att), ratios(eq1, smc_none), ratios(fix, smc_att)));
+  const bool c4_att = less_chattering(paper, smc_att, 2.0);
+  const bool c4_none = less_chattering(eq1, smc_none, 2.0);
+  add(fmt::format("\nVerdict: {}. The paper's chattering grows with λ1 (section 4); the dead-band fix {} chatter at least "
+                  "2× less than smc on every input in the cascade.\n\n",
+                  verdict(c4_att, c4_none), less_chattering(fix, smc_att, 2.0) ? "does" : "does not"));
+
+  add("### Claim 5 — the gains adjust themselves\n\n");
+  add("Measured: λ1 at 1, 5, 10 s and at the end, and the growth of λ1 over the second half of the run relative to "
+      "its maximum (≈ 0.5 for a gain that grows linearly, ≈ 0 for one that settles; \"adapts\" is read as ≤ 0.1).\n\n");
+  add("| run | λ1_x(1 s) | λ1_x(5 s) | λ1_x(10 s) | λ1_x end | late growth |\n|---|---|---|---|---|---|\n");
+  for (const RunRecord* r : {&paper, &eq1, &fix}) {
+    add(fmt::format("| {} | {} | {} | {} | {} | {:.3f} |\n", r->label, g4(lambda1_at(*r, 0.5)), g4(lambda1_at(*r, 4.5)),
+                    g4(lambda1_at(*r, 9.5)), g4(r->result.metrics.lambda1_final[0]), late_growth(*r)));
+  }
+  const bool c5_att = paper.result.status == RunStatus::kOk && late_growth(paper) <= 0.1;
+  const bool c5_none = late_growth(eq1) <= 0.1;
+  add(fmt::format("\nVerdict: {}. With μ = 0 the law of eq. (13) raises λ1 at ω1√(γ1/2) = {:g}/s whenever s ≠ 0, "
+                  "and in sampled time s is never exactly 0. The dead-band (Shtessel) law's late growth is {:.3f}.\n\n",
+                  verdict(c5_att, c5_none), c.omega1[0] * std::sqrt(c.gamma1[0] / 2.0), late_growth(fix)));
+
+  // 4. The finding.
+  add("## 4. Why the paper's law diverges in the cascade, and the fix\n\n");
+  const double rate_x = c.omega1[0] * std::sqrt(c.gamma1[0] / 2.0);
+  const double bound_x = lambda1_bound(c.epsilon[0], c.chi[0], delta[0]);
+  const auto tilt30 = paper.windows.tilt_exceeds(30.0 * std::numbers::pi / 180.0);
+  add(fmt::format("- λ1 grows at ω1√(γ1/2) = {:g} per second on x, y, z (λ1 passes the eq. (24) bound {} at t ≈ {} s), "
+                  "and λ2 = χ + ε²/4 + λ1 ε/4 follows it.\n",
+                  rate_x, f3(bound_x), std::isfinite(bound_x) ? f3((bound_x - c.lambda1_init[0]) / rate_x) : "—"));
+  add(fmt::format("- In the cascade (`paper`) the tilt first exceeds 30° at {}; the thrust floor engages on {} samples; "
+                  "the run {}{}.\n",
+                  opt3(tilt30), paper.result.events.thrust_floor, status(paper),
+                  paper.result.status == RunStatus::kOk ? "" : fmt::format(" ({})", paper.result.reason)));
+  add("- The position super-twisting loop switches ever harder while the attitude loop and the command filter "
+      "(ωn) lag behind it: the two form a growing limit cycle, the tilt saturates the thrust floor, and the vehicle "
+      "climbs away. As printed (`coupling: none`) the attitude loop cannot feed back into position, so the same law "
+      "tracks — but λ1 and the chattering still grow without bound.\n\n");
+  add("Window by window (1-s windows; chattering = total variation per second):\n\n");
+  add("| window [s] | λ1_x paper | max tilt paper [°] | max ‖e_p‖ paper [m] | chattering u2 paper | λ1_x as printed | "
+      "chattering u2 as printed | λ1_x dead band | max ‖e_p‖ dead band [m] |\n|---|---|---|---|---|---|---|---|---|\n");
+  const std::size_t nw = std::max({paper.windows.windows().size(), eq1.windows.windows().size(), fix.windows.windows().size()});
+  for (std::size_t i = 0; i < nw; ++i) {
+    auto get = [i](const RunRecord& r, auto fn) -> std::string {
+      const auto& w = r.windows.windows();
+      return i < w.size() ? fn(w[i], r.windows.tv_per_second(i)) : std::string("—");
+    };
+    add(fmt::format(
+        "| {}–{} | {} | {} | {} | {} | {} | {} | {} | {} |\n", i, i + 1,
+        get(paper, [](const WindowStat& w, const Vec4&) { return g4(w.lambda1_end[0]); }),
+        get(paper, [](const WindowStat& w, const Vec4&) { return fmt::format("{:.1f}", w.max_tilt * 180.0 / std::numbers::pi); }),
+        get(paper, [](const WindowStat& w, const Vec4&) { return g3(w.max_pos_error); }),
+        get(paper, [](const WindowStat&, const Vec4& tv) { return g4(tv[1]); }),
+        get(eq1, [](const WindowStat& w, const Vec4&) { return g4(w.lambda1_end[0]); }),
+        get(eq1, [](const WindowStat&, const Vec4& tv) { return g4(tv[1]); }),
+        get(fix, [](const WindowStat& w, const Vec4&) { return g4(w.lambda1_end[0]); }),
+        get(fix, [](const WindowStat& w, const Vec4&) { return g3(w.max_pos_error); })));
+  }
+  add(fmt::format("\n**The fix** (`paper-deadband`: `adaptation: shtessel`, μ = {:g}; Shtessel, Taleb, Plestan 2012): λ1 "
+                  "rises while |s| > μ and falls while |s| < μ. In the cascade the run ends {}, settles in {}, with steady RMSE "
+                  "‖e_p‖ = {} m and final λ1 = {}. **Its cost in accuracy**: the as-printed paper law reaches {} m, the "
+                  "dead band keeps s near |s| ≈ μ instead of 0, so the error stays at the {} m level — the price of a "
+                  "bounded gain.\n\n",
+                  mu_fix, status(fix), opt3(fix.result.metrics.settling_time), g3(steady_rmse_norm(fix)),
+                  vec6(fix.result.metrics.lambda1_final), g3(steady_rmse_norm(eq1)), g3(steady_rmse_norm(fix))));
+
+  // 5. Errata.
+  add("## 5. Errata of the paper (SPEC §10)\n\n");
+  add(fmt::format("- Eq. (24) at ε = {:g}, χ = {:g}: λ1 > {} for δ = 0 and {} for the scenario's δ_x = {:g}; it needs ε > 4.\n",
+                  c.epsilon[0], c.chi[0], f3(lambda1_bound(c.epsilon[0], c.chi[0], 0.0)), f3(bound_x), delta[0]));
+  add("- Eqs. (11) vs (15): with a time-varying λ2, λ2∫sign(s)dt ≠ ∫λ2 sign(s)dt; the proof needs ż = −λ2 sign(s) "
+      "(our default, `switching_form: integral`). \"ė2 = sign(s) + ḋ\" should read \"ė2 = −λ2 sign(e1) + ḋ\".\n");
+  add("- Eq. (17) is written with the standard Moreno–Osorio P; with the paper's own P the coefficients are "
+      "(2χ + ε²/2, −ε/2, 1). In (18)–(19) the last term is −(ε/2)|e1|^(−1/2) e2²; in (23) the (1,1) entry has ε²λ1/4; "
+      "in (30) the first \"=\" is \"≤\".\n");
+  add(fmt::format("- \"The initial value of all λi is 0\" contradicts (13): λ2(0) = χ + ε²/4 = {:g}.\n", lambda2_0));
+  add("- \"Systems (5) and (6)\" means (4) and (5); \"superhelix\" means super-twisting; the inertia unit is kg·m².\n");
+  add("- The proof assumes λ1 − λ1* < 0 for all time, which fails when λ̇1 > 0 unless s reaches exactly 0 — never in "
+      "sampled time (section 4).\n- Eq. (2) uses ψ_d; it is exact with the actual ψ. We follow the paper.\n\n");
+
+  // 6. Figures.
+  add("## 6. Figures\n\n");
+  if (a.no_plots) {
+    add("Figures were not drawn (`--no-plots`); `quadtwist plot DIR` draws a run's figures.\n");
+  } else {
+    auto rel = [&](const RunRecord& r, const char* f) {
+      return fs::relative(r.dir / "figures" / (std::string(f) + ".png"), out).string();
+    };
+    if (run_figs) {
+      add(fmt::format("Fig. 3 analogue (trajectory), as printed and with the fix:\n\n![]({}) ![]({})\n\n",
+                      rel(eq1, "trajectory3d"), rel(fix, "trajectory3d")));
+      add(fmt::format("Fig. 4 analogue (position and attitude), with the fix:\n\n![]({}) ![]({})\n\n", rel(fix, "position"),
+                      rel(fix, "attitude")));
+      add(fmt::format("The gain drift (λ1, λ2 with the eq. (24) bound) of the paper's law in the cascade, and its inputs:\n\n"
+                      "![]({}) ![]({})\n\n",
+                      rel(paper, "gains"), rel(paper, "inputs")));
+    }
+    const char* captions[2] = {"Every controller in the physical cascade (`coupling: attitude`; the paper's law in "
+                               "blue until it diverges, the dead-band fix in light blue):",
+                               "Every controller on eq. (1) as printed (`coupling: none`):"};
+    int ci = 0;
+    for (const auto* figs : {&fig_att, &fig_none}) {
+      if (!figs->empty()) add(fmt::format("{}\n\n", captions[ci]));
+      for (const std::string& s : *figs) add(fmt::format("![{}](figures/{}.png)\n", s, s));
+      add("\n");
+      ++ci;
+    }
+  }
+  write_file_atomic(out / "report.md", md);
+  fmt::print("reproduce: {} runs; report {}\n", runs.size(), (out / "report.md").string());
+  fmt::print("  claim 1 finite-time convergence of s: {}\n", verdict(s_conv_att.has_value(), s_conv_none.has_value()));
+  fmt::print("  claim 2 faster than smc:              {}\n", verdict(c2_att, c2_none));
+  fmt::print("  claim 3 more accurate than smc:       {}\n", verdict(c3_att, c3_none));
+  fmt::print("  claim 4 significantly less chattering: {}\n", verdict(c4_att, c4_none));
+  fmt::print("  claim 5 self-adjusting gains:         {}\n", verdict(c5_att, c5_none));
+  return kExitOk;
+}
+
+}  // namespace quadtwist::app

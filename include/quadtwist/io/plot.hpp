@@ -1,0 +1,51 @@
+// quadtwist — figures drawn with gnuplot (Debian `gnuplot-nox`), run as a child process on
+// a generated script that reads the run's own timeseries.csv. Every figure is written as
+// PNG (docs) and SVG (papers) into DIR/figures/, through a temporary folder renamed when
+// complete. The script stays beside the figures (figures/plot.gp) for anyone to adapt.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace quadtwist {
+
+/// gnuplot missing or failing. The message is one line that says what to do.
+class PlotError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The path of the gnuplot executable on PATH (or $QUADTWIST_GNUPLOT), if any.
+[[nodiscard]] std::optional<std::string> find_gnuplot();
+
+/// The colour of each controller, the same in every figure.
+[[nodiscard]] std::string_view controller_colour(std::string_view controller);
+
+/// Per-run figures: trajectory3d, position, attitude, errors, errors_log, inputs,
+/// inputs_zoom, sliding (sliding-mode family), gains (astsmc, stsmc). Reads
+/// run_dir/scenario.yaml and run_dir/timeseries.csv. Returns the figure files (PNG, SVG).
+std::vector<std::filesystem::path> plot_run(const std::filesystem::path& run_dir);
+
+struct ComparedRun {
+  std::string label;       ///< legend text (e.g. the controller name)
+  std::string controller;  ///< picks the colour
+  std::filesystem::path run_dir;
+  // Metrics for the bar chart (NaN = not available, e.g. diverged).
+  double settling_time;
+  double rmse_steady;
+  double chattering_u1;
+  double chattering_u2;
+};
+
+/// Overlays of several runs on shared axes plus a bar chart of the main metrics, written as
+/// out_dir/figures/<prefix>_{trajectory3d,position,error,inputs,inputs_zoom,metrics}.
+std::vector<std::filesystem::path> plot_comparison(const std::filesystem::path& out_dir,
+                                                   const std::string& prefix,
+                                                   const std::string& title,
+                                                   const std::vector<ComparedRun>& runs);
+
+}  // namespace quadtwist

@@ -1,0 +1,504 @@
+#include "quadtwist/io/plot.hpp"
+
+#include <fmt/format.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "quadtwist/control/theory.hpp"
+#include "quadtwist/io/results.hpp"
+#include "quadtwist/io/scenario_io.hpp"
+
+extern char** environ;
+
+namespace quadtwist {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr std::string_view kInstallHint =
+    "install it with 'apt-get install gnuplot-nox' (or bash scripts/setup.sh), or pass --no-plots";
+
+/// gnuplot single-quoted string: a quote is written twice.
+std::string gq(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    out += c;
+    if (c == '\'') out += '\'';
+  }
+  return out + "'";
+}
+
+/// A figure: its file stem, its size class and the gnuplot commands that draw it.
+struct Figure {
+  std::string name;
+  bool tall = false;  ///< multi-panel
+  std::string body;
+};
+
+// Sizes suit a paper column (SVG, in points) and a README at 100 % (PNG, in pixels).
+std::string terminal(bool png, bool tall, const fs::path& out) {
+  if (png) {
+    return fmt::format("set terminal pngcairo size {} font 'DejaVu Sans,11' enhanced\nset output {}\n",
+                       tall ? "900,820" : "900,560", gq(out.string()));
+  }
+  return fmt::format(
+      "set terminal svg size {} font 'DejaVu Sans,10' enhanced dynamic background rgb 'white'\n"
+      "set output {}\n",
+      tall ? "560,520" : "560,360", gq(out.string()));
+}
+
+std::string numeric_columns(std::string body);
+
+/// Writes the script, runs gnuplot on it, moves the figures into `figures_dir`.
+std::vector<fs::path> render(const fs::path& figures_dir, const std::string& tag,
+                             const std::string& preamble, const std::vector<Figure>& figures) {
+  const auto gnuplot = find_gnuplot();
+  if (!gnuplot) throw PlotError(fmt::format("gnuplot not found: {}", kInstallHint));
+  std::error_code ec;
+  fs::create_directories(figures_dir, ec);
+  const fs::path tmp = figures_dir / (".partial-" + tag);
+  fs::remove_all(tmp, ec);
+  fs::create_directories(tmp, ec);
+  if (ec) throw PlotError(fmt::format("cannot create {}: {}", tmp.string(), ec.message()));
+  std::string script = "# quadtwist figures: gnuplot " + tag + ".gp (run from this folder)\n" + preamble;
+  std::vector<std::pair<fs::path, fs::path>> moves;
+  for (const Figure& f : figures) {
+    for (const bool png : {true, false}) {
+      const std::string file = f.name + (png ? ".png" : ".svg");
+      script += terminal(png, f.tall, tmp / file);
+      script += numeric_columns(f.body);
+      script += "unset multiplot\nset output\nreset session\n" + preamble;
+      moves.emplace_back(tmp / file, figures_dir / file);
+    }
+  }
+  const fs::path script_path = tmp / (tag + ".gp");
+  {
+    std::ofstream out(script_path, std::ios::binary);
+    out << script;
+  }
+  const fs::path log = tmp / "gnuplot.log";
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  std::string arg0 = *gnuplot, arg1 = script_path.string();
+  char* argv[] = {arg0.data(), arg1.data(), nullptr};
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, gnuplot->c_str(), &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) throw PlotError(fmt::format("cannot start gnuplot ({}): {}", *gnuplot, kInstallHint));
+  int status = 0;
+  waitpid(pid, &status, 0);
+  std::ifstream lf(log);
+  std::string first_error, line;
+  while (std::getline(lf, line)) {
+    if (line.find("rror") != std::string::npos || line.find("line ") != std::string::npos) {
+      first_error = line;
+      break;
+    }
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    throw PlotError(fmt::format("gnuplot failed on {}: {}", script_path.string(),
+                                first_error.empty() ? "see gnuplot.log there" : first_error));
+  }
+  std::vector<fs::path> written;
+  for (const auto& [from, to] : moves) {
+    if (!fs::exists(from)) {
+      throw PlotError(fmt::format("gnuplot did not write {} ({})", from.string(), first_error));
+    }
+    fs::rename(from, to);
+    written.push_back(to);
+  }
+  // Keep the script (rewritten to point at the final figure names) for the user.
+  std::string final_script = script;
+  const std::string tmp_prefix = tmp.string() + "/";
+  const std::string final_prefix = figures_dir.string() + "/";
+  for (std::size_t pos = 0; (pos = final_script.find(tmp_prefix, pos)) != std::string::npos;) {
+    final_script.replace(pos, tmp_prefix.size(), final_prefix);
+    pos += final_prefix.size();
+  }
+  write_file_atomic(figures_dir / (tag + ".gp"), final_script);
+  fs::remove_all(tmp, ec);
+  return written;
+}
+
+const char* kAxisColour[3] = {"#1f77b4", "#d62728", "#2ca02c"};  // per-axis curves within a run
+
+std::string common_preamble() {
+  return "set datafile separator ','\n"
+         "set datafile missing ''\n"
+         "set grid lc rgb '#dddddd'\n"
+         "set key top right opaque box lc rgb '#cccccc'\n"
+         "set border lc rgb '#444444'\n";
+}
+
+std::string csv_ref(const fs::path& p) { return gq(p.string()); }
+
+/// gnuplot column number of a timeseries column (numbers parse faster than names).
+int col(std::string_view name) {
+  const auto& cols = timeseries_columns();
+  for (std::size_t i = 0; i < cols.size(); ++i) {
+    if (cols[i] == name) return static_cast<int>(i) + 1;
+  }
+  return 0;  // not reached for the names used below
+}
+
+/// Rewrites every 'name' inside a `using` clause and every column('name') into numbers.
+std::string numeric_columns(std::string body) {
+  std::string out;
+  std::size_t i = 0;
+  while (i < body.size()) {
+    if (body.compare(i, 8, "column('") == 0) {
+      const std::size_t end = body.find("')", i + 8);
+      out += fmt::format("column({})", col(body.substr(i + 8, end - i - 8)));
+      i = end + 2;
+      continue;
+    }
+    if (body.compare(i, 7, "using '") == 0) {
+      // using 'a':'b'[:'c']
+      out += "using ";
+      i += 6;
+      while (i < body.size() && body[i] == '\'') {
+        const std::size_t end = body.find('\'', i + 1);
+        out += std::to_string(col(body.substr(i + 1, end - i - 1)));
+        i = end + 1;
+        if (i < body.size() && body[i] == ':' ) {
+          out += ':';
+          ++i;
+          if (i < body.size() && body[i] != '\'') break;
+        } else {
+          break;
+        }
+      }
+      continue;
+    }
+    out += body[i++];
+  }
+  return out;
+}
+
+/// The rows gnuplot reads: a copy of the run's CSV lines (header, every `stride`-th row and
+/// the last row) and, for the zoomed input figures, every row with t in [z0, z1].
+struct PlotData {
+  fs::path thin, zoom;
+  std::int64_t rows = 0, thin_rows = 0;
+  double t_last = 0.0, z0 = 0.0, z1 = 0.0;
+};
+
+PlotData prepare_data(const fs::path& csv, const fs::path& figures_dir, const std::string& stem,
+                      std::optional<std::pair<double, double>> zoom) {
+  std::ifstream in(csv, std::ios::binary);
+  if (!in) throw PlotError(fmt::format("cannot read {}", csv.string()));
+  std::vector<std::string> lines;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty()) lines.push_back(line);
+  }
+  PlotData d;
+  d.rows = static_cast<std::int64_t>(lines.size()) - 1;
+  if (d.rows < 2) throw PlotError(fmt::format("{} has fewer than 2 rows: nothing to plot", csv.string()));
+  d.t_last = std::atof(lines.back().c_str());
+  if (zoom) {
+    d.z0 = zoom->first;
+    d.z1 = zoom->second;
+  } else {
+    d.z0 = std::max(0.0, 0.5 * d.t_last);
+    d.z1 = d.z0 + std::min(0.2, std::max(d.t_last - d.z0, 1e-3));
+  }
+  const std::int64_t stride = std::max<std::int64_t>(1, d.rows / 2000);
+  std::string thin = lines[0] + "\n", zoomed = lines[0] + "\n";
+  for (std::int64_t k = 0; k < d.rows; ++k) {
+    const std::string& l = lines[static_cast<std::size_t>(k + 1)];
+    if (k % stride == 0 || k == d.rows - 1) {
+      thin += l + "\n";
+      ++d.thin_rows;
+    }
+    const double t = std::atof(l.c_str());
+    if (t >= d.z0 && t <= d.z1) zoomed += l + "\n";
+  }
+  std::error_code ec;
+  fs::create_directories(figures_dir, ec);
+  d.thin = figures_dir / (stem + ".csv");
+  d.zoom = figures_dir / (stem + "_zoom.csv");
+  write_file_atomic(d.thin, thin);
+  write_file_atomic(d.zoom, zoomed);
+  return d;
+}
+
+}  // namespace
+
+std::optional<std::string> find_gnuplot() {
+  if (const char* env = std::getenv("QUADTWIST_GNUPLOT"); env != nullptr && *env != '\0') {
+    if (::access(env, X_OK) == 0) return std::string(env);
+    return std::nullopt;
+  }
+  const char* path = std::getenv("PATH");
+  std::stringstream ss(path != nullptr ? path : "/usr/bin:/bin");
+  std::string dir;
+  while (std::getline(ss, dir, ':')) {
+    if (dir.empty()) continue;
+    const fs::path cand = fs::path(dir) / "gnuplot";
+    if (::access(cand.c_str(), X_OK) == 0) return cand.string();
+  }
+  return std::nullopt;
+}
+
+std::string_view controller_colour(std::string_view c) {
+  if (c == "astsmc") return "#0072B2";  // blue
+  if (c == "astsmc-deadband") return "#56B4E9";  // sky blue: the paper's law with the fix
+  if (c == "stsmc") return "#E69F00";   // orange
+  if (c == "smc") return "#D55E00";     // vermillion
+  if (c == "pid") return "#009E73";     // green
+  return "#555555";
+}
+
+std::vector<fs::path> plot_run(const fs::path& run_dir) {
+  const fs::path csv = run_dir / "timeseries.csv";
+  if (!fs::exists(csv)) {
+    throw PlotError(fmt::format("{} not found: figures need the time series (run without --no-timeseries)",
+                                csv.string()));
+  }
+  const LoadedScenario ls = load_scenario((run_dir / "scenario.yaml").string());
+  const Scenario& sc = ls.scenario;
+  const std::string ctrl(to_string(sc.controller.type));
+  const std::string col(controller_colour(ctrl));
+  const std::string title = fmt::format("{} — {}", ls.name, ctrl);
+  const PlotData pd = prepare_data(csv, run_dir / "figures", "plot_data", std::nullopt);
+  const std::string data = csv_ref(pd.thin);
+  const std::string full = data;
+  const std::string zoom_data = csv_ref(pd.zoom);
+  const std::int64_t last_row = pd.thin_rows;  // gnuplot counts the header line as row 0
+  std::vector<Figure> figs;
+
+  // Fig. 3 analogue.
+  figs.push_back(
+      {"trajectory3d", false,
+       fmt::format("set title '{}: trajectory (paper Fig. 3)'\n"
+                   "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset zlabel 'z [m]' rotate parallel\n"
+                   "set view 60,35\nset ticslevel 0\n"
+                   "splot {} using 'x_d':'y_d':'z_d' with lines dt 2 lw 1.5 lc rgb 'black' title 'desired', \\\n"
+                   "  {} using 'x':'y':'z' with lines lw 2 lc rgb '{}' title 'actual', \\\n"
+                   "  {} every ::1::1 using 'x':'y':'z' with points pt 7 ps 1.5 lc rgb '#009E73' title 'start', \\\n"
+                   "  {} using 'x':'y':'z' every ::{}::{} with points pt 9 ps 1.8 lc rgb '#D55E00' title 'end'\n",
+                   title, data, data, col, full, full, last_row, last_row)});
+
+  // Fig. 4 analogues: one panel per coordinate.
+  auto panels = [&](const char* what, const std::array<std::pair<const char*, const char*>, 3>& ax,
+                    const char* unit, const char* ref_label) {
+    std::string b = fmt::format("set multiplot layout 3,1 title '{}: {} (paper Fig. 4)'\n", title, what);
+    for (int i = 0; i < 3; ++i) {
+      b += fmt::format("set ylabel '{} [{}]'\n{}", ax[static_cast<std::size_t>(i)].second, unit,
+                       i == 2 ? "set xlabel 't [s]'\n" : "unset xlabel\n");
+      b += fmt::format(
+          "plot {} using 't':'{}_d' with lines dt 2 lw 1.5 lc rgb 'black' title '{}', \\\n"
+          "  {} using 't':'{}' with lines lw 2 lc rgb '{}' title 'actual'\n",
+          data, ax[static_cast<std::size_t>(i)].first, ref_label, data, ax[static_cast<std::size_t>(i)].first, col);
+    }
+    return b;
+  };
+  figs.push_back({"position", true, panels("position", {{{"x", "x"}, {"y", "y"}, {"z", "z"}}}, "m", "desired")});
+  figs.push_back({"attitude", true,
+                  panels("attitude", {{{"phi", "{/Symbol f}"}, {"theta", "{/Symbol q}"}, {"psi", "{/Symbol y}"}}},
+                         "rad", "command (filtered)")});
+
+  // Errors, linear and log.
+  auto errors = [&](bool log) {
+    std::string b = fmt::format("set multiplot layout 2,1 title '{}: tracking errors{}'\n", title,
+                                log ? " (log scale)" : "");
+    if (log) b += "set logscale y\nset format y '10^{%T}'\n";
+    const char* pos[3] = {"x", "y", "z"};
+    const char* att[3] = {"phi", "theta", "psi"};
+    const char* att_sym[3] = {"{/Symbol f}", "{/Symbol q}", "{/Symbol y}"};
+    b += fmt::format("set ylabel '{}position error [m]'\nunset xlabel\nplot ", log ? "|e| " : "");
+    for (int i = 0; i < 3; ++i) {
+      b += fmt::format("{}{} using 't':({}(column('{}')-column('{}_d'))) with lines lw 1.5 lc rgb '{}' title 'e_{}'",
+                       i ? ", \\\n  " : "", data, log ? "abs" : "", pos[i], pos[i], kAxisColour[i], pos[i]);
+    }
+    b += fmt::format("\nset ylabel '{}attitude error [rad]'\nset xlabel 't [s]'\nplot ", log ? "|e| " : "");
+    for (int i = 0; i < 3; ++i) {
+      b += fmt::format("{}{} using 't':({}(column('{}')-column('{}_d'))) with lines lw 1.5 lc rgb '{}' title 'e_{{{}}}'",
+                       i ? ", \\\n  " : "", data, log ? "abs" : "", att[i], att[i], kAxisColour[i], att_sym[i]);
+    }
+    return b + "\n";
+  };
+  figs.push_back({"errors", true, errors(false)});
+  figs.push_back({"errors_log", true, errors(true)});
+
+  // Inputs, whole run and a zoomed window where the chattering is visible.
+  auto inputs = [&](bool zoom) {
+    const double z0 = pd.z0, z1 = pd.z1;
+    std::string b = fmt::format("set multiplot layout 4,1 title '{}: control inputs{}'\n", title,
+                                zoom ? fmt::format(" (zoom {:.2f}–{:.2f} s)", z0, z1) : std::string());
+    b += "unset key\n";
+    if (zoom) b += fmt::format("set xrange [{}:{}]\n", z0, z1);
+    const char* names[4] = {"u1", "u2", "u3", "u4"};
+    const char* units[4] = {"u_1 thrust [N]", "u_2 [N·m]", "u_3 [N·m]", "u_4 [N·m]"};
+    for (int i = 0; i < 4; ++i) {
+      b += fmt::format("set ylabel '{}'\n{}plot {} using 't':'{}' with lines lw 1.2 lc rgb '{}' notitle\n",
+                       units[i], i == 3 ? "set xlabel 't [s]'\n" : "unset xlabel\n",
+                       zoom ? zoom_data : data, names[i], col);
+    }
+    return b;
+  };
+  figs.push_back({"inputs", true, inputs(false)});
+  figs.push_back({"inputs_zoom", true, inputs(true)});
+
+  if (sc.controller.type != ControllerType::kPid) {
+    std::string b = fmt::format(
+        "set multiplot layout 2,1 title '{}: sliding variables |s| (log scale)'\n"
+        "set logscale y\nset format y '10^{{%T}}'\n",
+        title);
+    const char* pos[3] = {"x", "y", "z"};
+    const char* att[3] = {"phi", "theta", "psi"};
+    const char* att_sym[3] = {"{/Symbol f}", "{/Symbol q}", "{/Symbol y}"};
+    b += "set ylabel '|s| position [m/s]'\nunset xlabel\nplot ";
+    for (int i = 0; i < 3; ++i) {
+      b += fmt::format("{}{} using 't':(abs(column('s_{}'))) with lines lw 1.2 lc rgb '{}' title 's_{}'",
+                       i ? ", \\\n  " : "", data, pos[i], kAxisColour[i], pos[i]);
+    }
+    b += "\nset ylabel '|s| attitude [rad/s]'\nset xlabel 't [s]'\nplot ";
+    for (int i = 0; i < 3; ++i) {
+      b += fmt::format("{}{} using 't':(abs(column('s_{}'))) with lines lw 1.2 lc rgb '{}' title 's_{{{}}}'",
+                       i ? ", \\\n  " : "", data, att[i], kAxisColour[i], att_sym[i]);
+    }
+    figs.push_back({"sliding", true, b + "\n"});
+  }
+
+  if (sc.controller.type == ControllerType::kAstsmc || sc.controller.type == ControllerType::kStsmc) {
+    const Vec6 delta = DisturbanceModel(sc.disturbance).derivative_bound();
+    std::string b = fmt::format("set multiplot layout 2,1 title '{}: super-twisting gains'\n", title);
+    const char* ax[6] = {"x", "y", "z", "phi", "theta", "psi"};
+    const char* sym[6] = {"x", "y", "z", "{/Symbol f}", "{/Symbol q}", "{/Symbol y}"};
+    const char* dash[6] = {"1", "1", "1", "2", "2", "2"};
+    const char* colour[6] = {kAxisColour[0], kAxisColour[1], kAxisColour[2],
+                             kAxisColour[0], kAxisColour[1], kAxisColour[2]};
+    for (int g = 1; g <= 2; ++g) {
+      b += fmt::format("set ylabel '{{/Symbol l}}_{} [-]'\n{}plot ", g, g == 2 ? "set xlabel 't [s]'\n" : "unset xlabel\n");
+      for (int i = 0; i < 6; ++i) {
+        b += fmt::format("{}{} using 't':'lambda{}_{}' with lines lw 1.5 dt {} lc rgb '{}' title '{}'",
+                         i ? ", \\\n  " : "", data, g, ax[i], dash[i], colour[i], sym[i]);
+      }
+      if (g == 1 && sc.controller.type == ControllerType::kAstsmc) {
+        // The eq. (24) bound per distinct value (position and attitude usually differ).
+        std::vector<double> drawn;
+        for (int i = 0; i < 6; ++i) {
+          const double bound = lambda1_bound(sc.controller.epsilon[i], sc.controller.chi[i], delta[i]);
+          if (!std::isfinite(bound)) continue;
+          bool seen = false;
+          for (double d : drawn) seen = seen || std::abs(d - bound) < 1e-3;
+          if (seen) continue;
+          drawn.push_back(bound);
+          b += fmt::format(", \\\n  {} with lines dt 3 lw 2 lc rgb 'black' title 'eq. (24) bound {:.3f}'", bound, bound);
+        }
+      }
+      b += "\n";
+    }
+    figs.push_back({"gains", true, b});
+  }
+  return render(run_dir / "figures", "plot", common_preamble(), figs);
+}
+
+std::vector<fs::path> plot_comparison(const fs::path& out_dir, const std::string& prefix,
+                                      const std::string& title, const std::vector<ComparedRun>& runs) {
+  std::vector<Figure> figs;
+  auto each = [&](auto&& fn) {
+    std::string s;
+    for (std::size_t i = 0; i < runs.size(); ++i) s += (i ? ", \\\n  " : "") + fn(runs[i], i);
+    return s;
+  };
+  std::vector<std::string> data, zoom_data;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const PlotData pd = prepare_data(runs[i].run_dir / "timeseries.csv", out_dir / "figures",
+                                     fmt::format("{}_data_{}", prefix, i), std::make_pair(10.0, 10.2));
+    data.push_back(csv_ref(pd.thin));
+    zoom_data.push_back(csv_ref(pd.zoom));
+  }
+  auto colour = [](const ComparedRun& r) { return std::string(controller_colour(r.controller)); };
+
+  figs.push_back({prefix + "_trajectory3d", false,
+                  fmt::format("set title '{}: trajectories'\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
+                              "set zlabel 'z [m]' rotate parallel\nset view 60,35\nset ticslevel 0\n"
+                              "splot {} using 'x_d':'y_d':'z_d' with lines dt 2 lw 1.5 lc rgb 'black' title 'desired', \\\n  {}\n",
+                              title, data.front(), each([&](const ComparedRun& r, std::size_t i) {
+                                return fmt::format("{} using 'x':'y':'z' with lines lw 1.5 lc rgb '{}' title '{}'",
+                                                   data[i], colour(r), r.label);
+                              }))});
+  {
+    std::string b = fmt::format("set multiplot layout 3,1 title '{}: position'\n", title);
+    const char* ax[3] = {"x", "y", "z"};
+    for (int a = 0; a < 3; ++a) {
+      b += fmt::format("set ylabel '{} [m]'\n{}plot {} using 't':'{}_d' with lines dt 2 lw 1.5 lc rgb 'black' title 'desired', \\\n  {}\n",
+                       ax[a], a == 2 ? "set xlabel 't [s]'\n" : "unset xlabel\n", data.front(), ax[a],
+                       each([&](const ComparedRun& r, std::size_t i) {
+                         return fmt::format("{} using 't':'{}' with lines lw 1.5 lc rgb '{}' title '{}'", data[i],
+                                            ax[a], colour(r), r.label);
+                       }));
+    }
+    figs.push_back({prefix + "_position", true, b});
+  }
+  figs.push_back(
+      {prefix + "_error", false,
+       fmt::format("set title '{}: position error norm'\nset logscale y\nset format y '10^{{%T}}'\n"
+                   "set xlabel 't [s]'\nset ylabel '||e_p|| [m]'\nplot {}\n",
+                   title, each([&](const ComparedRun& r, std::size_t i) {
+                     return fmt::format(
+                         "{} using 't':(sqrt((column('x')-column('x_d'))**2+(column('y')-column('y_d'))**2+"
+                         "(column('z')-column('z_d'))**2)) with lines lw 1.5 lc rgb '{}' title '{}'",
+                         data[i], colour(r), r.label);
+                   }))});
+  for (const bool zoom : {false, true}) {
+    std::string b = fmt::format("set multiplot layout 4,1 title '{}: control inputs{}'\n", title,
+                                zoom ? " (zoom 10.0–10.2 s)" : "");
+    if (zoom) b += "set xrange [10:10.2]\n";
+    const char* names[4] = {"u1", "u2", "u3", "u4"};
+    const char* units[4] = {"u_1 [N]", "u_2 [N·m]", "u_3 [N·m]", "u_4 [N·m]"};
+    for (int u = 0; u < 4; ++u) {
+      b += fmt::format("set ylabel '{}'\n{}plot {}\n", units[u], u == 3 ? "set xlabel 't [s]'\n" : "unset xlabel\n",
+                       each([&](const ComparedRun& r, std::size_t i) {
+                         const std::string& src = zoom ? zoom_data[i] : data[i];
+                         return fmt::format("{} using 't':'{}' with lines lw 1.2 lc rgb '{}' title '{}'", src,
+                                            names[u], colour(r), r.label);
+                       }));
+    }
+    figs.push_back({prefix + (zoom ? "_inputs_zoom" : "_inputs"), true, b});
+  }
+  // Bar chart of the main metrics: one bar per run, the run's colour.
+  {
+    const fs::path dat = out_dir / "figures" / (prefix + "_metrics.dat");
+    std::string table = "# label colour settling_time rmse_steady chattering_u1 chattering_u2\n";
+    for (const ComparedRun& r : runs) {
+      auto v = [](double x) { return std::isfinite(x) ? fmt::format("{}", x) : std::string("NaN"); };
+      unsigned colour_int = 0;
+      std::sscanf(std::string(controller_colour(r.controller)).c_str() + 1, "%x", &colour_int);
+      table += fmt::format("\"{}\" {} {} {} {} {}\n", r.label, colour_int, v(r.settling_time), v(r.rmse_steady),
+                           v(r.chattering_u1), v(r.chattering_u2));
+    }
+    std::error_code ec;
+    fs::create_directories(out_dir / "figures", ec);
+    write_file_atomic(dat, table);
+    std::string b = fmt::format(
+        "set multiplot layout 2,2 title '{}: metrics (missing bar = diverged or never settled)'\n"
+        "set datafile separator whitespace\nset style fill solid 0.85 border -1\nset boxwidth 0.6\n"
+        "set xtics rotate by -30\nunset key\nset yrange [0:*]\n",
+        title);
+    const char* cols[4] = {"settling time [s]", "steady RMSE ||e_p|| [m]", "chattering u_1 [N/s]",
+                           "chattering u_2 [N·m/s]"};
+    for (int c = 0; c < 4; ++c) {
+      if (c == 1) b += "set logscale y\nset yrange [*:*]\nset format y '10^{%T}'\n";
+      b += fmt::format("set title '{}'\nplot {} using 0:{}:(0.6):2:xtic(1) with boxes lc rgb variable\n", cols[c],
+                       gq(dat.string()), 3 + c);
+    }
+    figs.push_back({prefix + "_metrics", true, b});
+  }
+  return render(out_dir / "figures", prefix, common_preamble(), figs);
+}
+
+}  // namespace quadtwist
