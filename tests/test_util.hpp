@@ -27,7 +27,9 @@ inline std::string read_text(const std::filesystem::path& p) {
 }
 
 /// Runs `quadtwist ARGS` through the shell (ARGS is shell text), optionally with stdin text.
-inline CommandResult run_cli(const std::string& args, const std::string& stdin_text = "") {
+/// `env` is an optional "NAME=value ..." prefix for the command's environment.
+inline CommandResult run_cli(const std::string& args, const std::string& stdin_text = "",
+                             const std::string& env = "") {
   static int counter = 0;
   const auto dir = std::filesystem::temp_directory_path() / "quadtwist_cli_test";
   std::filesystem::create_directories(dir);
@@ -37,7 +39,7 @@ inline CommandResult run_cli(const std::string& args, const std::string& stdin_t
     std::ofstream f(in, std::ios::binary);
     f << stdin_text;
   }
-  const std::string cmd = std::string("'") + QUADTWIST_BIN + "' " + args + " <'" + in.string() +
+  const std::string cmd = (env.empty() ? std::string() : env + " ") + "'" + QUADTWIST_BIN + "' " + args + " <'" + in.string() +
                           "' >'" + out.string() + "' 2>'" + err.string() + "'";
   const int status = std::system(cmd.c_str());
   CommandResult r;
