@@ -1,1 +1,12 @@
+# Google Benchmark suite (docs/performance.md). Built when find_package(benchmark) succeeds.
+#   quadtwist_bench    the benchmarks (counting operator new linked in)
+#   quadtwist_profile  a plain driver for callgrind / perf / heaptrack
 
+add_executable(quadtwist_bench quadtwist_bench.cpp alloc_counter.cpp)
+target_link_libraries(quadtwist_bench PRIVATE quadtwist benchmark::benchmark quadtwist_warnings)
+# The bench sources are always warning-clean: -Werror here regardless of QUADTWIST_WERROR.
+target_compile_options(quadtwist_bench PRIVATE -Werror)
+
+add_executable(quadtwist_profile profile_driver.cpp)
+target_link_libraries(quadtwist_profile PRIVATE quadtwist quadtwist_warnings)
+target_compile_options(quadtwist_profile PRIVATE -Werror)
