@@ -5,13 +5,13 @@
 #include <tbb/task_arena.h>
 
 #include <atomic>
-#include <fstream>
-#include <sstream>
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <limits>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "commands.hpp"
 #include "quadtwist/io/plot.hpp"
@@ -103,7 +103,8 @@ std::string cell(const json& v, const char* f = "{:.4g}") {
 
 }  // namespace
 
-void write_comparison(const fs::path& dir, const std::string& title, const std::vector<RunRecord>& runs) {
+void write_comparison(const fs::path& dir, const std::string& title,
+                      const std::vector<RunRecord>& runs) {
   json rows = json::array();
   for (const RunRecord& r : runs) rows.push_back(row_json(r));
   // CSV: the row fields in a fixed order.
@@ -135,38 +136,44 @@ void write_comparison(const fs::path& dir, const std::string& title, const std::
   doc["rows"] = rows;
   write_file_atomic(dir / "comparison.json", doc.dump(2) + "\n");
   std::string md = fmt::format("# {}\n\n", title);
-  md += "| run | status | settling [s] | rise [s] | steady RMSE ‖e_p‖ [m] | chattering u1 [N/s] | "
-        "u2 [N·m/s] | u3 | u4 | HF>50 Hz u1 | final max λ1 | thrust-floor events |\n";
+  md +=
+      "| run | status | settling [s] | rise [s] | steady RMSE ‖e_p‖ [m] | chattering u1 [N/s] | "
+      "u2 [N·m/s] | u3 | u4 | HF>50 Hz u1 | final max λ1 | thrust-floor events |\n";
   md += "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const json& row : rows) {
-    const std::string status = row["status"] == "ok"
-                                   ? std::string("ok")
-                                   : fmt::format("diverged at {:.3f} s", row["diverged_at"].get<double>());
-    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", cell(row["label"]), status,
-                      cell(row["settling_time"], "{:.3f}"), cell(row["rise_time"], "{:.3f}"),
-                      cell(row["rmse_steady_norm"], "{:.3g}"), cell(row["chattering_u1"]),
-                      cell(row["chattering_u2"]), cell(row["chattering_u3"]), cell(row["chattering_u4"]),
+    const std::string status =
+        row["status"] == "ok"
+            ? std::string("ok")
+            : fmt::format("diverged at {:.3f} s", row["diverged_at"].get<double>());
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+                      cell(row["label"]), status, cell(row["settling_time"], "{:.3f}"),
+                      cell(row["rise_time"], "{:.3f}"), cell(row["rmse_steady_norm"], "{:.3g}"),
+                      cell(row["chattering_u1"]), cell(row["chattering_u2"]),
+                      cell(row["chattering_u3"]), cell(row["chattering_u4"]),
                       cell(row["hf_fraction_u1"], "{:.3f}"), cell(row["lambda1_final_max"]),
                       cell(row["events_thrust_floor"]));
   }
-  md += "\nDefinitions: docs/metrics.md. Settling: first t after which ‖e_p‖ ≤ settle_band to the end; "
-        "steady RMSE over t ≥ steady_after; chattering: total variation per second; HF: share of "
-        "the input's variance above the high-pass cut-off.\n";
+  md +=
+      "\nDefinitions: docs/metrics.md. Settling: first t after which ‖e_p‖ ≤ settle_band to the "
+      "end; "
+      "steady RMSE over t ≥ steady_after; chattering: total variation per second; HF: share of "
+      "the input's variance above the high-pass cut-off.\n";
   write_file_atomic(dir / "comparison.md", md);
 }
 
 std::vector<std::string> plot_comparison_safe(const fs::path& dir, const std::string& prefix,
-                                              const std::string& title, const std::vector<RunRecord>& runs) {
+                                              const std::string& title,
+                                              const std::vector<RunRecord>& runs) {
   std::vector<ComparedRun> cr;
   for (const RunRecord& r : runs) {
     const RunMetrics& m = r.result.metrics;
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const double rn = steady_rmse_norm(r);
     cr.push_back({r.label,
-                  r.colour_key.empty() ? std::string(to_string(r.loaded.scenario.controller.type)) : r.colour_key,
-                  r.dir,
-                  m.settling_time.value_or(nan), std::isfinite(rn) ? rn : nan, m.chattering[0],
-                  m.chattering[1]});
+                  r.colour_key.empty() ? std::string(to_string(r.loaded.scenario.controller.type))
+                                       : r.colour_key,
+                  r.dir, m.settling_time.value_or(nan), std::isfinite(rn) ? rn : nan,
+                  m.chattering[0], m.chattering[1]});
   }
   try {
     plot_comparison(dir, prefix, title, cr);
@@ -212,7 +219,8 @@ bool plot_run_safe(const fs::path& dir) {
 int cmd_compare(const CompareArgs& a) {
   const LoadedScenario base = load_scenario(a.scenario, a.sets);
   std::vector<RunRecord> runs;
-  const fs::path out = a.out.empty() ? fs::path("results") / ("compare-" + base.name) : fs::path(a.out);
+  const fs::path out =
+      a.out.empty() ? fs::path("results") / ("compare-" + base.name) : fs::path(a.out);
   for (const std::string& c : a.controllers) {
     RunRecord r;
     r.label = c;
@@ -228,7 +236,8 @@ int cmd_compare(const CompareArgs& a) {
     } else if (c == "pid") {
       r.loaded.scenario.controller.type = ControllerType::kPid;
     } else {
-      throw BadInput{fmt::format("--controllers: unknown controller '{}' (allowed: astsmc, stsmc, smc, pid)", c)};
+      throw BadInput{fmt::format(
+          "--controllers: unknown controller '{}' (allowed: astsmc, stsmc, smc, pid)", c)};
     }
     for (const RunRecord& prev : runs) {
       if (prev.label == c) throw BadInput{fmt::format("--controllers: '{}' is given twice", c)};
@@ -252,8 +261,10 @@ int cmd_compare(const CompareArgs& a) {
     plot_comparison_safe(out, "compare", title, runs);
   }
   fmt::print("{}", read_text_file(out / "comparison.md"));
-  fmt::print("\nwrote {}/{{comparison.csv, comparison.json, comparison.md{}}} and one folder per controller\n",
-             out.string(), a.no_plots || a.no_timeseries ? "" : ", figures/");
+  fmt::print(
+      "\nwrote {}/{{comparison.csv, comparison.json, comparison.md{}}} and one folder per "
+      "controller\n",
+      out.string(), a.no_plots || a.no_timeseries ? "" : ", figures/");
   return kExitOk;
 }
 

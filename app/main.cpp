@@ -17,9 +17,9 @@
 #include "commands.hpp"
 #include "quadtwist/control/theory.hpp"
 #include "quadtwist/io/plot.hpp"
-#include "quadtwist/io/run_output.hpp"
 #include "quadtwist/io/presets.hpp"
 #include "quadtwist/io/results.hpp"
+#include "quadtwist/io/run_output.hpp"
 #include "quadtwist/io/scenario_io.hpp"
 #include "quadtwist/sim/simulator.hpp"
 
@@ -28,7 +28,6 @@ using namespace quadtwist;
 using namespace quadtwist::app;
 
 namespace {
-
 
 std::string fmt_opt(const std::optional<double>& v, const char* unit) {
   return v ? fmt::format("{:.3f} {}", *v, unit) : std::string("never");
@@ -54,9 +53,11 @@ void print_summary(const LoadedScenario& ls, const RunResult& r, const fs::path&
   }
   fmt::print("  settling time   {} (‖e_p‖ ≤ {:g} m to the end)\n", fmt_opt(m.settling_time, "s"),
              sc.metrics.settle_band);
-  fmt::print("  RMSE [m]        x {:.4g}  y {:.4g}  z {:.4g}   (t ≥ {:g} s: x {:.4g}  y {:.4g}  z {:.4g})\n",
-             m.axes[0].rmse, m.axes[1].rmse, m.axes[2].rmse, sc.metrics.steady_after,
-             m.axes[0].rmse_steady, m.axes[1].rmse_steady, m.axes[2].rmse_steady);
+  fmt::print(
+      "  RMSE [m]        x {:.4g}  y {:.4g}  z {:.4g}   (t ≥ {:g} s: x {:.4g}  y {:.4g}  z "
+      "{:.4g})\n",
+      m.axes[0].rmse, m.axes[1].rmse, m.axes[2].rmse, sc.metrics.steady_after,
+      m.axes[0].rmse_steady, m.axes[1].rmse_steady, m.axes[2].rmse_steady);
   fmt::print("  chattering [/s] u1 {:.4g} N  u2 {:.4g} N·m  u3 {:.4g} N·m  u4 {:.4g} N·m\n",
              m.chattering[0], m.chattering[1], m.chattering[2], m.chattering[3]);
   if (r.has_gains) {
@@ -64,8 +65,9 @@ void print_summary(const LoadedScenario& ls, const RunResult& r, const fs::path&
                m.lambda1_final[0], m.lambda1_final[1], m.lambda1_final[2], m.lambda1_final[3],
                m.lambda1_final[4], m.lambda1_final[5]);
   }
-  fmt::print("  events          thrust floor {}, asin clamp {}, max tilt {}\n", r.events.thrust_floor,
-             r.events.asin_clamp, r.events.max_tilt_phi + r.events.max_tilt_theta);
+  fmt::print("  events          thrust floor {}, asin clamp {}, max tilt {}\n",
+             r.events.thrust_floor, r.events.asin_clamp,
+             r.events.max_tilt_phi + r.events.max_tilt_theta);
   fmt::print("  wrote           {}/{{{}summary.json, scenario.yaml}}\n", dir.string(),
              timeseries ? "timeseries.csv, " : "");
 }
@@ -97,15 +99,18 @@ std::optional<Vec6> parse_delta(const std::string& text) {
   std::size_t pos = 0;
   while (pos <= s.size()) {
     const std::size_t comma = s.find(',', pos);
-    const std::string part = s.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
+    const std::string part =
+        s.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
     char* end = nullptr;
     const double v = std::strtod(part.c_str(), &end);
     bool only_space = end != part.c_str();
-    for (const char* p = end; only_space && *p; ++p) only_space = std::isspace(static_cast<unsigned char>(*p));
+    for (const char* p = end; only_space && *p; ++p)
+      only_space = std::isspace(static_cast<unsigned char>(*p));
     if (!only_space || !std::isfinite(v) || v < 0.0) {
-      throw BadInput{fmt::format("--delta {}: expected a non-negative number or 6 of them "
-                                 "(x, y, z, phi, theta, psi), got '{}'",
-                                 text, part)};
+      throw BadInput{
+          fmt::format("--delta {}: expected a non-negative number or 6 of them "
+                      "(x, y, z, phi, theta, psi), got '{}'",
+                      text, part)};
     }
     vals.push_back(v);
     if (comma == std::string::npos) break;
@@ -140,11 +145,13 @@ int cmd_check(const std::string& spec, const std::vector<std::string>& sets,
   }
   fmt::print("\n");
   if (!rep.delta.allFinite()) {
-    fmt::print("  note: a step disturbance has no bounded derivative, so eq. (24) gives no finite "
-               "bound on those axes; pass --delta V to assume one\n");
+    fmt::print(
+        "  note: a step disturbance has no bounded derivative, so eq. (24) gives no finite "
+        "bound on those axes; pass --delta V to assume one\n");
   }
   if (rep.has_bound) {
-    fmt::print("  eq. (24) lower bound on lambda1, and when the adaptive lambda1 first exceeds it:\n");
+    fmt::print(
+        "  eq. (24) lower bound on lambda1, and when the adaptive lambda1 first exceeds it:\n");
     for (int i = 0; i < 6; ++i) {
       std::string bound, met;
       if (std::isnan(rep.bound[i])) {
@@ -161,7 +168,8 @@ int cmd_check(const std::string& spec, const std::vector<std::string>& sets,
         met = fmt::format("not met before the run diverged at t = {:.3f} s (max lambda1 {:.3f})",
                           rep.diverged_at, rep.lambda1_max[i]);
       } else {
-        met = fmt::format("not met within {:g} s (max lambda1 {:.3f})", sc.duration, rep.lambda1_max[i]);
+        met = fmt::format("not met within {:g} s (max lambda1 {:.3f})", sc.duration,
+                          rep.lambda1_max[i]);
       }
       fmt::print("    {:<6} lambda1 > {:<10} {}\n", sym[i], bound, met);
     }
@@ -169,15 +177,17 @@ int cmd_check(const std::string& spec, const std::vector<std::string>& sets,
     fmt::print("  eq. (24) applies to astsmc only (its lambda2 follows eq. 22)\n");
   }
   const bool ok = rep.all_hold();
-  fmt::print("  verdict: {}\n", ok ? "every condition holds" : "a condition fails: the proof does not apply");
+  fmt::print("  verdict: {}\n",
+             ok ? "every condition holds" : "a condition fails: the proof does not apply");
   return ok ? kExitOk : kExitCheckFailed;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"quadtwist — adaptive super-twisting sliding-mode control of a quadrotor "
-               "(reference implementation of SPEC.md)"};
+  CLI::App app{
+      "quadtwist — adaptive super-twisting sliding-mode control of a quadrotor "
+      "(reference implementation of SPEC.md)"};
   app.set_version_flag("--version", std::string("quadtwist ") + QUADTWIST_VERSION);
   app.require_subcommand(1);
 
@@ -201,33 +211,47 @@ int main(int argc, char** argv) {
 
   CLI::App* plot = app.add_subcommand("plot", "redraw a finished run's figures from its files");
   std::string plot_dir;
-  plot->add_option("DIR", plot_dir, "a run directory (with timeseries.csv and scenario.yaml)")->required();
+  plot->add_option("DIR", plot_dir, "a run directory (with timeseries.csv and scenario.yaml)")
+      ->required();
 
   CompareArgs cmp;
   std::string cmp_controllers = "astsmc,stsmc,smc,pid";
-  CLI::App* compare = app.add_subcommand("compare", "run several controllers on the identical scenario");
-  compare->add_option("SCENARIO", cmp.scenario, "YAML file, '-' for standard input, or a preset name")->required();
+  CLI::App* compare =
+      app.add_subcommand("compare", "run several controllers on the identical scenario");
+  compare
+      ->add_option("SCENARIO", cmp.scenario, "YAML file, '-' for standard input, or a preset name")
+      ->required();
   compare->add_option("--controllers", cmp_controllers, "comma-separated: astsmc,stsmc,smc,pid")
       ->capture_default_str();
-  compare->add_option("--set", cmp.sets, "override a key: KEY=VALUE (dotted path, YAML value)")->type_name("KEY=VALUE");
-  compare->add_option("--out", cmp.out, "output directory (default results/compare-<scenario name>)");
-  compare->add_flag("--no-timeseries", cmp.no_timeseries, "write only summaries and the comparison");
+  compare->add_option("--set", cmp.sets, "override a key: KEY=VALUE (dotted path, YAML value)")
+      ->type_name("KEY=VALUE");
+  compare->add_option("--out", cmp.out,
+                      "output directory (default results/compare-<scenario name>)");
+  compare->add_flag("--no-timeseries", cmp.no_timeseries,
+                    "write only summaries and the comparison");
   compare->add_flag("--no-plots", cmp.no_plots, "do not draw figures");
-  compare->add_option("--jobs,-j", cmp.jobs, "threads (default: all cores); results do not depend on it")
+  compare
+      ->add_option("--jobs,-j", cmp.jobs,
+                   "threads (default: all cores); results do not depend on it")
       ->check(CLI::NonNegativeNumber);
 
   ReproduceArgs rep;
-  CLI::App* reproduce = app.add_subcommand("reproduce", "the main job: the paper's scenario, the fix, the baselines, report.md");
+  CLI::App* reproduce = app.add_subcommand(
+      "reproduce", "the main job: the paper's scenario, the fix, the baselines, report.md");
   reproduce->add_option("--out", rep.out, "output directory (default results/reproduce)");
-  reproduce->add_option("--set", rep.sets, "override a key in every scenario: KEY=VALUE")->type_name("KEY=VALUE");
+  reproduce->add_option("--set", rep.sets, "override a key in every scenario: KEY=VALUE")
+      ->type_name("KEY=VALUE");
   reproduce->add_flag("--no-plots", rep.no_plots, "do not draw figures");
-  reproduce->add_option("--jobs,-j", rep.jobs, "threads (default: all cores); results do not depend on it")
+  reproduce
+      ->add_option("--jobs,-j", rep.jobs,
+                   "threads (default: all cores); results do not depend on it")
       ->check(CLI::NonNegativeNumber);
 
   CLI::App* list = app.add_subcommand("presets", "list the built-in presets");
   CLI::App* show = app.add_subcommand("show", "print the fully resolved scenario as YAML");
   add_scenario(show);
-  CLI::App* check = app.add_subcommand("check", "check a scenario against the paper's conditions (SPEC §8)");
+  CLI::App* check =
+      app.add_subcommand("check", "check a scenario against the paper's conditions (SPEC §8)");
   add_scenario(check);
   check->add_option("--delta", delta,
                     "bound on |d'| per axis: one value or 6 comma-separated (default: implied by "

@@ -6,10 +6,14 @@ namespace quadtwist {
 
 std::string_view to_string(ControllerType t) noexcept {
   switch (t) {
-    case ControllerType::kAstsmc: return "astsmc";
-    case ControllerType::kStsmc: return "stsmc";
-    case ControllerType::kSmc: return "smc";
-    case ControllerType::kPid: return "pid";
+    case ControllerType::kAstsmc:
+      return "astsmc";
+    case ControllerType::kStsmc:
+      return "stsmc";
+    case ControllerType::kSmc:
+      return "smc";
+    case ControllerType::kPid:
+      return "pid";
   }
   return "?";
 }
@@ -35,8 +39,8 @@ class CascadeController final : public Controller {
     // Step 2 — position loop: u_p = m (P̈_d + (k_f/m) V − G + v), G = (0, 0, −g) (eq. 10, 12).
     Vec3 u_p;
     for (int i = 0; i < 3; ++i) {
-      const double e = x[i] - r.pos[i];        // eq. (6)
-      const double de = x[6 + i] - r.vel[i];   // eq. (7)
+      const double e = x[i] - r.pos[i];       // eq. (6)
+      const double de = x[6 + i] - r.vel[i];  // eq. (7)
       const double v = law_.axis(i, e, de);
       const double h = (m.drag / m.mass) * x[6 + i] + (i == 2 ? m.gravity : 0.0);
       u_p[i] = m.mass * (r.acc[i] + h + v);

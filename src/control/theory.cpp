@@ -12,8 +12,9 @@ double lambda1_bound(double eps, double chi, double delta) noexcept {
   if (!(eps > 4.0)) return std::numeric_limits<double>::quiet_NaN();
   if (!std::isfinite(delta)) return std::numeric_limits<double>::infinity();
   const double k = eps / 4.0 - 1.0;
-  const double num = eps * eps / 4.0 +
-                     (eps * chi + eps * eps * eps / 4.0 + eps * eps / 4.0 + eps / 4.0 + delta * delta) * k;
+  const double num =
+      eps * eps / 4.0 +
+      (eps * chi + eps * eps * eps / 4.0 + eps * eps / 4.0 + eps / 4.0 + delta * delta) * k;
   return num / ((2.0 * chi + eps * eps / 4.0) * k);
 }
 
@@ -65,7 +66,8 @@ TheoryReport check_theory(const Scenario& sc, const std::optional<Vec6>& delta) 
   }
   switch (c.type) {
     case ControllerType::kAstsmc:
-      rep.conditions.push_back({"epsilon > 4 (eq. 24)", axes_text(c.epsilon), (c.epsilon.array() > 4.0).all()});
+      rep.conditions.push_back(
+          {"epsilon > 4 (eq. 24)", axes_text(c.epsilon), (c.epsilon.array() > 4.0).all()});
       rep.conditions.push_back(all_positive("omega1", c.omega1));
       rep.conditions.push_back(all_positive("gamma1", c.gamma1));
       rep.conditions.push_back(all_positive("chi", c.chi));

@@ -1,7 +1,7 @@
 #include "quadtwist/io/plot.hpp"
 
-#include <fmt/format.h>
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -46,8 +46,9 @@ struct Figure {
 // Sizes suit a paper column (SVG, in points) and a README at 100 % (PNG, in pixels).
 std::string terminal(bool png, bool tall, const fs::path& out) {
   if (png) {
-    return fmt::format("set terminal pngcairo size {} font 'DejaVu Sans,11' enhanced\nset output {}\n",
-                       tall ? "900,820" : "900,560", gq(out.string()));
+    return fmt::format(
+        "set terminal pngcairo size {} font 'DejaVu Sans,11' enhanced\nset output {}\n",
+        tall ? "900,820" : "900,560", gq(out.string()));
   }
   return fmt::format(
       "set terminal svg size {} font 'DejaVu Sans,10' enhanced dynamic background rgb 'white'\n"
@@ -68,7 +69,8 @@ std::vector<fs::path> render(const fs::path& figures_dir, const std::string& tag
   fs::remove_all(tmp, ec);
   fs::create_directories(tmp, ec);
   if (ec) throw PlotError(fmt::format("cannot create {}: {}", tmp.string(), ec.message()));
-  std::string script = "# quadtwist figures: gnuplot " + tag + ".gp (run from this folder)\n" + preamble;
+  std::string script =
+      "# quadtwist figures: gnuplot " + tag + ".gp (run from this folder)\n" + preamble;
   std::vector<std::pair<fs::path, fs::path>> moves;
   for (const Figure& f : figures) {
     for (const bool png : {true, false}) {
@@ -87,14 +89,16 @@ std::vector<fs::path> render(const fs::path& figures_dir, const std::string& tag
   const fs::path log = tmp / "gnuplot.log";
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   std::string arg0 = *gnuplot, arg1 = script_path.string();
   char* argv[] = {arg0.data(), arg1.data(), nullptr};
   pid_t pid = 0;
   const int rc = posix_spawn(&pid, gnuplot->c_str(), &actions, nullptr, argv, environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw PlotError(fmt::format("cannot start gnuplot ({}): {}", *gnuplot, kInstallHint));
+  if (rc != 0)
+    throw PlotError(fmt::format("cannot start gnuplot ({}): {}", *gnuplot, kInstallHint));
   int status = 0;
   waitpid(pid, &status, 0);
   std::ifstream lf(log);
@@ -170,7 +174,7 @@ std::string numeric_columns(std::string body) {
         const std::size_t end = body.find('\'', i + 1);
         out += std::to_string(col(body.substr(i + 1, end - i - 1)));
         i = end + 1;
-        if (i < body.size() && body[i] == ':' ) {
+        if (i < body.size() && body[i] == ':') {
           out += ':';
           ++i;
           if (i < body.size() && body[i] != '\'') break;
@@ -204,7 +208,8 @@ PlotData prepare_data(const fs::path& csv, const fs::path& figures_dir, const st
   }
   PlotData d;
   d.rows = static_cast<std::int64_t>(lines.size()) - 1;
-  if (d.rows < 2) throw PlotError(fmt::format("{} has fewer than 2 rows: nothing to plot", csv.string()));
+  if (d.rows < 2)
+    throw PlotError(fmt::format("{} has fewer than 2 rows: nothing to plot", csv.string()));
   d.t_last = std::atof(lines.back().c_str());
   if (zoom) {
     d.z0 = zoom->first;
@@ -252,19 +257,19 @@ std::optional<std::string> find_gnuplot() {
 }
 
 std::string_view controller_colour(std::string_view c) {
-  if (c == "astsmc") return "#0072B2";  // blue
+  if (c == "astsmc") return "#0072B2";           // blue
   if (c == "astsmc-deadband") return "#56B4E9";  // sky blue: the paper's law with the fix
-  if (c == "stsmc") return "#E69F00";   // orange
-  if (c == "smc") return "#D55E00";     // vermillion
-  if (c == "pid") return "#009E73";     // green
+  if (c == "stsmc") return "#E69F00";            // orange
+  if (c == "smc") return "#D55E00";              // vermillion
+  if (c == "pid") return "#009E73";              // green
   return "#555555";
 }
 
 std::vector<fs::path> plot_run(const fs::path& run_dir) {
   const fs::path csv = run_dir / "timeseries.csv";
   if (!fs::exists(csv)) {
-    throw PlotError(fmt::format("{} not found: figures need the time series (run without --no-timeseries)",
-                                csv.string()));
+    throw PlotError(fmt::format(
+        "{} not found: figures need the time series (run without --no-timeseries)", csv.string()));
   }
   const LoadedScenario ls = load_scenario((run_dir / "scenario.yaml").string());
   const Scenario& sc = ls.scenario;
@@ -284,30 +289,38 @@ std::vector<fs::path> plot_run(const fs::path& run_dir) {
        fmt::format("set title '{}: trajectory (paper Fig. 3)'\n"
                    "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset zlabel 'z [m]' rotate parallel\n"
                    "set view 60,35\nset ticslevel 0\n"
-                   "splot {} using 'x_d':'y_d':'z_d' with lines dt 2 lw 1.5 lc rgb 'black' title 'desired', \\\n"
+                   "splot {} using 'x_d':'y_d':'z_d' with lines dt 2 lw 1.5 lc rgb 'black' title "
+                   "'desired', \\\n"
                    "  {} using 'x':'y':'z' with lines lw 2 lc rgb '{}' title 'actual', \\\n"
-                   "  {} every ::1::1 using 'x':'y':'z' with points pt 7 ps 1.5 lc rgb '#009E73' title 'start', \\\n"
-                   "  {} using 'x':'y':'z' every ::{}::{} with points pt 9 ps 1.8 lc rgb '#D55E00' title 'end'\n",
+                   "  {} every ::1::1 using 'x':'y':'z' with points pt 7 ps 1.5 lc rgb '#009E73' "
+                   "title 'start', \\\n"
+                   "  {} using 'x':'y':'z' every ::{}::{} with points pt 9 ps 1.8 lc rgb '#D55E00' "
+                   "title 'end'\n",
                    title, data, data, col, full, full, last_row, last_row)});
 
   // Fig. 4 analogues: one panel per coordinate.
   auto panels = [&](const char* what, const std::array<std::pair<const char*, const char*>, 3>& ax,
                     const char* unit, const char* ref_label) {
-    std::string b = fmt::format("set multiplot layout 3,1 title '{}: {} (paper Fig. 4)'\n", title, what);
+    std::string b =
+        fmt::format("set multiplot layout 3,1 title '{}: {} (paper Fig. 4)'\n", title, what);
     for (int i = 0; i < 3; ++i) {
       b += fmt::format("set ylabel '{} [{}]'\n{}", ax[static_cast<std::size_t>(i)].second, unit,
                        i == 2 ? "set xlabel 't [s]'\n" : "unset xlabel\n");
       b += fmt::format(
           "plot {} using 't':'{}_d' with lines dt 2 lw 1.5 lc rgb 'black' title '{}', \\\n"
           "  {} using 't':'{}' with lines lw 2 lc rgb '{}' title 'actual'\n",
-          data, ax[static_cast<std::size_t>(i)].first, ref_label, data, ax[static_cast<std::size_t>(i)].first, col);
+          data, ax[static_cast<std::size_t>(i)].first, ref_label, data,
+          ax[static_cast<std::size_t>(i)].first, col);
     }
     return b;
   };
-  figs.push_back({"position", true, panels("position", {{{"x", "x"}, {"y", "y"}, {"z", "z"}}}, "m", "desired")});
-  figs.push_back({"attitude", true,
-                  panels("attitude", {{{"phi", "{/Symbol f}"}, {"theta", "{/Symbol q}"}, {"psi", "{/Symbol y}"}}},
-                         "rad", "command (filtered)")});
+  figs.push_back({"position", true,
+                  panels("position", {{{"x", "x"}, {"y", "y"}, {"z", "z"}}}, "m", "desired")});
+  figs.push_back(
+      {"attitude", true,
+       panels("attitude",
+              {{{"phi", "{/Symbol f}"}, {"theta", "{/Symbol q}"}, {"psi", "{/Symbol y}"}}}, "rad",
+              "command (filtered)")});
 
   // Errors, linear and log.
   auto errors = [&](bool log) {
@@ -319,13 +332,18 @@ std::vector<fs::path> plot_run(const fs::path& run_dir) {
     const char* att_sym[3] = {"{/Symbol f}", "{/Symbol q}", "{/Symbol y}"};
     b += fmt::format("set ylabel '{}position error [m]'\nunset xlabel\nplot ", log ? "|e| " : "");
     for (int i = 0; i < 3; ++i) {
-      b += fmt::format("{}{} using 't':({}(column('{}')-column('{}_d'))) with lines lw 1.5 lc rgb '{}' title 'e_{}'",
-                       i ? ", \\\n  " : "", data, log ? "abs" : "", pos[i], pos[i], kAxisColour[i], pos[i]);
+      b += fmt::format(
+          "{}{} using 't':({}(column('{}')-column('{}_d'))) with lines lw 1.5 lc rgb '{}' title "
+          "'e_{}'",
+          i ? ", \\\n  " : "", data, log ? "abs" : "", pos[i], pos[i], kAxisColour[i], pos[i]);
     }
-    b += fmt::format("\nset ylabel '{}attitude error [rad]'\nset xlabel 't [s]'\nplot ", log ? "|e| " : "");
+    b += fmt::format("\nset ylabel '{}attitude error [rad]'\nset xlabel 't [s]'\nplot ",
+                     log ? "|e| " : "");
     for (int i = 0; i < 3; ++i) {
-      b += fmt::format("{}{} using 't':({}(column('{}')-column('{}_d'))) with lines lw 1.5 lc rgb '{}' title 'e_{{{}}}'",
-                       i ? ", \\\n  " : "", data, log ? "abs" : "", att[i], att[i], kAxisColour[i], att_sym[i]);
+      b += fmt::format(
+          "{}{} using 't':({}(column('{}')-column('{}_d'))) with lines lw 1.5 lc rgb '{}' title "
+          "'e_{{{}}}'",
+          i ? ", \\\n  " : "", data, log ? "abs" : "", att[i], att[i], kAxisColour[i], att_sym[i]);
     }
     return b + "\n";
   };
@@ -335,16 +353,18 @@ std::vector<fs::path> plot_run(const fs::path& run_dir) {
   // Inputs, whole run and a zoomed window where the chattering is visible.
   auto inputs = [&](bool zoom) {
     const double z0 = pd.z0, z1 = pd.z1;
-    std::string b = fmt::format("set multiplot layout 4,1 title '{}: control inputs{}'\n", title,
-                                zoom ? fmt::format(" (zoom {:.2f}–{:.2f} s)", z0, z1) : std::string());
+    std::string b =
+        fmt::format("set multiplot layout 4,1 title '{}: control inputs{}'\n", title,
+                    zoom ? fmt::format(" (zoom {:.2f}–{:.2f} s)", z0, z1) : std::string());
     b += "unset key\n";
     if (zoom) b += fmt::format("set xrange [{}:{}]\n", z0, z1);
     const char* names[4] = {"u1", "u2", "u3", "u4"};
     const char* units[4] = {"u_1 thrust [N]", "u_2 [N·m]", "u_3 [N·m]", "u_4 [N·m]"};
     for (int i = 0; i < 4; ++i) {
-      b += fmt::format("set ylabel '{}'\n{}plot {} using 't':'{}' with lines lw 1.2 lc rgb '{}' notitle\n",
-                       units[i], i == 3 ? "set xlabel 't [s]'\n" : "unset xlabel\n",
-                       zoom ? zoom_data : data, names[i], col);
+      b += fmt::format(
+          "set ylabel '{}'\n{}plot {} using 't':'{}' with lines lw 1.2 lc rgb '{}' notitle\n",
+          units[i], i == 3 ? "set xlabel 't [s]'\n" : "unset xlabel\n", zoom ? zoom_data : data,
+          names[i], col);
     }
     return b;
   };
@@ -361,42 +381,51 @@ std::vector<fs::path> plot_run(const fs::path& run_dir) {
     const char* att_sym[3] = {"{/Symbol f}", "{/Symbol q}", "{/Symbol y}"};
     b += "set ylabel '|s| position [m/s]'\nunset xlabel\nplot ";
     for (int i = 0; i < 3; ++i) {
-      b += fmt::format("{}{} using 't':(abs(column('s_{}'))) with lines lw 1.2 lc rgb '{}' title 's_{}'",
-                       i ? ", \\\n  " : "", data, pos[i], kAxisColour[i], pos[i]);
+      b += fmt::format(
+          "{}{} using 't':(abs(column('s_{}'))) with lines lw 1.2 lc rgb '{}' title 's_{}'",
+          i ? ", \\\n  " : "", data, pos[i], kAxisColour[i], pos[i]);
     }
     b += "\nset ylabel '|s| attitude [rad/s]'\nset xlabel 't [s]'\nplot ";
     for (int i = 0; i < 3; ++i) {
-      b += fmt::format("{}{} using 't':(abs(column('s_{}'))) with lines lw 1.2 lc rgb '{}' title 's_{{{}}}'",
-                       i ? ", \\\n  " : "", data, att[i], kAxisColour[i], att_sym[i]);
+      b += fmt::format(
+          "{}{} using 't':(abs(column('s_{}'))) with lines lw 1.2 lc rgb '{}' title 's_{{{}}}'",
+          i ? ", \\\n  " : "", data, att[i], kAxisColour[i], att_sym[i]);
     }
     figs.push_back({"sliding", true, b + "\n"});
   }
 
-  if (sc.controller.type == ControllerType::kAstsmc || sc.controller.type == ControllerType::kStsmc) {
+  if (sc.controller.type == ControllerType::kAstsmc ||
+      sc.controller.type == ControllerType::kStsmc) {
     const Vec6 delta = DisturbanceModel(sc.disturbance).derivative_bound();
-    std::string b = fmt::format("set multiplot layout 2,1 title '{}: super-twisting gains'\n", title);
+    std::string b =
+        fmt::format("set multiplot layout 2,1 title '{}: super-twisting gains'\n", title);
     const char* ax[6] = {"x", "y", "z", "phi", "theta", "psi"};
     const char* sym[6] = {"x", "y", "z", "{/Symbol f}", "{/Symbol q}", "{/Symbol y}"};
     const char* dash[6] = {"1", "1", "1", "2", "2", "2"};
     const char* colour[6] = {kAxisColour[0], kAxisColour[1], kAxisColour[2],
                              kAxisColour[0], kAxisColour[1], kAxisColour[2]};
     for (int g = 1; g <= 2; ++g) {
-      b += fmt::format("set ylabel '{{/Symbol l}}_{} [-]'\n{}plot ", g, g == 2 ? "set xlabel 't [s]'\n" : "unset xlabel\n");
+      b += fmt::format("set ylabel '{{/Symbol l}}_{} [-]'\n{}plot ", g,
+                       g == 2 ? "set xlabel 't [s]'\n" : "unset xlabel\n");
       for (int i = 0; i < 6; ++i) {
-        b += fmt::format("{}{} using 't':'lambda{}_{}' with lines lw 1.5 dt {} lc rgb '{}' title '{}'",
-                         i ? ", \\\n  " : "", data, g, ax[i], dash[i], colour[i], sym[i]);
+        b += fmt::format(
+            "{}{} using 't':'lambda{}_{}' with lines lw 1.5 dt {} lc rgb '{}' title '{}'",
+            i ? ", \\\n  " : "", data, g, ax[i], dash[i], colour[i], sym[i]);
       }
       if (g == 1 && sc.controller.type == ControllerType::kAstsmc) {
         // The eq. (24) bound per distinct value (position and attitude usually differ).
         std::vector<double> drawn;
         for (int i = 0; i < 6; ++i) {
-          const double bound = lambda1_bound(sc.controller.epsilon[i], sc.controller.chi[i], delta[i]);
+          const double bound =
+              lambda1_bound(sc.controller.epsilon[i], sc.controller.chi[i], delta[i]);
           if (!std::isfinite(bound)) continue;
           bool seen = false;
           for (double d : drawn) seen = seen || std::abs(d - bound) < 1e-3;
           if (seen) continue;
           drawn.push_back(bound);
-          b += fmt::format(", \\\n  {} with lines dt 3 lw 2 lc rgb 'black' title 'eq. (24) bound {:.3f}'", bound, bound);
+          b += fmt::format(
+              ", \\\n  {} with lines dt 3 lw 2 lc rgb 'black' title 'eq. (24) bound {:.3f}'", bound,
+              bound);
         }
       }
       b += "\n";
@@ -407,7 +436,8 @@ std::vector<fs::path> plot_run(const fs::path& run_dir) {
 }
 
 std::vector<fs::path> plot_comparison(const fs::path& out_dir, const std::string& prefix,
-                                      const std::string& title, const std::vector<ComparedRun>& runs) {
+                                      const std::string& title,
+                                      const std::vector<ComparedRun>& runs) {
   std::vector<Figure> figs;
   auto each = [&](auto&& fn) {
     std::string s;
@@ -416,44 +446,51 @@ std::vector<fs::path> plot_comparison(const fs::path& out_dir, const std::string
   };
   std::vector<std::string> data, zoom_data;
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    const PlotData pd = prepare_data(runs[i].run_dir / "timeseries.csv", out_dir / "figures",
-                                     fmt::format("{}_data_{}", prefix, i), std::make_pair(10.0, 10.2));
+    const PlotData pd =
+        prepare_data(runs[i].run_dir / "timeseries.csv", out_dir / "figures",
+                     fmt::format("{}_data_{}", prefix, i), std::make_pair(10.0, 10.2));
     data.push_back(csv_ref(pd.thin));
     zoom_data.push_back(csv_ref(pd.zoom));
   }
   auto colour = [](const ComparedRun& r) { return std::string(controller_colour(r.controller)); };
 
-  figs.push_back({prefix + "_trajectory3d", false,
-                  fmt::format("set title '{}: trajectories'\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
-                              "set zlabel 'z [m]' rotate parallel\nset view 60,35\nset ticslevel 0\n"
-                              "splot {} using 'x_d':'y_d':'z_d' with lines dt 2 lw 1.5 lc rgb 'black' title 'desired', \\\n  {}\n",
-                              title, data.front(), each([&](const ComparedRun& r, std::size_t i) {
-                                return fmt::format("{} using 'x':'y':'z' with lines lw 1.5 lc rgb '{}' title '{}'",
-                                                   data[i], colour(r), r.label);
-                              }))});
+  figs.push_back(
+      {prefix + "_trajectory3d", false,
+       fmt::format("set title '{}: trajectories'\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
+                   "set zlabel 'z [m]' rotate parallel\nset view 60,35\nset ticslevel 0\n"
+                   "splot {} using 'x_d':'y_d':'z_d' with lines dt 2 lw 1.5 lc rgb 'black' title "
+                   "'desired', \\\n  {}\n",
+                   title, data.front(), each([&](const ComparedRun& r, std::size_t i) {
+                     return fmt::format(
+                         "{} using 'x':'y':'z' with lines lw 1.5 lc rgb '{}' title '{}'", data[i],
+                         colour(r), r.label);
+                   }))});
   {
     std::string b = fmt::format("set multiplot layout 3,1 title '{}: position'\n", title);
     const char* ax[3] = {"x", "y", "z"};
     for (int a = 0; a < 3; ++a) {
-      b += fmt::format("set ylabel '{} [m]'\n{}plot {} using 't':'{}_d' with lines dt 2 lw 1.5 lc rgb 'black' title 'desired', \\\n  {}\n",
-                       ax[a], a == 2 ? "set xlabel 't [s]'\n" : "unset xlabel\n", data.front(), ax[a],
-                       each([&](const ComparedRun& r, std::size_t i) {
-                         return fmt::format("{} using 't':'{}' with lines lw 1.5 lc rgb '{}' title '{}'", data[i],
-                                            ax[a], colour(r), r.label);
-                       }));
+      b += fmt::format(
+          "set ylabel '{} [m]'\n{}plot {} using 't':'{}_d' with lines dt 2 lw 1.5 lc rgb 'black' "
+          "title 'desired', \\\n  {}\n",
+          ax[a], a == 2 ? "set xlabel 't [s]'\n" : "unset xlabel\n", data.front(), ax[a],
+          each([&](const ComparedRun& r, std::size_t i) {
+            return fmt::format("{} using 't':'{}' with lines lw 1.5 lc rgb '{}' title '{}'",
+                               data[i], ax[a], colour(r), r.label);
+          }));
     }
     figs.push_back({prefix + "_position", true, b});
   }
   figs.push_back(
       {prefix + "_error", false,
-       fmt::format("set title '{}: position error norm'\nset logscale y\nset format y '10^{{%T}}'\n"
-                   "set xlabel 't [s]'\nset ylabel '||e_p|| [m]'\nplot {}\n",
-                   title, each([&](const ComparedRun& r, std::size_t i) {
-                     return fmt::format(
-                         "{} using 't':(sqrt((column('x')-column('x_d'))**2+(column('y')-column('y_d'))**2+"
-                         "(column('z')-column('z_d'))**2)) with lines lw 1.5 lc rgb '{}' title '{}'",
-                         data[i], colour(r), r.label);
-                   }))});
+       fmt::format(
+           "set title '{}: position error norm'\nset logscale y\nset format y '10^{{%T}}'\n"
+           "set xlabel 't [s]'\nset ylabel '||e_p|| [m]'\nplot {}\n",
+           title, each([&](const ComparedRun& r, std::size_t i) {
+             return fmt::format(
+                 "{} using 't':(sqrt((column('x')-column('x_d'))**2+(column('y')-column('y_d'))**2+"
+                 "(column('z')-column('z_d'))**2)) with lines lw 1.5 lc rgb '{}' title '{}'",
+                 data[i], colour(r), r.label);
+           }))});
   for (const bool zoom : {false, true}) {
     std::string b = fmt::format("set multiplot layout 4,1 title '{}: control inputs{}'\n", title,
                                 zoom ? " (zoom 10.0–10.2 s)" : "");
@@ -461,11 +498,13 @@ std::vector<fs::path> plot_comparison(const fs::path& out_dir, const std::string
     const char* names[4] = {"u1", "u2", "u3", "u4"};
     const char* units[4] = {"u_1 [N]", "u_2 [N·m]", "u_3 [N·m]", "u_4 [N·m]"};
     for (int u = 0; u < 4; ++u) {
-      b += fmt::format("set ylabel '{}'\n{}plot {}\n", units[u], u == 3 ? "set xlabel 't [s]'\n" : "unset xlabel\n",
+      b += fmt::format("set ylabel '{}'\n{}plot {}\n", units[u],
+                       u == 3 ? "set xlabel 't [s]'\n" : "unset xlabel\n",
                        each([&](const ComparedRun& r, std::size_t i) {
                          const std::string& src = zoom ? zoom_data[i] : data[i];
-                         return fmt::format("{} using 't':'{}' with lines lw 1.2 lc rgb '{}' title '{}'", src,
-                                            names[u], colour(r), r.label);
+                         return fmt::format(
+                             "{} using 't':'{}' with lines lw 1.2 lc rgb '{}' title '{}'", src,
+                             names[u], colour(r), r.label);
                        }));
     }
     figs.push_back({prefix + (zoom ? "_inputs_zoom" : "_inputs"), true, b});
@@ -475,11 +514,13 @@ std::vector<fs::path> plot_comparison(const fs::path& out_dir, const std::string
     const fs::path dat = out_dir / "figures" / (prefix + "_metrics.dat");
     std::string table = "# label colour settling_time rmse_steady chattering_u1 chattering_u2\n";
     for (const ComparedRun& r : runs) {
-      auto v = [](double x) { return std::isfinite(x) ? fmt::format("{}", x) : std::string("NaN"); };
+      auto v = [](double x) {
+        return std::isfinite(x) ? fmt::format("{}", x) : std::string("NaN");
+      };
       unsigned colour_int = 0;
       std::sscanf(std::string(controller_colour(r.controller)).c_str() + 1, "%x", &colour_int);
-      table += fmt::format("\"{}\" {} {} {} {} {}\n", r.label, colour_int, v(r.settling_time), v(r.rmse_steady),
-                           v(r.chattering_u1), v(r.chattering_u2));
+      table += fmt::format("\"{}\" {} {} {} {} {}\n", r.label, colour_int, v(r.settling_time),
+                           v(r.rmse_steady), v(r.chattering_u1), v(r.chattering_u2));
     }
     std::error_code ec;
     fs::create_directories(out_dir / "figures", ec);
@@ -493,8 +534,9 @@ std::vector<fs::path> plot_comparison(const fs::path& out_dir, const std::string
                            "chattering u_2 [N·m/s]"};
     for (int c = 0; c < 4; ++c) {
       if (c == 1) b += "set logscale y\nset yrange [*:*]\nset format y '10^{%T}'\n";
-      b += fmt::format("set title '{}'\nplot {} using 0:{}:(0.6):2:xtic(1) with boxes lc rgb variable\n", cols[c],
-                       gq(dat.string()), 3 + c);
+      b += fmt::format(
+          "set title '{}'\nplot {} using 0:{}:(0.6):2:xtic(1) with boxes lc rgb variable\n",
+          cols[c], gq(dat.string()), 3 + c);
     }
     figs.push_back({prefix + "_metrics", true, b});
   }

@@ -16,10 +16,10 @@ using nlohmann::json;
 
 const std::vector<std::string>& timeseries_columns() {
   static const std::vector<std::string> kCols = [] {
-    std::vector<std::string> c = {"t",   "x",     "y",    "z",  "phi",    "theta", "psi",
-                                  "vx",  "vy",    "vz",   "dphi", "dtheta", "dpsi",
-                                  "x_d", "y_d",   "z_d",  "phi_d", "theta_d", "psi_d",
-                                  "u1",  "u2",    "u3",   "u4"};
+    std::vector<std::string> c = {"t",     "x",   "y",   "z",   "phi",   "theta",
+                                  "psi",   "vx",  "vy",  "vz",  "dphi",  "dtheta",
+                                  "dpsi",  "x_d", "y_d", "z_d", "phi_d", "theta_d",
+                                  "psi_d", "u1",  "u2",  "u3",  "u4"};
     for (const char* prefix : {"s_", "lambda1_", "lambda2_"}) {
       for (std::string_view a : kAxisNames) c.push_back(prefix + std::string(a));
     }
@@ -30,7 +30,10 @@ const std::vector<std::string>& timeseries_columns() {
 }
 
 CsvSink::CsvSink(const fs::path& path, bool has_surface, bool has_gains)
-    : path_(path), tmp_(path.string() + ".partial"), has_surface_(has_surface), has_gains_(has_gains) {
+    : path_(path),
+      tmp_(path.string() + ".partial"),
+      has_surface_(has_surface),
+      has_gains_(has_gains) {
   file_ = std::fopen(tmp_.c_str(), "wb");
   if (file_ == nullptr) throw std::runtime_error(fmt::format("cannot write {}", tmp_.string()));
   buf_.reserve(1 << 21);
@@ -141,7 +144,9 @@ json opt(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); 
 
 }  // namespace
 
-std::string scenario_json(const Scenario& sc) { return yaml_to_json(YAML::Load(to_yaml(sc))).dump(); }
+std::string scenario_json(const Scenario& sc) {
+  return yaml_to_json(YAML::Load(to_yaml(sc))).dump();
+}
 
 std::string summary_json(const Scenario& sc, const RunResult& r, const RunInfo& info) {
   json j;
@@ -159,7 +164,8 @@ std::string summary_json(const Scenario& sc, const RunResult& r, const RunInfo& 
   j["samples_run"] = r.samples_run;
   j["sample_time"] = sc.sample_time;
   j["final_time"] = r.final_time;
-  const char* names[12] = {"x", "y", "z", "phi", "theta", "psi", "vx", "vy", "vz", "dphi", "dtheta", "dpsi"};
+  const char* names[12] = {"x",  "y",  "z",  "phi",  "theta",  "psi",
+                           "vx", "vy", "vz", "dphi", "dtheta", "dpsi"};
   json fs_json = json::object();
   for (int i = 0; i < 12; ++i) fs_json[names[i]] = r.final_state[i];
   j["final_state"] = fs_json;
@@ -185,7 +191,9 @@ std::string summary_json(const Scenario& sc, const RunResult& r, const RunInfo& 
   metrics["steady_after"] = sc.metrics.steady_after;
   metrics["simulated_time"] = m.simulated_time;
   metrics["axes"] = axes;
-  metrics["chattering"] = {{"u1", m.chattering[0]}, {"u2", m.chattering[1]}, {"u3", m.chattering[2]},
+  metrics["chattering"] = {{"u1", m.chattering[0]},
+                           {"u2", m.chattering[1]},
+                           {"u3", m.chattering[2]},
                            {"u4", m.chattering[3]}};
   metrics["rise_time"] = opt(m.rise_time);
   metrics["hf_cutoff"] = m.hf_cutoff;
@@ -195,7 +203,8 @@ std::string summary_json(const Scenario& sc, const RunResult& r, const RunInfo& 
   } else {
     metrics["hf_fraction"] = nullptr;
   }
-  metrics["energy"] = {{"u1", m.energy[0]}, {"u2", m.energy[1]}, {"u3", m.energy[2]}, {"u4", m.energy[3]}};
+  metrics["energy"] = {
+      {"u1", m.energy[0]}, {"u2", m.energy[1]}, {"u3", m.energy[2]}, {"u4", m.energy[3]}};
   if (r.has_gains) {
     metrics["lambda1"] = {{"final", axes_json(m.lambda1_final)}, {"max", axes_json(m.lambda1_max)}};
     metrics["lambda2"] = {{"final", axes_json(m.lambda2_final)}, {"max", axes_json(m.lambda2_max)}};

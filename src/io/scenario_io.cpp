@@ -150,7 +150,8 @@ void non_negative(const Reader& r, const std::string& key, double v) {
 template <int N>
 void positive(const Reader& r, const std::string& key, const Eigen::Matrix<double, N, 1>& v) {
   for (int i = 0; i < N; ++i) {
-    if (!(v[i] > 0.0)) r.fail(fmt::format("{}[{}]", key, i), fmt::format("must be positive, got {}", v[i]));
+    if (!(v[i] > 0.0))
+      r.fail(fmt::format("{}[{}]", key, i), fmt::format("must be positive, got {}", v[i]));
   }
 }
 void non_negative(const Reader& r, const std::string& key, const Vec6& v) {
@@ -214,7 +215,8 @@ void read_vehicle(const Reader& r, const YAML::Node& n, Scenario& sc) {
 void read_initial_state(const Reader& r, const YAML::Node& n, Scenario& sc) {
   r.check_keys(n, "initial_state", {"position", "velocity", "attitude", "rates"});
   InitialState& s = sc.initial_state;
-  if (auto v = n["position"]) s.position = r.vec<3>(v, "initial_state.position", false, "x, y, z in m");
+  if (auto v = n["position"])
+    s.position = r.vec<3>(v, "initial_state.position", false, "x, y, z in m");
   if (auto v = n["velocity"]) s.velocity = r.vec<3>(v, "initial_state.velocity", false, "m/s");
   if (auto v = n["attitude"]) {
     s.attitude = r.vec<3>(v, "initial_state.attitude", false, "phi, theta, psi in rad");
@@ -262,8 +264,9 @@ void read_reference(const Reader& r, const YAML::Node& n, Scenario& sc) {
     } else if (type == "setpoint") {
       fresh.type = ReferenceType::kSetpoint;
     } else {
-      r.fail(path + ".type",
-             fmt::format("unknown reference type '{}' (allowed: helix, lemniscate, setpoint)", type));
+      r.fail(
+          path + ".type",
+          fmt::format("unknown reference type '{}' (allowed: helix, lemniscate, setpoint)", type));
     }
     if (fresh.type != ref.type) ref = fresh;
   }
@@ -287,7 +290,8 @@ void read_reference(const Reader& r, const YAML::Node& n, Scenario& sc) {
       break;
     case ReferenceType::kSetpoint:
       r.check_keys(n, path, {"type", "position", "yaw"}, " for reference type setpoint");
-      if (auto v = n["position"]) ref.position = r.vec<3>(v, path + ".position", false, "x, y, z in m");
+      if (auto v = n["position"])
+        ref.position = r.vec<3>(v, path + ".position", false, "x, y, z in m");
       break;
   }
   if (ref.type != ReferenceType::kSetpoint) {
@@ -327,13 +331,15 @@ void read_disturbance(const Reader& r, const YAML::Node& n, Scenario& sc) {
         term.t_off = r.axes(v, path + ".t_off");
         for (int a = 0; a < 6; ++a) {
           if (!(term.t_off[a] > term.t_on[a])) {
-            r.fail(fmt::format("{}.t_off[{}]", path, a),
-                   fmt::format("must be greater than t_on ({} <= {})", term.t_off[a], term.t_on[a]));
+            r.fail(
+                fmt::format("{}.t_off[{}]", path, a),
+                fmt::format("must be greater than t_on ({} <= {})", term.t_off[a], term.t_on[a]));
           }
         }
       }
     } else {
-      r.fail(path + ".type", fmt::format("unknown disturbance type '{}' (allowed: sine, step)", type));
+      r.fail(path + ".type",
+             fmt::format("unknown disturbance type '{}' (allowed: sine, step)", type));
     }
     sc.disturbance.push_back(term);
   }
@@ -342,10 +348,32 @@ void read_disturbance(const Reader& r, const YAML::Node& n, Scenario& sc) {
 void read_controller(const Reader& r, const YAML::Node& n, Scenario& sc, bool& floor_given) {
   const std::string path = "controller";
   r.check_keys(n, path,
-               {"type", "model", "alpha1", "beta1", "beta2", "beta3", "omega1", "gamma1", "chi",
-                "epsilon", "lambda1_init", "mu", "adaptation", "lambda1_min", "eta",
-                "switching_form", "command_filter", "thrust_floor", "max_tilt", "lambda1",
-                "lambda2", "k", "boundary_layer", "kp", "ki", "kd"});
+               {"type",
+                "model",
+                "alpha1",
+                "beta1",
+                "beta2",
+                "beta3",
+                "omega1",
+                "gamma1",
+                "chi",
+                "epsilon",
+                "lambda1_init",
+                "mu",
+                "adaptation",
+                "lambda1_min",
+                "eta",
+                "switching_form",
+                "command_filter",
+                "thrust_floor",
+                "max_tilt",
+                "lambda1",
+                "lambda2",
+                "k",
+                "boundary_layer",
+                "kp",
+                "ki",
+                "kd"});
   ControllerParams& c = sc.controller;
   if (auto v = n["type"]) {
     const std::string t = r.string(v, path + ".type");
@@ -404,7 +432,8 @@ void read_controller(const Reader& r, const YAML::Node& n, Scenario& sc, bool& f
     } else if (a == "shtessel") {
       c.adaptation = Adaptation::kShtessel;
     } else {
-      r.fail(path + ".adaptation", fmt::format("unknown adaptation '{}' (allowed: paper, shtessel)", a));
+      r.fail(path + ".adaptation",
+             fmt::format("unknown adaptation '{}' (allowed: paper, shtessel)", a));
     }
   }
   if (auto v = n["switching_form"]) {
@@ -487,7 +516,8 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
   YAML::Node root = load_yaml(yaml_text, source);
   if (root.IsNull() || !root.IsDefined()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) {
-    throw InputError(source, "", fmt::format("a scenario must be a YAML map, got {}", describe_node(root)));
+    throw InputError(source, "",
+                     fmt::format("a scenario must be a YAML map, got {}", describe_node(root)));
   }
   std::vector<std::pair<std::string, std::string>> set_keys;
   for (const std::string& o : overrides) {
@@ -539,10 +569,12 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
     positive(r, "sample_time", sc.sample_time);
   }
   if (sc.samples() < 1) {
-    r.fail("duration", fmt::format("gives no sample: round({} / {}) = 0", sc.duration, sc.sample_time));
+    r.fail("duration",
+           fmt::format("gives no sample: round({} / {}) = 0", sc.duration, sc.sample_time));
   }
   if (sc.duration / sc.sample_time > 1e10) {
-    r.fail("duration", fmt::format("{} / {} is more than 1e10 samples", sc.duration, sc.sample_time));
+    r.fail("duration",
+           fmt::format("{} / {} is more than 1e10 samples", sc.duration, sc.sample_time));
   }
   if (auto v = root["substeps"]) sc.substeps = r.positive_int(v, "substeps");
   if (auto v = root["vehicle"]) read_vehicle(r, v, sc);
@@ -612,10 +644,12 @@ LoadedScenario load_scenario(const std::string& spec, const std::vector<std::str
     std::error_code ec;
     if (!std::filesystem::exists(p, ec)) {
       std::string names;
-      for (const Preset& pr : presets()) names += (names.empty() ? "" : ", ") + std::string(pr.name);
+      for (const Preset& pr : presets())
+        names += (names.empty() ? "" : ", ") + std::string(pr.name);
       throw InputError(spec, "", fmt::format("no such file, and not a preset ({})", names));
     }
-    if (std::filesystem::is_directory(p, ec)) throw InputError(spec, "", "is a directory, not a scenario file");
+    if (std::filesystem::is_directory(p, ec))
+      throw InputError(spec, "", "is a directory, not a scenario file");
     std::ifstream in(p, std::ios::binary);
     if (!in) throw InputError(spec, "", "cannot be read");
     std::ostringstream ss;
@@ -703,8 +737,8 @@ std::string to_yaml(const Scenario& sc) {
   if (r.yaw.type == YawType::kConstant) {
     line(fmt::format("  yaw: {{type: constant, value: {}}}", num(r.yaw.value)));
   } else {
-    line(fmt::format("  yaw: {{type: sine, offset: {}, amplitude: {}, omega: {}}}", num(r.yaw.offset),
-                     num(r.yaw.amplitude), num(r.yaw.omega)));
+    line(fmt::format("  yaw: {{type: sine, offset: {}, amplitude: {}, omega: {}}}",
+                     num(r.yaw.offset), num(r.yaw.amplitude), num(r.yaw.omega)));
   }
   if (sc.disturbance.empty()) {
     line("disturbance: []");
@@ -713,7 +747,8 @@ std::string to_yaml(const Scenario& sc) {
     for (const DisturbanceTerm& t : sc.disturbance) {
       if (t.type == DisturbanceType::kSine) {
         line(fmt::format("  - {{type: sine, amplitude: {}, omega: {}, phase: {}, offset: {}}}",
-                         list<6>(t.amplitude), list<6>(t.omega), list<6>(t.phase), list<6>(t.offset)));
+                         list<6>(t.amplitude), list<6>(t.omega), list<6>(t.phase),
+                         list<6>(t.offset)));
       } else {
         std::string off = t.t_off.allFinite() ? ", t_off: " + list<6>(t.t_off) : "";
         line(fmt::format("  - {{type: step, offset: {}, t_on: {}{}}}", list<6>(t.offset),
@@ -739,7 +774,8 @@ std::string to_yaml(const Scenario& sc) {
       line("  epsilon: " + list<6>(c.epsilon));
       line("  lambda1_init: " + list<6>(c.lambda1_init));
       line("  mu: " + list<6>(c.mu));
-      line(fmt::format("  adaptation: {}", c.adaptation == Adaptation::kPaper ? "paper" : "shtessel"));
+      line(fmt::format("  adaptation: {}",
+                       c.adaptation == Adaptation::kPaper ? "paper" : "shtessel"));
       line("  lambda1_min: " + list<6>(c.lambda1_min));
       line("  eta: " + list<6>(c.eta));
       line(fmt::format("  switching_form: {}",

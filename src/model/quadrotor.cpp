@@ -13,8 +13,8 @@ Vec3 thrust_projection(double u1, double phi, double theta, double psi) noexcept
 Vec12 state_derivative(const VehicleParams& p, Coupling coupling, const Vec12& x,
                        const PlantInput& u, const Vec6& d) noexcept {
   Vec12 dx;
-  const Vec3 f = coupling == Coupling::kAttitude ? thrust_projection(u.u1, x[3], x[4], x[5])
-                                                 : u.force;
+  const Vec3 f =
+      coupling == Coupling::kAttitude ? thrust_projection(u.u1, x[3], x[4], x[5]) : u.force;
   const double m = p.mass;
   const double ix = p.inertia[0], iy = p.inertia[1], iz = p.inertia[2];
   const double dphi = x[9], dtheta = x[10], dpsi = x[11];

@@ -8,7 +8,8 @@ ReferenceSample evaluate_reference(const ReferenceParams& r, double t) noexcept 
     case ReferenceType::kHelix: {
       const double c = std::cos(r.omega * t), sn = std::sin(r.omega * t);
       const double w = r.omega;
-      s.pos = Vec3(r.center[0] + r.radius * c, r.center[1] + r.radius * sn, r.z0 + r.climb_rate * t);
+      s.pos =
+          Vec3(r.center[0] + r.radius * c, r.center[1] + r.radius * sn, r.z0 + r.climb_rate * t);
       s.vel = Vec3(-r.radius * w * sn, r.radius * w * c, r.climb_rate);
       s.acc = Vec3(-r.radius * w * w * c, -r.radius * w * w * sn, 0.0);
       break;

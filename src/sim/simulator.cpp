@@ -27,13 +27,17 @@ FaultInfo check_state(const Vec12& x, const Vec3& p_d) noexcept {
 
 std::string describe(const FaultInfo& f) {
   switch (f.fault) {
-    case Fault::kNonFiniteState: return "non-finite state";
-    case Fault::kNonFiniteInput: return "non-finite control input";
-    case Fault::kPositionError: return fmt::format("position error {:.6g} m exceeds 1e3 m", f.value);
+    case Fault::kNonFiniteState:
+      return "non-finite state";
+    case Fault::kNonFiniteInput:
+      return "non-finite control input";
+    case Fault::kPositionError:
+      return fmt::format("position error {:.6g} m exceeds 1e3 m", f.value);
     case Fault::kAngle:
-      return fmt::format("|{}| = {:.6g} rad exceeds 10 rad", kAxisNames[static_cast<std::size_t>(f.axis)],
-                         std::abs(f.value));
-    case Fault::kNone: break;
+      return fmt::format("|{}| = {:.6g} rad exceeds 10 rad",
+                         kAxisNames[static_cast<std::size_t>(f.axis)], std::abs(f.value));
+    case Fault::kNone:
+      break;
   }
   return {};
 }

@@ -76,9 +76,9 @@ struct ControllerParams {
 
 /// What a controller produces at sample k, with what the log needs (SPEC §7).
 struct ControlOutput {
-  PlantInput input;           ///< u1, (u2, u3, u4), floored (u_x, u_y, u_z)
-  double phi_raw = 0.0;       ///< raw φ_d of eq. (2) [rad]
-  double theta_raw = 0.0;     ///< raw θ_d of eq. (2) [rad]
+  PlantInput input;             ///< u1, (u2, u3, u4), floored (u_x, u_y, u_z)
+  double phi_raw = 0.0;         ///< raw φ_d of eq. (2) [rad]
+  double theta_raw = 0.0;       ///< raw θ_d of eq. (2) [rad]
   Vec6 desired = Vec6::Zero();  ///< (x_d, y_d, z_d, filtered φ_d, filtered θ_d, ψ_d)
   Vec6 desired_rate = Vec6::Zero();
   Vec6 s = Vec6::Zero();        ///< sliding variables (sliding family only)

@@ -69,8 +69,7 @@ class SlidingLaw {
           } else {
             // Shtessel, Taleb, Plestan (2012): λ̇1 = ω1√(γ1/2) sign(|s| − μ) while
             // λ1 > λ1_min, else η (SPEC §4.3).
-            rate = lambda1_[i] > p_.lambda1_min[i] ? rate1_[i] * sign(abs_s - p_.mu[i])
-                                                   : p_.eta[i];
+            rate = lambda1_[i] > p_.lambda1_min[i] ? rate1_[i] * sign(abs_s - p_.mu[i]) : p_.eta[i];
           }
           lambda1_[i] += ts * rate;
           break;

@@ -16,11 +16,11 @@ enum class DisturbanceType { kSine, kStep };
 
 struct DisturbanceTerm {
   DisturbanceType type = DisturbanceType::kSine;
-  Vec6 amplitude = Vec6::Zero();  ///< sine a
-  Vec6 omega = Vec6::Zero();      ///< sine w [rad/s]
-  Vec6 phase = Vec6::Zero();      ///< sine p [rad]
-  Vec6 offset = Vec6::Zero();     ///< sine b; step value
-  Vec6 t_on = Vec6::Zero();       ///< step start [s]
+  Vec6 amplitude = Vec6::Zero();                                         ///< sine a
+  Vec6 omega = Vec6::Zero();                                             ///< sine w [rad/s]
+  Vec6 phase = Vec6::Zero();                                             ///< sine p [rad]
+  Vec6 offset = Vec6::Zero();                                            ///< sine b; step value
+  Vec6 t_on = Vec6::Zero();                                              ///< step start [s]
   Vec6 t_off = Vec6::Constant(std::numeric_limits<double>::infinity());  ///< step end [s]
 };
 

@@ -3,12 +3,12 @@
 // kill never leaves a partial file that looks complete.
 #pragma once
 
+#include <fmt/format.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "quadtwist/sim/simulator.hpp"
 

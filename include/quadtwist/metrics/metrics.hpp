@@ -33,7 +33,7 @@ struct RunMetrics {
   double hf_cutoff = 50.0;              ///< [Hz]
   Vec6 lambda1_final = Vec6::Zero(), lambda1_max = Vec6::Zero();
   Vec6 lambda2_final = Vec6::Zero(), lambda2_max = Vec6::Zero();
-  double simulated_time = 0.0;          ///< samples × Ts [s]
+  double simulated_time = 0.0;  ///< samples × Ts [s]
   std::int64_t samples = 0;
   std::int64_t steady_samples = 0;  ///< samples with t ≥ steady_after
 };

@@ -11,12 +11,13 @@
 namespace quadtwist {
 
 struct WindowStat {
-  double t_begin = 0.0, t_end = 0.0;   ///< [s], t_end = time of the last row in the window
-  Vec4 total_variation = Vec4::Zero(); ///< Σ|Δu| over the rows of the window (and the step into it)
-  Vec6 lambda1_end = Vec6::Zero();     ///< λ1 at the window's last row
-  double max_tilt = 0.0;               ///< max(|φ|, |θ|) [rad]
-  double max_pos_error = 0.0;          ///< max ‖e_p‖ [m]
-  double max_abs_s_pos = 0.0;          ///< max |s| over x, y, z
+  double t_begin = 0.0, t_end = 0.0;  ///< [s], t_end = time of the last row in the window
+  Vec4 total_variation =
+      Vec4::Zero();                 ///< Σ|Δu| over the rows of the window (and the step into it)
+  Vec6 lambda1_end = Vec6::Zero();  ///< λ1 at the window's last row
+  double max_tilt = 0.0;            ///< max(|φ|, |θ|) [rad]
+  double max_pos_error = 0.0;       ///< max ‖e_p‖ [m]
+  double max_abs_s_pos = 0.0;       ///< max |s| over x, y, z
   std::int64_t rows = 0;
 };
 

@@ -18,20 +18,21 @@ namespace quadtwist {
 
 /// Physical parameters of the vehicle (SPEC §2). Units: kg, N·s/m, N·m·s/rad, kg·m², m/s².
 struct VehicleParams {
-  double mass = 1.0;      ///< m [kg]
-  double drag = 0.02;     ///< k_f, translational drag [N·s/m]
-  double rot_drag = 0.02; ///< k_r, rotational drag [N·m·s/rad]
+  double mass = 1.0;                           ///< m [kg]
+  double drag = 0.02;                          ///< k_f, translational drag [N·s/m]
+  double rot_drag = 0.02;                      ///< k_r, rotational drag [N·m·s/rad]
   Vec3 inertia{0.005445, 0.005445, 0.010890};  ///< (I_x, I_y, I_z) [kg·m²]
-  double gravity = 9.81;  ///< g [m/s²]
+  double gravity = 9.81;                       ///< g [m/s²]
 };
 
 enum class Coupling { kAttitude, kNone };
 
 /// Input held over one sample (zero-order hold, SPEC §5).
 struct PlantInput {
-  double u1 = 0.0;           ///< total thrust [N]
+  double u1 = 0.0;             ///< total thrust [N]
   Vec3 torque = Vec3::Zero();  ///< (u2, u3, u4) [N·m]
-  Vec3 force = Vec3::Zero();   ///< the position controller's (u_x, u_y, u_z) [N], used by coupling: none
+  Vec3 force =
+      Vec3::Zero();  ///< the position controller's (u_x, u_y, u_z) [N], used by coupling: none
 };
 
 /// Thrust projection of SPEC §2: world-frame force of total thrust u1 at attitude (φ, θ, ψ).

@@ -23,12 +23,12 @@ struct YawParams {
 
 struct ReferenceParams {
   ReferenceType type = ReferenceType::kHelix;
-  Vec2 center{0.0, 0.0};       ///< helix, lemniscate (c_x, c_y) [m]
-  double radius = 1.0;         ///< helix r [m]
-  double omega = 0.5;          ///< helix, lemniscate w [rad/s]
-  double z0 = 1.0;             ///< helix, lemniscate [m]
-  double climb_rate = 0.1;     ///< helix v_z [m/s]
-  double amplitude = 1.0;      ///< lemniscate a [m]
+  Vec2 center{0.0, 0.0};         ///< helix, lemniscate (c_x, c_y) [m]
+  double radius = 1.0;           ///< helix r [m]
+  double omega = 0.5;            ///< helix, lemniscate w [rad/s]
+  double z0 = 1.0;               ///< helix, lemniscate [m]
+  double climb_rate = 0.1;       ///< helix v_z [m/s]
+  double amplitude = 1.0;        ///< lemniscate a [m]
   Vec3 position{0.0, 0.0, 1.0};  ///< setpoint [m]
   YawParams yaw;
 };

@@ -31,8 +31,8 @@ struct MetricsParams {
 };
 
 struct Scenario {
-  std::string name;         ///< optional label (figures, summaries)
-  std::string description;  ///< optional free text
+  std::string name;            ///< optional label (figures, summaries)
+  std::string description;     ///< optional free text
   double duration = 20.0;      ///< [s]
   double sample_time = 0.001;  ///< Ts [s]
   std::int64_t substeps = 1;   ///< RK4 steps per sample

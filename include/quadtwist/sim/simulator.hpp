@@ -34,7 +34,7 @@ struct RunResult {
   double diverged_at = 0.0;  ///< t_k of the sample that failed the check [s]
   std::string reason;        ///< why it diverged
   std::int64_t samples_run = 0;
-  double final_time = 0.0;   ///< t of `final_state`
+  double final_time = 0.0;  ///< t of `final_state`
   Vec12 final_state = Vec12::Zero();
   RunMetrics metrics;
   EventCounts events;
