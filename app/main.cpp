@@ -35,7 +35,16 @@ std::string fmt_opt(const std::optional<double>& v, const char* unit) {
 
 LoadedScenario load(const std::string& spec, std::vector<std::string> sets,
                     const std::string& controller) {
-  if (!controller.empty()) sets.push_back("controller.type=" + controller);
+  if (!controller.empty()) {
+    if (controller != "astsmc" && controller != "stsmc" && controller != "smc" &&
+        controller != "pid") {
+      throw BadInput{
+          fmt::format("--controller {}: controller.type: unknown controller type '{}' "
+                      "(allowed: astsmc, stsmc, smc, pid)",
+                      controller, controller)};
+    }
+    sets.push_back("controller.type=" + controller);
+  }
   return load_scenario(spec, sets);
 }
 
@@ -195,6 +204,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> sets;
   bool no_timeseries = false, no_plots = false;
 
+  const std::string version = std::string("quadtwist ") + QUADTWIST_VERSION;
   auto add_scenario = [&](CLI::App* sub) {
     sub->add_option("SCENARIO", scenario, "YAML file, '-' for standard input, or a preset name")
         ->required();
@@ -256,6 +266,8 @@ int main(int argc, char** argv) {
   check->add_option("--delta", delta,
                     "bound on |d'| per axis: one value or 6 comma-separated (default: implied by "
                     "the scenario's disturbances)");
+
+  for (CLI::App* sub : app.get_subcommands({})) sub->set_version_flag("--version", version);
 
   try {
     app.parse(argc, argv);

@@ -50,10 +50,21 @@ class Reader {
       : file_(std::move(file)), overrides_(std::move(overrides)) {}
 
   [[noreturn]] void fail(const std::string& key, const std::string& reason) const {
+    fail_related(key, {key}, reason);
+  }
+
+  /// A failure on `key` whose value depends on the `related` keys too (e.g. the sample count
+  /// on duration and sample_time): a --set on any of them is named as the source.
+  [[noreturn]] void fail_related(const std::string& key, std::initializer_list<std::string> related,
+                                 const std::string& reason) const {
     for (const auto& [k, text] : overrides_) {
-      if (key == k || key.starts_with(k + ".") || key.starts_with(k + "[") ||
-          k.starts_with(key + ".")) {
-        throw InputError(fmt::format("{} (--set {})", file_, text), key, reason);
+      for (const std::string& rel : related) {
+        if (rel == k || rel.starts_with(k + ".") || rel.starts_with(k + "[") ||
+            k.starts_with(rel + ".")) {
+          throw InputError(
+              fmt::format("{} ({})", file_, text.starts_with("--") ? text : "--set " + text), key,
+              reason);
+        }
       }
     }
     throw InputError(file_, key, reason);
@@ -328,7 +339,16 @@ void read_disturbance(const Reader& r, const YAML::Node& n, Scenario& sc) {
       if (auto v = t["offset"]) term.offset = r.axes(v, path + ".offset");
       if (auto v = t["t_on"]) term.t_on = r.axes(v, path + ".t_on");
       if (auto v = t["t_off"]; v && !v.IsNull()) {
-        term.t_off = r.axes(v, path + ".t_off");
+        if (v.IsSequence() && v.size() == 6) {
+          // Per axis: a number, or null for "never off".
+          for (std::size_t a = 0; a < 6; ++a) {
+            term.t_off[static_cast<int>(a)] =
+                v[a].IsNull() ? std::numeric_limits<double>::infinity()
+                              : r.number(v[a], fmt::format("{}.t_off[{}]", path, a));
+          }
+        } else {
+          term.t_off = r.axes(v, path + ".t_off");
+        }
         for (int a = 0; a < 6; ++a) {
           if (!(term.t_off[a] > term.t_on[a])) {
             r.fail(
@@ -499,14 +519,41 @@ YAML::Node merged(const YAML::Node& base, const YAML::Node& over) {
   return out;
 }
 
+/// YAML 1.2 forbids a repeated key; yaml-cpp keeps both and reads the first, so a silently
+/// ignored value would result. It is an error instead.
+void check_duplicates(const YAML::Node& n, const std::string& path, const std::string& source) {
+  if (n.IsMap()) {
+    std::vector<std::string> seen;
+    for (const auto& kv : n) {
+      const std::string key = kv.first.Scalar();
+      const std::string full = path.empty() ? key : path + "." + key;
+      for (const std::string& s : seen) {
+        if (s == key) {
+          throw InputError(source, full,
+                           fmt::format("duplicate key (line {})", kv.first.Mark().line + 1));
+        }
+      }
+      seen.push_back(key);
+      check_duplicates(kv.second, full, source);
+    }
+  } else if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      check_duplicates(n[i], fmt::format("{}[{}]", path, i), source);
+    }
+  }
+}
+
 YAML::Node load_yaml(const std::string& text, const std::string& source) {
+  YAML::Node n;
   try {
-    return YAML::Load(text);
+    n = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw InputError(source, "",
                      fmt::format("malformed YAML at line {}, column {}: {}", e.mark.line + 1,
                                  e.mark.column + 1, e.msg));
   }
+  check_duplicates(n, "", source);
+  return n;
 }
 
 }  // namespace
@@ -547,7 +594,33 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
     for (auto it = parts.rbegin(); it != parts.rend(); ++it) {
       YAML::Node m(YAML::NodeType::Map);
       m[*it] = tree;
-      tree = m;
+      tree.reset(m);  // rebind (operator= would overwrite the node that `v` shares)
+    }
+    // SPEC §9: a new reference (or yaw) type starts from that type's defaults — also when the
+    // new type comes from --set over a file that spells out the old type's keys.
+    if ((key == "reference.type" || key == "reference.yaw.type") && v.IsScalar()) {
+      const bool yaw = key == "reference.yaw.type";
+      const YAML::Node& croot = root;
+      const YAML::Node ref = croot["reference"];
+      const YAML::Node blk = yaw ? (ref && ref.IsMap() ? ref["yaw"] : YAML::Node()) : ref;
+      if (blk && blk.IsMap()) {
+        const YAML::Node old_type = blk["type"];
+        const std::string old =
+            old_type && old_type.IsScalar() ? old_type.Scalar() : (yaw ? "constant" : "helix");
+        if (old != v.Scalar()) {
+          YAML::Node fresh(YAML::NodeType::Map);
+          if (!yaw && blk["yaw"]) fresh["yaw"] = YAML::Clone(blk["yaw"]);
+          YAML::Node new_ref = YAML::Clone(ref);
+          if (yaw) {
+            new_ref["yaw"] = fresh;
+          } else {
+            new_ref = fresh;
+          }
+          YAML::Node new_root = YAML::Clone(root);
+          new_root["reference"] = new_ref;
+          root = new_root;
+        }
+      }
     }
     root = merged(root, tree);
     set_keys.emplace_back(key, o);
@@ -569,12 +642,12 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
     positive(r, "sample_time", sc.sample_time);
   }
   if (sc.samples() < 1) {
-    r.fail("duration",
-           fmt::format("gives no sample: round({} / {}) = 0", sc.duration, sc.sample_time));
+    r.fail_related("duration", {"duration", "sample_time"},
+                   fmt::format("gives no sample: round({} / {}) = 0", sc.duration, sc.sample_time));
   }
   if (sc.duration / sc.sample_time > 1e10) {
-    r.fail("duration",
-           fmt::format("{} / {} is more than 1e10 samples", sc.duration, sc.sample_time));
+    r.fail_related("duration", {"duration", "sample_time"},
+                   fmt::format("{} / {} is more than 1e10 samples", sc.duration, sc.sample_time));
   }
   if (auto v = root["substeps"]) sc.substeps = r.positive_int(v, "substeps");
   if (auto v = root["vehicle"]) read_vehicle(r, v, sc);
@@ -600,8 +673,9 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
     // SPEC §4.2: default floor 0.1·m·g of the nominal model.
     sc.controller.thrust_floor = 0.1 * sc.controller.model.mass * sc.controller.model.gravity;
     if (!(sc.controller.thrust_floor > 0.0)) {
-      r.fail("controller.thrust_floor",
-             "the default 0.1·m·g is 0 because gravity is 0: set a positive thrust_floor");
+      r.fail_related("controller.thrust_floor",
+                     {"controller.thrust_floor", "vehicle.gravity", "controller.model.gravity"},
+                     "the default 0.1·m·g is 0 because gravity is 0: set a positive thrust_floor");
     }
   }
   if (auto m = root["metrics"]) {
@@ -750,7 +824,17 @@ std::string to_yaml(const Scenario& sc) {
                          list<6>(t.amplitude), list<6>(t.omega), list<6>(t.phase),
                          list<6>(t.offset)));
       } else {
-        std::string off = t.t_off.allFinite() ? ", t_off: " + list<6>(t.t_off) : "";
+        std::string off;
+        if (t.t_off.allFinite()) {
+          off = ", t_off: " + list<6>(t.t_off);
+        } else if (t.t_off.array().isFinite().any()) {
+          off = ", t_off: [";
+          for (int a = 0; a < 6; ++a) {
+            off += (a ? ", " : "") +
+                   (std::isfinite(t.t_off[a]) ? num(t.t_off[a]) : std::string("null"));
+          }
+          off += "]";
+        }
         line(fmt::format("  - {{type: step, offset: {}, t_on: {}{}}}", list<6>(t.offset),
                          list<6>(t.t_on), off));
       }
@@ -760,41 +844,36 @@ std::string to_yaml(const Scenario& sc) {
   line("controller:");
   line(fmt::format("  type: {}", to_string(c.type)));
   line(fmt::format("  model: {{{}}}", vehicle_block(c.model)));
-  if (c.type != ControllerType::kPid) {
-    line("  alpha1: " + num(c.alpha1));
-    line("  beta1: " + list<6>(c.beta1));
-    line("  beta2: " + list<6>(c.beta2));
-    line("  beta3: " + list<6>(c.beta3));
-  }
-  switch (c.type) {
-    case ControllerType::kAstsmc:
-      line("  omega1: " + list<6>(c.omega1));
-      line("  gamma1: " + list<6>(c.gamma1));
-      line("  chi: " + list<6>(c.chi));
-      line("  epsilon: " + list<6>(c.epsilon));
-      line("  lambda1_init: " + list<6>(c.lambda1_init));
-      line("  mu: " + list<6>(c.mu));
-      line(fmt::format("  adaptation: {}",
-                       c.adaptation == Adaptation::kPaper ? "paper" : "shtessel"));
-      line("  lambda1_min: " + list<6>(c.lambda1_min));
-      line("  eta: " + list<6>(c.eta));
-      line(fmt::format("  switching_form: {}",
-                       c.switching_form == SwitchingForm::kIntegral ? "integral" : "literal"));
-      break;
-    case ControllerType::kStsmc:
-      line("  lambda1: " + list<6>(c.lambda1));
-      line("  lambda2: " + list<6>(c.lambda2));
-      break;
-    case ControllerType::kSmc:
-      line("  k: " + list<6>(c.k));
-      line("  boundary_layer: " + list<6>(c.boundary_layer));
-      break;
-    case ControllerType::kPid:
-      line("  kp: " + list<6>(c.kp));
-      line("  ki: " + list<6>(c.ki));
-      line("  kd: " + list<6>(c.kd));
-      break;
-  }
+  // Every key is written, also those of the other controller types (SPEC §9 keeps them), so
+  // `--controller OTHER` on this file runs with the same gains as on the original.
+  line("  # sliding-mode family (astsmc, stsmc, smc): surface, eqs. (8)-(9)");
+  line("  alpha1: " + num(c.alpha1));
+  line("  beta1: " + list<6>(c.beta1));
+  line("  beta2: " + list<6>(c.beta2));
+  line("  beta3: " + list<6>(c.beta3));
+  line("  # astsmc (SPEC 4.3)");
+  line("  omega1: " + list<6>(c.omega1));
+  line("  gamma1: " + list<6>(c.gamma1));
+  line("  chi: " + list<6>(c.chi));
+  line("  epsilon: " + list<6>(c.epsilon));
+  line("  lambda1_init: " + list<6>(c.lambda1_init));
+  line("  mu: " + list<6>(c.mu));
+  line(fmt::format("  adaptation: {}", c.adaptation == Adaptation::kPaper ? "paper" : "shtessel"));
+  line("  lambda1_min: " + list<6>(c.lambda1_min));
+  line("  eta: " + list<6>(c.eta));
+  line(fmt::format("  switching_form: {}",
+                   c.switching_form == SwitchingForm::kIntegral ? "integral" : "literal"));
+  line("  # stsmc (SPEC 4.4)");
+  line("  lambda1: " + list<6>(c.lambda1));
+  line("  lambda2: " + list<6>(c.lambda2));
+  line("  # smc (SPEC 4.5)");
+  line("  k: " + list<6>(c.k));
+  line("  boundary_layer: " + list<6>(c.boundary_layer));
+  line("  # pid (SPEC 4.6)");
+  line("  kp: " + list<6>(c.kp));
+  line("  ki: " + list<6>(c.ki));
+  line("  kd: " + list<6>(c.kd));
+  line("  # attitude-command path (SPEC 4.2), all controllers");
   line(fmt::format("  command_filter: {{omega_n: {}, zeta: {}}}", num(c.command_filter.omega_n),
                    num(c.command_filter.zeta)));
   line("  thrust_floor: " + num(c.thrust_floor));
