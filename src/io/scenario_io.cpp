@@ -653,14 +653,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
   if (auto v = root["vehicle"]) read_vehicle(r, v, sc);
   if (auto v = root["initial_state"]) read_initial_state(r, v, sc);
   if (auto v = root["reference"]) read_reference(r, v, sc);
-  if (auto v = root["disturbance"]) {
-    read_disturbance(r, v, sc);
-  } else {
-    DisturbanceTerm paper;  // SPEC §9 default: one sine term
-    paper.amplitude.setConstant(0.5);
-    paper.omega << 0.5, 0.5, 0.5, 1.0, 1.0, 1.0;
-    sc.disturbance = {paper};
-  }
+  if (auto v = root["disturbance"]) read_disturbance(r, v, sc);
   bool floor_given = false;
   YAML::Node ctrl = root["controller"];
   if (ctrl) {

@@ -353,3 +353,17 @@ TEST(ScenarioMerge, PresetListIsTheSpecsThree) {
 
 }  // namespace
 }  // namespace quadtwist
+
+namespace quadtwist {
+namespace {
+
+// A default-constructed Scenario is the `paper` preset (SPEC §9), disturbance included.
+TEST(ScenarioDefaults, DefaultStructIsThePaperPreset) {
+  Scenario preset = load_scenario("paper").scenario;
+  preset.name.clear();
+  EXPECT_EQ(to_yaml(Scenario{}), to_yaml(preset));
+  ASSERT_EQ(Scenario{}.disturbance.size(), 1u);
+}
+
+}  // namespace
+}  // namespace quadtwist

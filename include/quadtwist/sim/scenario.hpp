@@ -30,6 +30,16 @@ struct MetricsParams {
   double hf_cutoff = 50.0;    ///< [Hz] for the high-frequency input fraction
 };
 
+/// The default disturbance of SPEC §9: one sine term, a = 0.5, w = (0.5, 0.5, 0.5, 1, 1, 1).
+[[nodiscard]] inline std::vector<DisturbanceTerm> paper_disturbance() {
+  DisturbanceTerm d;
+  d.type = DisturbanceType::kSine;
+  d.amplitude.setConstant(0.5);
+  d.omega << 0.5, 0.5, 0.5, 1.0, 1.0, 1.0;
+  return {d};
+}
+
+/// Default-constructed, it is the `paper` preset (SPEC §9).
 struct Scenario {
   std::string name;            ///< optional label (figures, summaries)
   std::string description;     ///< optional free text
@@ -40,7 +50,7 @@ struct Scenario {
   Coupling coupling = Coupling::kAttitude;
   InitialState initial_state;
   ReferenceParams reference;
-  std::vector<DisturbanceTerm> disturbance;
+  std::vector<DisturbanceTerm> disturbance = paper_disturbance();
   ControllerParams controller;
   MetricsParams metrics;
   std::int64_t decimation = 1;  ///< log every n-th sample
