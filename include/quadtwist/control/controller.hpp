@@ -70,7 +70,7 @@ struct ControllerParams {
   Vec6 kd = (Vec6() << 4, 4, 4, 20, 20, 20).finished();
   // Attitude-command path (§4.2).
   CommandFilterParams command_filter;
-  double thrust_floor = 0.981;  ///< [N]; the loader resolves the default 0.1·m·g (nominal)
+  double thrust_floor = 0.1 * 1.0 * 9.81;  ///< [N]: 0.1·m·g of the nominal model (SPEC §4.2)
   double max_tilt = 0.0;        ///< [rad]; 0 = none
 };
 
