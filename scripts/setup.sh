@@ -2,7 +2,7 @@
 # Installs every Debian package quadtwist needs (idempotent). Run as root or with sudo.
 set -euo pipefail
 pkgs=(build-essential cmake g++ libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
-      libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox libtbb-dev)
+      libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox libtbb-dev python3)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
