@@ -26,7 +26,7 @@ if(QUADTWIST_WERROR)
   target_compile_options(quadtwist_warnings INTERFACE -Werror)
 endif()
 if(QUADTWIST_SANITIZE)
-  target_compile_options(quadtwist_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_compile_options(quadtwist_warnings INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(quadtwist_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
