@@ -51,6 +51,8 @@ target_link_libraries(quadtwist
   PUBLIC Eigen3::Eigen fmt::fmt
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json quadtwist_warnings)
 target_compile_definitions(quadtwist PUBLIC QUADTWIST_VERSION="${PROJECT_VERSION}")
+# errno is never read: let sqrt inline (results are unchanged, IEEE sqrt is exact).
+target_compile_options(quadtwist PRIVATE -fno-math-errno)
 
 add_executable(quadtwist_cli app/main.cpp app/compare.cpp app/reproduce.cpp)
 set_target_properties(quadtwist_cli PROPERTIES OUTPUT_NAME quadtwist)

@@ -31,6 +31,7 @@ inline constexpr int kNumAxes = 6;
 /// sig(v)^a = |v|^a sign(v) (eq. 3); sig(v)^0 = sign(v).
 [[nodiscard]] inline double sig(double v, double a) noexcept {
   if (a == 0.0) return sign(v);
+  if (a == 0.5) return std::sqrt(std::abs(v)) * sign(v);  // the default α1: sqrt is exact
   return std::pow(std::abs(v), a) * sign(v);
 }
 

@@ -2,13 +2,33 @@
 
 namespace quadtwist {
 
+DisturbanceModel::DisturbanceModel(std::vector<DisturbanceTerm> terms) : terms_(std::move(terms)) {
+  same_.resize(terms_.size());
+  for (std::size_t k = 0; k < terms_.size(); ++k) {
+    const DisturbanceTerm& term = terms_[k];
+    for (int i = 0; i < kNumAxes; ++i) {
+      int j = 0;
+      while (j < i && !(term.amplitude[j] != 0.0 && term.omega[j] == term.omega[i] &&
+                        term.phase[j] == term.phase[i])) {
+        ++j;
+      }
+      same_[k][static_cast<std::size_t>(i)] = j;
+    }
+  }
+}
+
 void DisturbanceModel::operator()(double t, Vec6& d) const noexcept {
   d.setZero();
-  for (const DisturbanceTerm& term : terms_) {
+  for (std::size_t k = 0; k < terms_.size(); ++k) {
+    const DisturbanceTerm& term = terms_[k];
     if (term.type == DisturbanceType::kSine) {
+      double sn[kNumAxes] = {};
       for (int i = 0; i < kNumAxes; ++i) {
         if (term.amplitude[i] != 0.0) {
-          d[i] += term.amplitude[i] * std::sin(term.omega[i] * t + term.phase[i]) + term.offset[i];
+          // Axes with the same (w, p) share one sin (bit-identical: same argument).
+          const int j = same_[k][static_cast<std::size_t>(i)];
+          sn[i] = j < i ? sn[j] : std::sin(term.omega[i] * t + term.phase[i]);
+          d[i] += term.amplitude[i] * sn[i] + term.offset[i];
         } else {
           d[i] += term.offset[i];
         }

@@ -1,5 +1,6 @@
 #include "quadtwist/io/results.hpp"
 
+#include <fmt/compile.h>
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
@@ -50,26 +51,32 @@ CsvSink::~CsvSink() {
 }
 
 void CsvSink::on_row(std::int64_t /*k*/, double t, const Vec12& x, const ControlOutput& c) {
-  auto out = std::back_inserter(buf_);
-  fmt::format_to(out, "{}", t);
-  for (int i = 0; i < 12; ++i) fmt::format_to(out, ",{}", x[i]);
-  for (int i = 0; i < 6; ++i) fmt::format_to(out, ",{}", c.desired[i]);
-  fmt::format_to(out, ",{},{},{},{}", c.input.u1, c.input.torque[0], c.input.torque[1],
-                 c.input.torque[2]);
+  fmt::appender out(buf_);  // straight into the memory_buffer
+  auto num = [&](double v) {
+    buf_.push_back(',');
+    fmt::format_to(out, FMT_COMPILE("{}"), v);  // shortest round-trip form, parsed at compile time
+  };
   auto group = [&](const Vec6& v, bool present) {
     for (int i = 0; i < 6; ++i) {
       if (present) {
-        fmt::format_to(out, ",{}", v[i]);
+        num(v[i]);
       } else {
         buf_.push_back(',');
       }
     }
   };
+  fmt::format_to(out, FMT_COMPILE("{}"), t);
+  for (int i = 0; i < 12; ++i) num(x[i]);
+  for (int i = 0; i < 6; ++i) num(c.desired[i]);
+  num(c.input.u1);
+  for (int i = 0; i < 3; ++i) num(c.input.torque[i]);
   group(c.s, has_surface_);
   group(c.lambda1, has_gains_);
   group(c.lambda2, has_gains_);
-  fmt::format_to(out, ",{},{},{},{},{}\n", c.phi_raw, c.theta_raw, c.input.force[0],
-                 c.input.force[1], c.input.force[2]);
+  num(c.phi_raw);
+  num(c.theta_raw);
+  for (int i = 0; i < 3; ++i) num(c.input.force[i]);
+  buf_.push_back('\n');
   if (buf_.size() > (1u << 20)) flush();
 }
 

@@ -25,6 +25,29 @@ FaultInfo check_state(const Vec12& x, const Vec3& p_d) noexcept {
   return {};
 }
 
+/// One-entry cache in front of the disturbance: rk4_step asks for d(t), d(t + h/2), d(t + h),
+/// and the next step's d(t_{k+1}) is often the same double as this one's t + h.
+class CachedDisturbance {
+ public:
+  explicit CachedDisturbance(const DisturbanceModel& m) noexcept : m_(m) {}
+  void operator()(double t, Vec6& d) const noexcept {
+    if (valid_ && t == t_) {
+      d = d_;
+      return;
+    }
+    m_(t, d);
+    t_ = t;
+    d_ = d;
+    valid_ = true;
+  }
+
+ private:
+  const DisturbanceModel& m_;
+  mutable bool valid_ = false;
+  mutable double t_ = 0.0;
+  mutable Vec6 d_ = Vec6::Zero();
+};
+
 std::string describe(const FaultInfo& f) {
   switch (f.fault) {
     case Fault::kNonFiniteState:
@@ -49,7 +72,8 @@ RunResult simulate(const Scenario& sc, RowSink* sink) {
   const std::int64_t n = sc.samples();
   const double ts = sc.sample_time;
   const double h = ts / static_cast<double>(sc.substeps);
-  const DisturbanceModel dist(sc.disturbance);
+  const DisturbanceModel model(sc.disturbance);
+  const CachedDisturbance dist(model);
   auto ctrl = make_controller(sc.controller);
   res.has_surface = ctrl->has_surface();
   res.has_gains = ctrl->has_gains();

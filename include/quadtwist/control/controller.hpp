@@ -71,7 +71,7 @@ struct ControllerParams {
   // Attitude-command path (§4.2).
   CommandFilterParams command_filter;
   double thrust_floor = 0.1 * 1.0 * 9.81;  ///< [N]: 0.1·m·g of the nominal model (SPEC §4.2)
-  double max_tilt = 0.0;        ///< [rad]; 0 = none
+  double max_tilt = 0.0;                   ///< [rad]; 0 = none
 };
 
 /// What a controller produces at sample k, with what the log needs (SPEC §7).
@@ -110,10 +110,13 @@ class Controller {
 [[nodiscard]] std::unique_ptr<Controller> make_controller(const ControllerParams& p);
 
 /// Surface acceleration A = β1 sig(e)^α1 + β2 sig(ė)^α2 + β3 e, α2 = 2α1/(1+α1) (eq. 9).
+[[nodiscard]] inline double surface_accel(double e, double de, double alpha1, double alpha2,
+                                          double b1, double b2, double b3) noexcept {
+  return b1 * sig(e, alpha1) + b2 * sig(de, alpha2) + b3 * e;
+}
 [[nodiscard]] inline double surface_accel(double e, double de, double alpha1, double b1, double b2,
                                           double b3) noexcept {
-  const double alpha2 = 2.0 * alpha1 / (1.0 + alpha1);
-  return b1 * sig(e, alpha1) + b2 * sig(de, alpha2) + b3 * e;
+  return surface_accel(e, de, alpha1, 2.0 * alpha1 / (1.0 + alpha1), b1, b2, b3);
 }
 
 /// λ2 = χ + ε²/4 + λ1 ε/4 (eq. 13 / 22).

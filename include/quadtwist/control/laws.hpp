@@ -14,6 +14,7 @@ class SlidingLaw {
  public:
   explicit SlidingLaw(const ControllerParams& p) noexcept : p_(p) {
     for (int i = 0; i < kNumAxes; ++i) rate1_[i] = p.omega1[i] * std::sqrt(p.gamma1[i] / 2.0);
+    alpha2_ = 2.0 * p.alpha1 / (1.0 + p.alpha1);  // eq. (9)
     reset();
   }
   void reset() noexcept {
@@ -26,7 +27,7 @@ class SlidingLaw {
   }
   /// v_i = −A_i + u_sw,i / M_i at the current sample; caches A, s, λ2 for `advance`.
   double axis(int i, double e, double de) noexcept {
-    a_[i] = surface_accel(e, de, p_.alpha1, p_.beta1[i], p_.beta2[i], p_.beta3[i]);
+    a_[i] = surface_accel(e, de, p_.alpha1, alpha2_, p_.beta1[i], p_.beta2[i], p_.beta3[i]);
     const double s = de + integral_[i];  // eq. (8): s = ė + ∫A dt
     s_[i] = s;
     double sw = 0.0;
@@ -103,6 +104,7 @@ class SlidingLaw {
                                              : lambda2_of(lambda1_[i], p_.chi[i], p_.epsilon[i]);
   }
   ControllerParams p_;
+  double alpha2_ = 0.0;
   Vec6 rate1_;
   Vec6 integral_, z_, a_, s_, lambda1_, lambda2_;
 };

@@ -5,6 +5,7 @@
 // Several terms add. They are evaluated at the RK4 stage times (SPEC §5).
 #pragma once
 
+#include <array>
 #include <limits>
 #include <vector>
 
@@ -28,7 +29,7 @@ struct DisturbanceTerm {
 class DisturbanceModel {
  public:
   DisturbanceModel() = default;
-  explicit DisturbanceModel(std::vector<DisturbanceTerm> terms) : terms_(std::move(terms)) {}
+  explicit DisturbanceModel(std::vector<DisturbanceTerm> terms);
 
   /// d(t), the sum of all terms.
   void operator()(double t, Vec6& d) const noexcept;
@@ -44,6 +45,8 @@ class DisturbanceModel {
 
  private:
   std::vector<DisturbanceTerm> terms_;
+  /// Per term and axis: the first axis whose sine has the same (w, p), so its sin is reused.
+  std::vector<std::array<int, kNumAxes>> same_;
 };
 
 }  // namespace quadtwist

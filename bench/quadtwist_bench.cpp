@@ -1,0 +1,251 @@
+// quadtwist — Google Benchmark suite (docs/performance.md has the figures and the commands).
+//
+//   BM_ControllerStep/<type>   Controller::compute + advance, replaying the recorded
+//                              paper-deadband closed loop of that controller
+//   BM_Rk4Step                 one plant RK4 step with the scenario's DisturbanceModel
+//   BM_StateDerivative, BM_Disturbance, BM_Reference   the pieces of one sample
+//   BM_RunNoTimeseries/...     a whole run, simulate(sc, nullptr)      (CPU time)
+//   BM_RunCsv/...              a whole run with timeseries.csv written (wall time)
+//
+// The step benchmarks report allocs_per_step and the runs allocs_per_run (operator new
+// calls, counted by alloc_counter.cpp);
+// the runs report samples_per_s (= items_per_second) and realtime_factor (simulated
+// seconds per second).
+#include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "alloc_counter.hpp"
+#include "bench_common.hpp"
+#include "quadtwist/disturbance/disturbance.hpp"
+#include "quadtwist/io/results.hpp"
+#include "quadtwist/model/quadrotor.hpp"
+
+namespace qt = quadtwist;
+namespace qb = quadtwist::bench;
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Operator new calls per controller step over one whole replay of `traj` (exact; done
+/// outside the timed loop so the loop carries no counting).
+double allocs_per_controller_step(qt::Controller& ctrl, const std::vector<qb::Sample>& traj,
+                                  double ts) {
+  qt::ControlOutput out;
+  const std::uint64_t a0 = qb::allocation_count();
+  for (const qb::Sample& s : traj) {
+    ctrl.compute(s.t, s.x, s.r, out);
+    ctrl.advance(ts);
+  }
+  const std::uint64_t a1 = qb::allocation_count();
+  ctrl.reset();
+  return static_cast<double>(a1 - a0) / static_cast<double>(traj.size());
+}
+
+// ---------------------------------------------------------------------------------------
+// (1) The controller step.
+
+void BM_ControllerStep(benchmark::State& state, qt::ControllerType type) {
+  const qt::Scenario sc = qb::scenario(type);
+  const std::vector<qb::Sample> traj = qb::record(sc);
+  const auto ctrl = qt::make_controller(sc.controller);
+  const double ts = sc.sample_time;
+  const double allocs = allocs_per_controller_step(*ctrl, traj, ts);
+  qt::ControlOutput out;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const qb::Sample& s = traj[i];
+    ctrl->compute(s.t, s.x, s.r, out);
+    ctrl->advance(ts);
+    benchmark::DoNotOptimize(out);
+    if (++i == traj.size()) {  // replay the run from its start: same states as the run
+      i = 0;
+      ctrl->reset();
+    }
+  }
+  state.counters["allocs_per_step"] = allocs;
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK_CAPTURE(BM_ControllerStep, astsmc, qt::ControllerType::kAstsmc);
+BENCHMARK_CAPTURE(BM_ControllerStep, stsmc, qt::ControllerType::kStsmc);
+BENCHMARK_CAPTURE(BM_ControllerStep, smc, qt::ControllerType::kSmc);
+BENCHMARK_CAPTURE(BM_ControllerStep, pid, qt::ControllerType::kPid);
+
+// ---------------------------------------------------------------------------------------
+// (2) The plant: one RK4 step (4 derivatives, 3 disturbance evaluations) and its parts.
+
+void BM_Rk4Step(benchmark::State& state) {
+  const qt::Scenario sc = qb::scenario(qt::ControllerType::kAstsmc);
+  const std::vector<qb::Sample> traj = qb::record(sc);
+  const qt::DisturbanceModel dist(sc.disturbance);
+  const double h = sc.sample_time / static_cast<double>(sc.substeps);
+  const std::uint64_t a0 = qb::allocation_count();
+  for (const qb::Sample& s : traj) {
+    qt::Vec12 x = qt::rk4_step(sc.vehicle, sc.coupling, s.x, s.input, s.t, h, dist);
+    benchmark::DoNotOptimize(x);
+  }
+  const double allocs =
+      static_cast<double>(qb::allocation_count() - a0) / static_cast<double>(traj.size());
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const qb::Sample& s = traj[i];
+    qt::Vec12 x = qt::rk4_step(sc.vehicle, sc.coupling, s.x, s.input, s.t, h, dist);
+    benchmark::DoNotOptimize(x);
+    if (++i == traj.size()) i = 0;
+  }
+  state.counters["allocs_per_step"] = allocs;
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_Rk4Step);
+
+void BM_StateDerivative(benchmark::State& state) {
+  const qt::Scenario sc = qb::scenario(qt::ControllerType::kAstsmc);
+  const std::vector<qb::Sample> traj = qb::record(sc);
+  const qt::DisturbanceModel dist(sc.disturbance);
+  std::vector<qt::Vec6> d(traj.size());
+  for (std::size_t k = 0; k < traj.size(); ++k) dist(traj[k].t, d[k]);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const qb::Sample& s = traj[i];
+    qt::Vec12 dx = qt::state_derivative(sc.vehicle, sc.coupling, s.x, s.input, d[i]);
+    benchmark::DoNotOptimize(dx);
+    if (++i == traj.size()) i = 0;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_StateDerivative);
+
+void BM_Disturbance(benchmark::State& state) {
+  const qt::Scenario sc = qb::scenario(qt::ControllerType::kAstsmc);
+  const qt::DisturbanceModel dist(sc.disturbance);
+  const double ts = sc.sample_time;
+  std::int64_t k = 0;
+  qt::Vec6 d;
+  for (auto _ : state) {
+    dist(static_cast<double>(k) * ts, d);
+    benchmark::DoNotOptimize(d);
+    if (++k == sc.samples()) k = 0;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_Disturbance);
+
+void BM_Reference(benchmark::State& state) {
+  const qt::Scenario sc = qb::scenario(qt::ControllerType::kAstsmc);
+  const double ts = sc.sample_time;
+  std::int64_t k = 0;
+  for (auto _ : state) {
+    qt::ReferenceSample r = qt::evaluate_reference(sc.reference, static_cast<double>(k) * ts);
+    benchmark::DoNotOptimize(r);
+    if (++k == sc.samples()) k = 0;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_Reference);
+
+// ---------------------------------------------------------------------------------------
+// (3) A whole run without time series, and (4) with the full CSV.
+
+void report_run(benchmark::State& state, const qt::Scenario& sc, std::int64_t samples,
+                std::uint64_t allocs) {
+  state.SetItemsProcessed(state.iterations() * samples);
+  state.counters["samples_per_s"] = benchmark::Counter(
+      static_cast<double>(state.iterations() * samples), benchmark::Counter::kIsRate);
+  state.counters["realtime_factor"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * sc.duration, benchmark::Counter::kIsRate);
+  // Operator new calls per run, counted around the run itself: constant in the duration
+  // when the sample step is allocation-free (compare astsmc_20s with astsmc_200s).
+  state.counters["allocs_per_run"] =
+      benchmark::Counter(static_cast<double>(allocs), benchmark::Counter::kAvgIterations);
+}
+
+void BM_RunNoTimeseries(benchmark::State& state, qt::ControllerType type, double duration) {
+  const qt::Scenario sc = qb::scenario(type, duration);
+  std::int64_t samples = 0;
+  std::uint64_t allocs = 0;
+  for (auto _ : state) {
+    const std::uint64_t a0 = qb::allocation_count();
+    qt::RunResult r = qt::simulate(sc, nullptr);
+    allocs += qb::allocation_count() - a0;
+    if (r.status != qt::RunStatus::kOk) {
+      state.SkipWithError(("run diverged: " + r.reason).c_str());
+      break;
+    }
+    samples = r.samples_run;
+    benchmark::DoNotOptimize(r);
+  }
+  report_run(state, sc, samples, allocs);
+}
+BENCHMARK_CAPTURE(BM_RunNoTimeseries, astsmc_20s, qt::ControllerType::kAstsmc, 20.0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RunNoTimeseries, astsmc_200s, qt::ControllerType::kAstsmc, 200.0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RunNoTimeseries, stsmc_20s, qt::ControllerType::kStsmc, 20.0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RunNoTimeseries, smc_20s, qt::ControllerType::kSmc, 20.0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RunNoTimeseries, pid_20s, qt::ControllerType::kPid, 20.0)
+    ->Unit(benchmark::kMillisecond);
+
+/// A fresh directory under the system temp dir, removed on destruction.
+class TempDir {
+ public:
+  TempDir() {
+    std::string tmpl = (fs::temp_directory_path() / "quadtwist-bench-XXXXXX").string();
+    if (::mkdtemp(tmpl.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
+    path_ = tmpl;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  [[nodiscard]] const fs::path& path() const noexcept { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+void BM_RunCsv(benchmark::State& state, qt::ControllerType type, double duration) {
+  const qt::Scenario sc = qb::scenario(type, duration);
+  const TempDir dir;
+  const fs::path csv = dir.path() / "timeseries.csv";
+  const auto probe = qt::make_controller(sc.controller);
+  const bool has_surface = probe->has_surface(), has_gains = probe->has_gains();
+  std::int64_t samples = 0;
+  std::uint64_t allocs = 0;
+  for (auto _ : state) {
+    const std::uint64_t a0 = qb::allocation_count();
+    qt::CsvSink sink(csv, has_surface, has_gains);  // opens timeseries.csv.partial
+    qt::RunResult r = qt::simulate(sc, &sink);
+    sink.finish();  // flush, close, rename into place
+    allocs += qb::allocation_count() - a0;
+    if (r.status != qt::RunStatus::kOk) {
+      state.SkipWithError(("run diverged: " + r.reason).c_str());
+      break;
+    }
+    samples = r.samples_run;
+    benchmark::DoNotOptimize(r);
+  }
+  std::error_code ec;
+  const auto bytes = fs::file_size(csv, ec);
+  if (!ec) {
+    state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(bytes));
+    state.counters["csv_MB"] = static_cast<double>(bytes) / 1e6;
+  }
+  report_run(state, sc, samples, allocs);
+}
+BENCHMARK_CAPTURE(BM_RunCsv, astsmc_20s, qt::ControllerType::kAstsmc, 20.0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
