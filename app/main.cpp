@@ -4,6 +4,7 @@
 //   quadtwist presets | show SCENARIO | check SCENARIO [--delta V]
 // Exit codes (SPEC §7): 0 ok; 1 a theory condition fails (check); 2 bad input; 3 diverged.
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <cstdlib>
@@ -86,7 +87,21 @@ int cmd_run(const std::string& spec, const std::vector<std::string>& sets,
   const LoadedScenario ls = load(spec, sets, controller);
   if (out_dir.empty()) out_dir = (fs::path("results") / ls.name).string();
   const fs::path dir(out_dir);
-  const RunResult r = run_and_write(ls, dir, !no_timeseries);
+  // Long runs show progress on stderr (about every 2^16 samples; a line per 10 % off a TTY).
+  const bool tty = ::isatty(STDERR_FILENO) != 0;
+  int last_decile = 0;
+  const ProgressFn progress = [&](double f, double t) {
+    if (tty) {
+      std::cerr << fmt::format("\r  running {:5.1f} %  t = {:.1f} s", 100.0 * f, t) << std::flush;
+    } else if (static_cast<int>(f * 10.0) > last_decile) {
+      last_decile = static_cast<int>(f * 10.0);
+      std::cerr << fmt::format("  running {} %  t = {:.1f} s\n", 10 * last_decile, t);
+    }
+  };
+  const bool long_run = ls.scenario.samples() * ls.scenario.substeps > 4'000'000;
+  const RunResult r =
+      run_and_write(ls, dir, !no_timeseries, nullptr, long_run ? &progress : nullptr);
+  if (long_run && tty) std::cerr << "\r" << std::string(40, ' ') << "\r";
   print_summary(ls, r, dir, !no_timeseries);
   if (!no_plots) {
     if (no_timeseries) {

@@ -67,7 +67,7 @@ std::string describe(const FaultInfo& f) {
 
 }  // namespace
 
-RunResult simulate(const Scenario& sc, RowSink* sink) {
+RunResult simulate(const Scenario& sc, RowSink* sink, const ProgressFn* progress) {
   RunResult res;
   const std::int64_t n = sc.samples();
   const double ts = sc.sample_time;
@@ -85,6 +85,9 @@ RunResult simulate(const Scenario& sc, RowSink* sink) {
   std::int64_t k = 0;
   for (; k < n; ++k) {
     const double t = static_cast<double>(k) * ts;
+    if (progress != nullptr && (k & 0xFFFF) == 0 && k > 0) {
+      (*progress)(static_cast<double>(k) / static_cast<double>(n), t);
+    }
     // 1. state and reference at t_k.
     const ReferenceSample r = evaluate_reference(sc.reference, t);
     fault = check_state(x, r.pos);

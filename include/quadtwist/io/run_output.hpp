@@ -27,6 +27,6 @@ class TeeSink final : public RowSink {
 /// Creates `dir`, simulates, writes the files (each atomically). `extra` also sees the
 /// logged rows. Throws InputError when `dir` cannot be created.
 RunResult run_and_write(const LoadedScenario& ls, const std::filesystem::path& dir, bool timeseries,
-                        RowSink* extra = nullptr);
+                        RowSink* extra = nullptr, const ProgressFn* progress = nullptr);
 
 }  // namespace quadtwist

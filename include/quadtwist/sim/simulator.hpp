@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "quadtwist/metrics/metrics.hpp"
@@ -41,7 +42,11 @@ struct RunResult {
   bool has_surface = true, has_gains = true;
 };
 
+/// Called every 2^16 samples with the fraction of samples done (for progress displays).
+using ProgressFn = std::function<void(double fraction, double t)>;
+
 /// Runs the scenario (which must be valid). `sink` may be null (no time series).
-[[nodiscard]] RunResult simulate(const Scenario& sc, RowSink* sink = nullptr);
+[[nodiscard]] RunResult simulate(const Scenario& sc, RowSink* sink = nullptr,
+                                 const ProgressFn* progress = nullptr);
 
 }  // namespace quadtwist
