@@ -39,8 +39,9 @@ inline CommandResult run_cli(const std::string& args, const std::string& stdin_t
     std::ofstream f(in, std::ios::binary);
     f << stdin_text;
   }
-  const std::string cmd = (env.empty() ? std::string() : env + " ") + "'" + QUADTWIST_BIN + "' " + args + " <'" + in.string() +
-                          "' >'" + out.string() + "' 2>'" + err.string() + "'";
+  const std::string cmd = (env.empty() ? std::string() : env + " ") + "'" + QUADTWIST_BIN + "' " +
+                          args + " <'" + in.string() + "' >'" + out.string() + "' 2>'" +
+                          err.string() + "'";
   const int status = std::system(cmd.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
