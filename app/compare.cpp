@@ -30,8 +30,13 @@ std::string read_text_file(const fs::path& p) {
   return ss.str();
 }
 
+int thread_count(int jobs) {
+  const int cores = tbb::this_task_arena::max_concurrency();
+  return jobs > 0 ? std::min(jobs, cores) : cores;  // more threads than cores buys nothing
+}
+
 void run_all(std::vector<RunRecord>& runs, bool timeseries, int jobs) {
-  const int threads = jobs > 0 ? jobs : tbb::this_task_arena::max_concurrency();
+  const int threads = thread_count(jobs);
   std::atomic<int> done{0};
   std::mutex io;
   tbb::task_arena arena(threads);
@@ -134,7 +139,8 @@ void write_comparison(const fs::path& dir, const std::string& title,
   json doc;
   doc["title"] = title;
   doc["rows"] = rows;
-  write_file_atomic(dir / "comparison.json", doc.dump(2) + "\n");
+  write_file_atomic(dir / "comparison.json",
+                    doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   std::string md = fmt::format("# {}\n\n", title);
   md +=
       "| run | status | settling [s] | rise [s] | steady RMSE ‖e_p‖ [m] | chattering u1 [N/s] | "
@@ -189,7 +195,7 @@ std::vector<std::string> plot_comparison_safe(const fs::path& dir, const std::st
 }
 
 bool plot_runs_parallel(const std::vector<const RunRecord*>& runs, int jobs) {
-  const int threads = jobs > 0 ? jobs : tbb::this_task_arena::max_concurrency();
+  const int threads = thread_count(jobs);
   std::atomic<bool> all{true};
   tbb::task_arena arena(threads);
   arena.execute([&] {

@@ -61,13 +61,15 @@ void print_summary(const LoadedScenario& ls, const RunResult& r, const fs::path&
   } else {
     fmt::print("  status          DIVERGED at t = {:.3f} s: {}\n", r.diverged_at, r.reason);
   }
-  fmt::print("  settling time   {} (‖e_p‖ ≤ {:g} m to the end)\n", fmt_opt(m.settling_time, "s"),
-             sc.metrics.settle_band);
-  fmt::print(
-      "  RMSE [m]        x {:.4g}  y {:.4g}  z {:.4g}   (t ≥ {:g} s: x {:.4g}  y {:.4g}  z "
-      "{:.4g})\n",
-      m.axes[0].rmse, m.axes[1].rmse, m.axes[2].rmse, sc.metrics.steady_after,
-      m.axes[0].rmse_steady, m.axes[1].rmse_steady, m.axes[2].rmse_steady);
+  fmt::print("  settling time   {} (‖e_p‖ ≤ {:g} m to the {})\n", fmt_opt(m.settling_time, "s"),
+             sc.metrics.settle_band,
+             r.status == RunStatus::kOk ? "end" : "last sample before the divergence");
+  auto g = [](double v, bool have) { return have ? fmt::format("{:.4g}", v) : std::string("—"); };
+  const bool any = m.samples > 0, steady = m.steady_samples > 0;
+  fmt::print("  RMSE [m]        x {}  y {}  z {}   (t ≥ {:g} s: x {}  y {}  z {})\n",
+             g(m.axes[0].rmse, any), g(m.axes[1].rmse, any), g(m.axes[2].rmse, any),
+             sc.metrics.steady_after, g(m.axes[0].rmse_steady, steady),
+             g(m.axes[1].rmse_steady, steady), g(m.axes[2].rmse_steady, steady));
   fmt::print("  chattering [/s] u1 {:.4g} N  u2 {:.4g} N·m  u3 {:.4g} N·m  u4 {:.4g} N·m\n",
              m.chattering[0], m.chattering[1], m.chattering[2], m.chattering[3]);
   if (r.has_gains) {
@@ -98,7 +100,8 @@ int cmd_run(const std::string& spec, const std::vector<std::string>& sets,
       std::cerr << fmt::format("  running {} %  t = {:.1f} s\n", 10 * last_decile, t);
     }
   };
-  const bool long_run = ls.scenario.samples() * ls.scenario.substeps > 4'000'000;
+  const bool long_run =
+      static_cast<double>(ls.scenario.samples()) * static_cast<double>(ls.scenario.substeps) > 4e6;
   const RunResult r =
       run_and_write(ls, dir, !no_timeseries, nullptr, long_run ? &progress : nullptr);
   if (long_run && tty) std::cerr << "\r" << std::string(40, ' ') << "\r";
@@ -258,7 +261,7 @@ int main(int argc, char** argv) {
   compare
       ->add_option("--jobs,-j", cmp.jobs,
                    "threads (default: all cores); results do not depend on it")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 4096));
 
   ReproduceArgs rep;
   CLI::App* reproduce = app.add_subcommand(
@@ -270,7 +273,7 @@ int main(int argc, char** argv) {
   reproduce
       ->add_option("--jobs,-j", rep.jobs,
                    "threads (default: all cores); results do not depend on it")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 4096));
 
   CLI::App* list = app.add_subcommand("presets", "list the built-in presets");
   CLI::App* show = app.add_subcommand("show", "print the fully resolved scenario as YAML");

@@ -65,7 +65,7 @@ std::vector<fs::path> render(const fs::path& figures_dir, const std::string& tag
   if (!gnuplot) throw PlotError(fmt::format("gnuplot not found: {}", kInstallHint));
   std::error_code ec;
   fs::create_directories(figures_dir, ec);
-  const fs::path tmp = figures_dir / (".partial-" + tag);
+  const fs::path tmp = figures_dir / fmt::format(".partial-{}-{}", tag, ::getpid());
   fs::remove_all(tmp, ec);
   fs::create_directories(tmp, ec);
   if (ec) throw PlotError(fmt::format("cannot create {}: {}", tmp.string(), ec.message()));
@@ -145,6 +145,18 @@ std::string common_preamble() {
 }
 
 std::string csv_ref(const fs::path& p) { return gq(p.string()); }
+
+/// User text (scenario names, labels) inside a gnuplot single-quoted string: quotes doubled,
+/// control characters dropped, so no text can end the string or the command.
+std::string esc(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) continue;
+    out += c;
+    if (c == '\'') out += '\'';
+  }
+  return out;
+}
 
 /// gnuplot column number of a timeseries column (numbers parse faster than names).
 int col(std::string_view name) {
@@ -275,7 +287,7 @@ std::vector<fs::path> plot_run(const fs::path& run_dir) {
   const Scenario& sc = ls.scenario;
   const std::string ctrl(to_string(sc.controller.type));
   const std::string col(controller_colour(ctrl));
-  const std::string title = fmt::format("{} — {}", ls.name, ctrl);
+  const std::string title = esc(fmt::format("{} — {}", ls.name, ctrl));
   const PlotData pd = prepare_data(csv, run_dir / "figures", "plot_data", std::nullopt);
   const std::string data = csv_ref(pd.thin);
   const std::string full = data;
@@ -286,7 +298,7 @@ std::vector<fs::path> plot_run(const fs::path& run_dir) {
   // Fig. 3 analogue.
   figs.push_back(
       {"trajectory3d", false,
-       fmt::format("set title '{}: trajectory (paper Fig. 3)'\n"
+       fmt::format("set title '{}: trajectory (paper Fig. 3)' noenhanced\n"
                    "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset zlabel 'z [m]' rotate parallel\n"
                    "set view 60,35\nset ticslevel 0\n"
                    "splot {} using 'x_d':'y_d':'z_d' with lines dt 2 lw 1.5 lc rgb 'black' title "
@@ -301,8 +313,8 @@ std::vector<fs::path> plot_run(const fs::path& run_dir) {
   // Fig. 4 analogues: one panel per coordinate.
   auto panels = [&](const char* what, const std::array<std::pair<const char*, const char*>, 3>& ax,
                     const char* unit, const char* ref_label) {
-    std::string b =
-        fmt::format("set multiplot layout 3,1 title '{}: {} (paper Fig. 4)'\n", title, what);
+    std::string b = fmt::format(
+        "set multiplot layout 3,1 title '{}: {} (paper Fig. 4)' noenhanced\n", title, what);
     for (int i = 0; i < 3; ++i) {
       b += fmt::format("set ylabel '{} [{}]'\n{}", ax[static_cast<std::size_t>(i)].second, unit,
                        i == 2 ? "set xlabel 't [s]'\n" : "unset xlabel\n");
@@ -324,8 +336,9 @@ std::vector<fs::path> plot_run(const fs::path& run_dir) {
 
   // Errors, linear and log.
   auto errors = [&](bool log) {
-    std::string b = fmt::format("set multiplot layout 2,1 title '{}: tracking errors{}'\n", title,
-                                log ? " (log scale)" : "");
+    std::string b =
+        fmt::format("set multiplot layout 2,1 title '{}: tracking errors{}' noenhanced\n", title,
+                    log ? " (log scale)" : "");
     if (log) b += "set logscale y\nset format y '10^{%T}'\n";
     const char* pos[3] = {"x", "y", "z"};
     const char* att[3] = {"phi", "theta", "psi"};
@@ -354,7 +367,7 @@ std::vector<fs::path> plot_run(const fs::path& run_dir) {
   auto inputs = [&](bool zoom) {
     const double z0 = pd.z0, z1 = pd.z1;
     std::string b =
-        fmt::format("set multiplot layout 4,1 title '{}: control inputs{}'\n", title,
+        fmt::format("set multiplot layout 4,1 title '{}: control inputs{}' noenhanced\n", title,
                     zoom ? fmt::format(" (zoom {:.2f}–{:.2f} s)", z0, z1) : std::string());
     b += "unset key\n";
     if (zoom) b += fmt::format("set xrange [{}:{}]\n", z0, z1);
@@ -373,7 +386,7 @@ std::vector<fs::path> plot_run(const fs::path& run_dir) {
 
   if (sc.controller.type != ControllerType::kPid) {
     std::string b = fmt::format(
-        "set multiplot layout 2,1 title '{}: sliding variables |s| (log scale)'\n"
+        "set multiplot layout 2,1 title '{}: sliding variables |s| (log scale)' noenhanced\n"
         "set logscale y\nset format y '10^{{%T}}'\n",
         title);
     const char* pos[3] = {"x", "y", "z"};
@@ -397,8 +410,8 @@ std::vector<fs::path> plot_run(const fs::path& run_dir) {
   if (sc.controller.type == ControllerType::kAstsmc ||
       sc.controller.type == ControllerType::kStsmc) {
     const Vec6 delta = DisturbanceModel(sc.disturbance).derivative_bound();
-    std::string b =
-        fmt::format("set multiplot layout 2,1 title '{}: super-twisting gains'\n", title);
+    std::string b = fmt::format(
+        "set multiplot layout 2,1 title '{}: super-twisting gains' noenhanced\n", title);
     const char* ax[6] = {"x", "y", "z", "phi", "theta", "psi"};
     const char* sym[6] = {"x", "y", "z", "{/Symbol f}", "{/Symbol q}", "{/Symbol y}"};
     const char* dash[6] = {"1", "1", "1", "2", "2", "2"};
@@ -436,8 +449,19 @@ std::vector<fs::path> plot_run(const fs::path& run_dir) {
 }
 
 std::vector<fs::path> plot_comparison(const fs::path& out_dir, const std::string& prefix,
-                                      const std::string& title,
-                                      const std::vector<ComparedRun>& runs) {
+                                      const std::string& title_text,
+                                      const std::vector<ComparedRun>& runs_in) {
+  const std::string title = esc(title_text);
+  std::vector<ComparedRun> runs = runs_in;
+  std::vector<std::string> bar_labels;
+  for (ComparedRun& r : runs) {
+    std::string bar;
+    for (char c : r.label) {
+      if (c != '"' && static_cast<unsigned char>(c) >= 0x20) bar += c;
+    }
+    bar_labels.push_back(bar);
+    r.label = esc(r.label);
+  }
   std::vector<Figure> figs;
   auto each = [&](auto&& fn) {
     std::string s;
@@ -456,17 +480,19 @@ std::vector<fs::path> plot_comparison(const fs::path& out_dir, const std::string
 
   figs.push_back(
       {prefix + "_trajectory3d", false,
-       fmt::format("set title '{}: trajectories'\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
-                   "set zlabel 'z [m]' rotate parallel\nset view 60,35\nset ticslevel 0\n"
-                   "splot {} using 'x_d':'y_d':'z_d' with lines dt 2 lw 1.5 lc rgb 'black' title "
-                   "'desired', \\\n  {}\n",
-                   title, data.front(), each([&](const ComparedRun& r, std::size_t i) {
-                     return fmt::format(
-                         "{} using 'x':'y':'z' with lines lw 1.5 lc rgb '{}' title '{}'", data[i],
-                         colour(r), r.label);
-                   }))});
+       fmt::format(
+           "set title '{}: trajectories' noenhanced\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
+           "set zlabel 'z [m]' rotate parallel\nset view 60,35\nset ticslevel 0\n"
+           "splot {} using 'x_d':'y_d':'z_d' with lines dt 2 lw 1.5 lc rgb 'black' title "
+           "'desired', \\\n  {}\n",
+           title, data.front(), each([&](const ComparedRun& r, std::size_t i) {
+             return fmt::format(
+                 "{} using 'x':'y':'z' with lines lw 1.5 lc rgb '{}' title '{}' noenhanced",
+                 data[i], colour(r), r.label);
+           }))});
   {
-    std::string b = fmt::format("set multiplot layout 3,1 title '{}: position'\n", title);
+    std::string b =
+        fmt::format("set multiplot layout 3,1 title '{}: position' noenhanced\n", title);
     const char* ax[3] = {"x", "y", "z"};
     for (int a = 0; a < 3; ++a) {
       b += fmt::format(
@@ -474,8 +500,9 @@ std::vector<fs::path> plot_comparison(const fs::path& out_dir, const std::string
           "title 'desired', \\\n  {}\n",
           ax[a], a == 2 ? "set xlabel 't [s]'\n" : "unset xlabel\n", data.front(), ax[a],
           each([&](const ComparedRun& r, std::size_t i) {
-            return fmt::format("{} using 't':'{}' with lines lw 1.5 lc rgb '{}' title '{}'",
-                               data[i], ax[a], colour(r), r.label);
+            return fmt::format(
+                "{} using 't':'{}' with lines lw 1.5 lc rgb '{}' title '{}' noenhanced", data[i],
+                ax[a], colour(r), r.label);
           }));
     }
     figs.push_back({prefix + "_position", true, b});
@@ -483,29 +510,33 @@ std::vector<fs::path> plot_comparison(const fs::path& out_dir, const std::string
   figs.push_back(
       {prefix + "_error", false,
        fmt::format(
-           "set title '{}: position error norm'\nset logscale y\nset format y '10^{{%T}}'\n"
+           "set title '{}: position error norm' noenhanced\nset logscale y\nset format y "
+           "'10^{{%T}}'\n"
            "set xlabel 't [s]'\nset ylabel '||e_p|| [m]'\nplot {}\n",
            title, each([&](const ComparedRun& r, std::size_t i) {
              return fmt::format(
                  "{} using 't':(sqrt((column('x')-column('x_d'))**2+(column('y')-column('y_d'))**2+"
-                 "(column('z')-column('z_d'))**2)) with lines lw 1.5 lc rgb '{}' title '{}'",
+                 "(column('z')-column('z_d'))**2)) with lines lw 1.5 lc rgb '{}' title '{}' "
+                 "noenhanced",
                  data[i], colour(r), r.label);
            }))});
   for (const bool zoom : {false, true}) {
-    std::string b = fmt::format("set multiplot layout 4,1 title '{}: control inputs{}'\n", title,
-                                zoom ? " (zoom 10.0–10.2 s)" : "");
+    std::string b =
+        fmt::format("set multiplot layout 4,1 title '{}: control inputs{}' noenhanced\n", title,
+                    zoom ? " (zoom 10.0–10.2 s)" : "");
     if (zoom) b += "set xrange [10:10.2]\n";
     const char* names[4] = {"u1", "u2", "u3", "u4"};
     const char* units[4] = {"u_1 [N]", "u_2 [N·m]", "u_3 [N·m]", "u_4 [N·m]"};
     for (int u = 0; u < 4; ++u) {
-      b += fmt::format("set ylabel '{}'\n{}plot {}\n", units[u],
-                       u == 3 ? "set xlabel 't [s]'\n" : "unset xlabel\n",
-                       each([&](const ComparedRun& r, std::size_t i) {
-                         const std::string& src = zoom ? zoom_data[i] : data[i];
-                         return fmt::format(
-                             "{} using 't':'{}' with lines lw 1.2 lc rgb '{}' title '{}'", src,
-                             names[u], colour(r), r.label);
-                       }));
+      b +=
+          fmt::format("set ylabel '{}'\n{}plot {}\n", units[u],
+                      u == 3 ? "set xlabel 't [s]'\n" : "unset xlabel\n",
+                      each([&](const ComparedRun& r, std::size_t i) {
+                        const std::string& src = zoom ? zoom_data[i] : data[i];
+                        return fmt::format(
+                            "{} using 't':'{}' with lines lw 1.2 lc rgb '{}' title '{}' noenhanced",
+                            src, names[u], colour(r), r.label);
+                      }));
     }
     figs.push_back({prefix + (zoom ? "_inputs_zoom" : "_inputs"), true, b});
   }
@@ -519,14 +550,16 @@ std::vector<fs::path> plot_comparison(const fs::path& out_dir, const std::string
       };
       unsigned colour_int = 0;
       std::sscanf(std::string(controller_colour(r.controller)).c_str() + 1, "%x", &colour_int);
-      table += fmt::format("\"{}\" {} {} {} {} {}\n", r.label, colour_int, v(r.settling_time),
-                           v(r.rmse_steady), v(r.chattering_u1), v(r.chattering_u2));
+      table += fmt::format(
+          "\"{}\" {} {} {} {} {}\n", bar_labels[static_cast<std::size_t>(&r - runs.data())],
+          colour_int, v(r.settling_time), v(r.rmse_steady), v(r.chattering_u1), v(r.chattering_u2));
     }
     std::error_code ec;
     fs::create_directories(out_dir / "figures", ec);
     write_file_atomic(dat, table);
     std::string b = fmt::format(
-        "set multiplot layout 2,2 title '{}: metrics (missing bar = diverged or never settled)'\n"
+        "set multiplot layout 2,2 title '{}: metrics (missing bar = diverged or never settled)' "
+        "noenhanced\n"
         "set datafile separator whitespace\nset style fill solid 0.85 border -1\nset boxwidth 0.6\n"
         "set xtics rotate by -30\nunset key\nset yrange [0:*]\n",
         title);

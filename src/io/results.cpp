@@ -1,8 +1,12 @@
 #include "quadtwist/io/results.hpp"
 
 #include <fmt/compile.h>
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -30,13 +34,19 @@ const std::vector<std::string>& timeseries_columns() {
   return kCols;
 }
 
+fs::path partial_name(const fs::path& path) {
+  // Unique per process and call, so two runs into one directory never share a temporary.
+  static std::atomic<unsigned> counter{0};
+  return path.string() + fmt::format(".partial-{}-{}", ::getpid(), counter++);
+}
+
 CsvSink::CsvSink(const fs::path& path, bool has_surface, bool has_gains)
-    : path_(path),
-      tmp_(path.string() + ".partial"),
-      has_surface_(has_surface),
-      has_gains_(has_gains) {
+    : path_(path), tmp_(partial_name(path)), has_surface_(has_surface), has_gains_(has_gains) {
   file_ = std::fopen(tmp_.c_str(), "wb");
-  if (file_ == nullptr) throw std::runtime_error(fmt::format("cannot write {}", tmp_.string()));
+  if (file_ == nullptr) {
+    throw std::runtime_error(
+        fmt::format("cannot write {}: {}", tmp_.string(), std::strerror(errno)));
+  }
   buf_.reserve(1 << 21);
   const auto& cols = timeseries_columns();
   for (std::size_t i = 0; i < cols.size(); ++i) {
@@ -47,7 +57,11 @@ CsvSink::CsvSink(const fs::path& path, bool has_surface, bool has_gains)
 }
 
 CsvSink::~CsvSink() {
-  if (file_ != nullptr) std::fclose(file_);  // left as .partial: never looks complete
+  if (file_ != nullptr) {  // never finished (an exception unwound past it): discard
+    std::fclose(file_);
+    std::error_code ec;
+    fs::remove(tmp_, ec);
+  }
 }
 
 void CsvSink::on_row(std::int64_t /*k*/, double t, const Vec12& x, const ControlOutput& c) {
@@ -98,7 +112,7 @@ void CsvSink::finish() {
 }
 
 void write_file_atomic(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".partial";
+  const fs::path tmp = partial_name(path);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error(fmt::format("cannot write {}", tmp.string()));
@@ -182,13 +196,15 @@ std::string summary_json(const Scenario& sc, const RunResult& r, const RunInfo& 
                  {"max_tilt_theta", r.events.max_tilt_theta}};
   const RunMetrics& m = r.metrics;
   json axes = json::object();
+  const bool any = m.samples > 0;  // a run that diverged at t = 0 has no metric at all
+  auto num = [any](double v) { return any ? json(v) : json(nullptr); };
   for (int i = 0; i < 6; ++i) {
     const AxisMetrics& a = m.axes[static_cast<std::size_t>(i)];
     axes[std::string(kAxisNames[static_cast<std::size_t>(i)])] = {
-        {"rmse", a.rmse},
+        {"rmse", num(a.rmse)},
         {"rmse_steady", m.steady_samples > 0 ? json(a.rmse_steady) : json(nullptr)},
-        {"iae", a.iae},
-        {"itae", a.itae},
+        {"iae", num(a.iae)},
+        {"itae", num(a.itae)},
         {"max_abs_steady", m.steady_samples > 0 ? json(a.max_abs_steady) : json(nullptr)},
         {"settling_time", opt(a.settling_time)}};
   }
@@ -198,10 +214,10 @@ std::string summary_json(const Scenario& sc, const RunResult& r, const RunInfo& 
   metrics["steady_after"] = sc.metrics.steady_after;
   metrics["simulated_time"] = m.simulated_time;
   metrics["axes"] = axes;
-  metrics["chattering"] = {{"u1", m.chattering[0]},
-                           {"u2", m.chattering[1]},
-                           {"u3", m.chattering[2]},
-                           {"u4", m.chattering[3]}};
+  metrics["chattering"] = {{"u1", num(m.chattering[0])},
+                           {"u2", num(m.chattering[1])},
+                           {"u3", num(m.chattering[2])},
+                           {"u4", num(m.chattering[3])}};
   metrics["rise_time"] = opt(m.rise_time);
   metrics["hf_cutoff"] = m.hf_cutoff;
   if (m.hf_fraction) {
@@ -221,7 +237,7 @@ std::string summary_json(const Scenario& sc, const RunResult& r, const RunInfo& 
   }
   j["metrics"] = metrics;
   j["scenario"] = yaml_to_json(YAML::Load(to_yaml(sc)));
-  return j.dump(2) + "\n";
+  return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace quadtwist

@@ -34,9 +34,39 @@ std::string join(Keys keys) {
   return out;
 }
 
+bool valid_utf8(const std::string& s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    int len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    if (len == 0 || i + static_cast<std::size_t>(len) > s.size()) return false;
+    for (int k = 1; k < len; ++k) {
+      if ((static_cast<unsigned char>(s[i + static_cast<std::size_t>(k)]) >> 6) != 0x2)
+        return false;
+    }
+    i += static_cast<std::size_t>(len);
+  }
+  return true;
+}
+
+/// A scalar as it may appear in a one-line message: control bytes escaped, at most 60 chars.
+std::string printable(const std::string& s) {
+  std::string out;
+  for (char ch : s) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c < 0x20 || c == 0x7f) {
+      out += fmt::format("\\x{:02x}", c);
+    } else {
+      out += ch;
+    }
+    if (out.size() > 60) return out + "…";
+  }
+  return out;
+}
+
 std::string describe_node(const YAML::Node& n) {
   if (n.IsNull()) return "null";
-  if (n.IsScalar()) return fmt::format("'{}'", n.Scalar());
+  if (n.IsScalar()) return fmt::format("'{}'", printable(n.Scalar()));
   if (n.IsSequence()) return fmt::format("a list of {}", n.size());
   if (n.IsMap()) return "a map";
   return "nothing";
@@ -100,7 +130,7 @@ class Reader {
     } catch (const YAML::Exception&) {
       fail(key, fmt::format("expected a number, got {}", describe_node(n)));
     }
-    if (!std::isfinite(v)) fail(key, fmt::format("must be finite, got {}", n.Scalar()));
+    if (!std::isfinite(v)) fail(key, fmt::format("must be finite, got {}", printable(n.Scalar())));
     return v;
   }
 
@@ -120,6 +150,7 @@ class Reader {
 
   std::string string(const YAML::Node& n, const std::string& key) const {
     if (!n.IsScalar()) fail(key, fmt::format("expected a string, got {}", describe_node(n)));
+    if (!valid_utf8(n.Scalar())) fail(key, "is not valid UTF-8");
     return n.Scalar();
   }
 
@@ -521,7 +552,14 @@ YAML::Node merged(const YAML::Node& base, const YAML::Node& over) {
 
 /// YAML 1.2 forbids a repeated key; yaml-cpp keeps both and reads the first, so a silently
 /// ignored value would result. It is an error instead.
-void check_duplicates(const YAML::Node& n, const std::string& path, const std::string& source) {
+void check_duplicates(const YAML::Node& n, const std::string& path, const std::string& source,
+                      std::size_t& budget) {
+  // A scenario has a few hundred nodes; YAML aliases can expand a small file exponentially
+  // ("billion laughs"), so the walk is capped.
+  if (budget == 0) {
+    throw InputError(source, path, "too many YAML nodes (more than 100000; nested aliases?)");
+  }
+  --budget;
   if (n.IsMap()) {
     std::vector<std::string> seen;
     for (const auto& kv : n) {
@@ -534,11 +572,11 @@ void check_duplicates(const YAML::Node& n, const std::string& path, const std::s
         }
       }
       seen.push_back(key);
-      check_duplicates(kv.second, full, source);
+      check_duplicates(kv.second, full, source, budget);
     }
   } else if (n.IsSequence()) {
     for (std::size_t i = 0; i < n.size(); ++i) {
-      check_duplicates(n[i], fmt::format("{}[{}]", path, i), source);
+      check_duplicates(n[i], fmt::format("{}[{}]", path, i), source, budget);
     }
   }
 }
@@ -552,7 +590,8 @@ YAML::Node load_yaml(const std::string& text, const std::string& source) {
                      fmt::format("malformed YAML at line {}, column {}: {}", e.mark.line + 1,
                                  e.mark.column + 1, e.msg));
   }
-  check_duplicates(n, "", source);
+  std::size_t budget = 100000;
+  check_duplicates(n, "", source, budget);
   return n;
 }
 
@@ -641,15 +680,20 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
     sc.sample_time = r.number(v, "sample_time");
     positive(r, "sample_time", sc.sample_time);
   }
-  if (sc.samples() < 1) {
-    r.fail_related("duration", {"duration", "sample_time"},
-                   fmt::format("gives no sample: round({} / {}) = 0", sc.duration, sc.sample_time));
-  }
   if (sc.duration / sc.sample_time > 1e10) {
     r.fail_related("duration", {"duration", "sample_time"},
                    fmt::format("{} / {} is more than 1e10 samples", sc.duration, sc.sample_time));
   }
+  if (sc.samples() < 1) {
+    r.fail_related("duration", {"duration", "sample_time"},
+                   fmt::format("gives no sample: round({} / {}) = 0", sc.duration, sc.sample_time));
+  }
   if (auto v = root["substeps"]) sc.substeps = r.positive_int(v, "substeps");
+  if (static_cast<double>(sc.samples()) * static_cast<double>(sc.substeps) > 1e10) {
+    r.fail_related("substeps", {"substeps", "duration", "sample_time"},
+                   fmt::format("{} samples × {} substeps is more than 1e10 RK4 steps", sc.samples(),
+                               sc.substeps));
+  }
   if (auto v = root["vehicle"]) read_vehicle(r, v, sc);
   if (auto v = root["initial_state"]) read_initial_state(r, v, sc);
   if (auto v = root["reference"]) read_reference(r, v, sc);

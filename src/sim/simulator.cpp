@@ -82,10 +82,12 @@ RunResult simulate(const Scenario& sc, RowSink* sink, const ProgressFn* progress
   ControlOutput out;
   FaultInfo fault;
   double fault_t = 0.0;
+  // Progress about every 2^16 RK4 steps, whatever the substeps.
+  const std::int64_t progress_every = std::max<std::int64_t>(1, 65536 / sc.substeps);
   std::int64_t k = 0;
   for (; k < n; ++k) {
     const double t = static_cast<double>(k) * ts;
-    if (progress != nullptr && (k & 0xFFFF) == 0 && k > 0) {
+    if (progress != nullptr && k > 0 && k % progress_every == 0) {
       (*progress)(static_cast<double>(k) / static_cast<double>(n), t);
     }
     // 1. state and reference at t_k.

@@ -28,10 +28,13 @@ test::CommandResult run(const std::string& args, const fs::path& out,
   return test::run_cli("run " + args + " --no-plots --out " + q(out), stdin_text);
 }
 
-std::vector<std::string> files_ending(const fs::path& dir, const std::string& suffix) {
+/// Temporaries are named NAME.partial-<pid>-<n> (and figures/.partial-<tag>-<pid>).
+std::vector<std::string> files_ending(const fs::path& dir, const std::string& marker) {
   std::vector<std::string> found;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    if (e.path().string().ends_with(suffix)) found.push_back(e.path().string());
+    if (e.path().filename().string().find(marker) != std::string::npos) {
+      found.push_back(e.path().string());
+    }
   }
   return found;
 }
@@ -411,7 +414,7 @@ TEST(CliRun, CsvSinkWritesThroughPartialAndRenames) {
     sink.finish();
   }
   EXPECT_TRUE(fs::exists(path));
-  EXPECT_FALSE(fs::exists(dir / "timeseries.csv.partial"));
+  EXPECT_TRUE(files_ending(dir.path(), ".partial").empty());
   const test::Csv csv = test::read_csv(path);
   EXPECT_EQ(csv.header, timeseries_columns());
   ASSERT_EQ(csv.rows.size(), 1u);
@@ -424,6 +427,7 @@ TEST(CliRun, CsvSinkWritesThroughPartialAndRenames) {
     sink.on_row(0, 0.0, Vec12::Zero(), c);
   }
   EXPECT_FALSE(fs::exists(path2));
+  EXPECT_TRUE(files_ending(dir.path(), ".partial").empty()) << "an unfinished sink is discarded";
 }
 
 TEST(CliRun, OutputDirectoryThatIsAFileIsBadInput) {

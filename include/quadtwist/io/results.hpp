@@ -37,6 +37,9 @@ class CsvSink final : public RowSink {
   bool has_surface_, has_gains_;
 };
 
+/// A fresh temporary name beside `path` (`path.partial-<pid>-<n>`).
+[[nodiscard]] std::filesystem::path partial_name(const std::filesystem::path& path);
+
 /// Writes `text` to `path` atomically (temporary file + rename). Throws std::runtime_error.
 void write_file_atomic(const std::filesystem::path& path, const std::string& text);
 

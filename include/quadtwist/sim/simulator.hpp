@@ -42,7 +42,7 @@ struct RunResult {
   bool has_surface = true, has_gains = true;
 };
 
-/// Called every 2^16 samples with the fraction of samples done (for progress displays).
+/// Called about every 2^16 RK4 steps with the fraction of samples done and t_k.
 using ProgressFn = std::function<void(double fraction, double t)>;
 
 /// Runs the scenario (which must be valid). `sink` may be null (no time series).
