@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <limits>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -102,21 +103,29 @@ std::vector<fs::path> render(const fs::path& figures_dir, const std::string& tag
   int status = 0;
   waitpid(pid, &status, 0);
   std::ifstream lf(log);
-  std::string first_error, line;
+  std::string first_error, first_line, line;
   while (std::getline(lf, line)) {
-    if (line.find("rror") != std::string::npos || line.find("line ") != std::string::npos) {
+    if (first_line.empty() && line.find("line ") != std::string::npos) first_line = line;
+    if (line.find("rror") != std::string::npos) {
       first_error = line;
       break;
     }
   }
+  if (first_error.empty()) first_error = first_line;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    throw PlotError(fmt::format("gnuplot failed on {}: {}", script_path.string(),
-                                first_error.empty() ? "see gnuplot.log there" : first_error));
+    const std::string msg = fmt::format("gnuplot failed on {}: {}", (figures_dir / (tag + ".gp")).string(),
+                                        first_error.empty() ? "no message" : first_error);
+    std::string kept = script;
+    write_file_atomic(figures_dir / (tag + ".gp"), kept);  // keep the script to look at
+    fs::remove_all(tmp, ec);
+    throw PlotError(msg);
   }
   std::vector<fs::path> written;
   for (const auto& [from, to] : moves) {
     if (!fs::exists(from)) {
-      throw PlotError(fmt::format("gnuplot did not write {} ({})", from.string(), first_error));
+      fs::remove_all(tmp, ec);
+      throw PlotError(fmt::format("gnuplot did not write {} ({})", to.filename().string(),
+                                  first_error.empty() ? "no message" : first_error));
     }
     fs::rename(from, to);
     written.push_back(to);
@@ -209,6 +218,24 @@ struct PlotData {
   double t_last = 0.0, z0 = 0.0, z1 = 0.0;
 };
 
+/// t of the last row of a CSV (reads only its tail); NaN when there is none.
+double last_time(const fs::path& csv) {
+  std::ifstream in(csv, std::ios::binary | std::ios::ate);
+  if (!in) return std::numeric_limits<double>::quiet_NaN();
+  const std::streamoff size = in.tellg();
+  const std::streamoff from = std::max<std::streamoff>(0, size - 8192);
+  in.seekg(from);
+  std::string tail(static_cast<std::size_t>(size - from), '\0');
+  in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
+  while (!tail.empty() && (tail.back() == '\n' || tail.back() == '\r')) tail.pop_back();
+  const std::size_t nl = tail.rfind('\n');
+  const std::string last = nl == std::string::npos ? tail : tail.substr(nl + 1);
+  if (last.empty() || !(std::isdigit(static_cast<unsigned char>(last[0])) || last[0] == '-')) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  return std::atof(last.c_str());
+}
+
 PlotData prepare_data(const fs::path& csv, const fs::path& figures_dir, const std::string& stem,
                       std::optional<std::pair<double, double>> zoom) {
   std::ifstream in(csv, std::ios::binary);
@@ -231,6 +258,22 @@ PlotData prepare_data(const fs::path& csv, const fs::path& figures_dir, const st
     d.z1 = d.z0 + std::min(0.2, std::max(d.t_last - d.z0, 1e-3));
   }
   const std::int64_t stride = std::max<std::int64_t>(1, d.rows / 2000);
+  // The zoom window needs rows: with a coarse decimation or a short run, take ~200 logged
+  // rows from the middle instead.
+  std::int64_t in_window = 0;
+  for (std::int64_t k = 0; k < d.rows; ++k) {
+    const double t = std::atof(lines[static_cast<std::size_t>(k + 1)].c_str());
+    if (t >= d.z0 && t <= d.z1) ++in_window;
+  }
+  if (in_window < 3) {
+    const std::int64_t i0 = d.rows / 2, i1 = std::min(d.rows - 1, i0 + 200);
+    d.z0 = std::atof(lines[static_cast<std::size_t>(i0 + 1)].c_str());
+    d.z1 = std::atof(lines[static_cast<std::size_t>(i1 + 1)].c_str());
+    if (i0 == i1) {
+      d.z0 = std::atof(lines[1].c_str());
+      d.z1 = d.t_last;
+    }
+  }
   std::string thin = lines[0] + "\n", zoomed = lines[0] + "\n";
   for (std::int64_t k = 0; k < d.rows; ++k) {
     const std::string& l = lines[static_cast<std::size_t>(k + 1)];
@@ -411,7 +454,9 @@ std::vector<fs::path> plot_run(const fs::path& run_dir) {
       sc.controller.type == ControllerType::kStsmc) {
     const Vec6 delta = DisturbanceModel(sc.disturbance).derivative_bound();
     std::string b = fmt::format(
-        "set multiplot layout 2,1 title '{}: super-twisting gains' noenhanced\n", title);
+        "set multiplot layout 2,1 title '{}: super-twisting gains' noenhanced\n"
+        "set key outside right top\n",
+        title);
     const char* ax[6] = {"x", "y", "z", "phi", "theta", "psi"};
     const char* sym[6] = {"x", "y", "z", "{/Symbol f}", "{/Symbol q}", "{/Symbol y}"};
     const char* dash[6] = {"1", "1", "1", "2", "2", "2"};
@@ -468,11 +513,21 @@ std::vector<fs::path> plot_comparison(const fs::path& out_dir, const std::string
     for (std::size_t i = 0; i < runs.size(); ++i) s += (i ? ", \\\n  " : "") + fn(runs[i], i);
     return s;
   };
+  // One zoom window for all: 0.2 s from the middle of the shortest run.
+  double t_min = std::numeric_limits<double>::infinity();
+  for (const ComparedRun& r : runs) t_min = std::min(t_min, last_time(r.run_dir / "timeseries.csv"));
+  if (!std::isfinite(t_min)) t_min = 0.0;
+  const double zoom0 = 0.5 * t_min, zoom1 = zoom0 + std::min(0.2, std::max(0.5 * t_min, 1e-3));
   std::vector<std::string> data, zoom_data;
+  double zoom_from = zoom0, zoom_to = zoom1;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const PlotData pd =
         prepare_data(runs[i].run_dir / "timeseries.csv", out_dir / "figures",
-                     fmt::format("{}_data_{}", prefix, i), std::make_pair(10.0, 10.2));
+                     fmt::format("{}_data_{}", prefix, i), std::make_pair(zoom0, zoom1));
+    if (i == 0) {
+      zoom_from = pd.z0;
+      zoom_to = pd.z1;
+    }
     data.push_back(csv_ref(pd.thin));
     zoom_data.push_back(csv_ref(pd.zoom));
   }
@@ -523,8 +578,8 @@ std::vector<fs::path> plot_comparison(const fs::path& out_dir, const std::string
   for (const bool zoom : {false, true}) {
     std::string b =
         fmt::format("set multiplot layout 4,1 title '{}: control inputs{}' noenhanced\n", title,
-                    zoom ? " (zoom 10.0–10.2 s)" : "");
-    if (zoom) b += "set xrange [10:10.2]\n";
+                    zoom ? fmt::format(" (zoom {:.2f}–{:.2f} s)", zoom_from, zoom_to) : std::string());
+    if (zoom) b += fmt::format("set xrange [{}:{}]\n", zoom_from, zoom_to);
     const char* names[4] = {"u1", "u2", "u3", "u4"};
     const char* units[4] = {"u_1 [N]", "u_2 [N·m]", "u_3 [N·m]", "u_4 [N·m]"};
     for (int u = 0; u < 4; ++u) {
@@ -558,7 +613,7 @@ std::vector<fs::path> plot_comparison(const fs::path& out_dir, const std::string
     fs::create_directories(out_dir / "figures", ec);
     write_file_atomic(dat, table);
     std::string b = fmt::format(
-        "set multiplot layout 2,2 title '{}: metrics (missing bar = diverged or never settled)' "
+        "set multiplot layout 2,2 title '{}: metrics (no settling/RMSE bar: never settled or diverged)' "
         "noenhanced\n"
         "set datafile separator whitespace\nset style fill solid 0.85 border -1\nset boxwidth 0.6\n"
         "set xtics rotate by -30\nunset key\nset yrange [0:*]\n",
@@ -567,6 +622,20 @@ std::vector<fs::path> plot_comparison(const fs::path& out_dir, const std::string
                            "chattering u_2 [N·m/s]"};
     for (int c = 0; c < 4; ++c) {
       if (c == 1) b += "set logscale y\nset yrange [*:*]\nset format y '10^{%T}'\n";
+      bool any = false;  // gnuplot stops on a panel with no defined value
+      for (const ComparedRun& r : runs) {
+        const double v[4] = {r.settling_time, r.rmse_steady, r.chattering_u1, r.chattering_u2};
+        any = any || (std::isfinite(v[c]) && (c == 0 || v[c] > 0.0));
+      }
+      if (!any) {
+        b += fmt::format(
+            "set title '{}'\nunset logscale y\nset format y '%g'\nunset ytics\nset yrange [0:1]\n"
+            "set xrange [0:1]\nunset xtics\n"
+            "set label 1 'no run has a value' at graph 0.5,0.5 center\nplot -1 notitle\n"
+            "unset label 1\nset xrange [*:*]\nset xtics\nset ytics\n{}",
+            cols[c], c >= 1 ? "set logscale y\nset yrange [*:*]\nset format y '10^{%T}'\n" : "");
+        continue;
+      }
       b += fmt::format(
           "set title '{}'\nplot {} using 0:{}:(0.6):2:xtic(1) with boxes lc rgb variable\n",
           cols[c], gq(dat.string()), 3 + c);
