@@ -21,7 +21,7 @@
 namespace quadtwist::app {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
+using json = nlohmann::ordered_json;  // columns keep the order they are written in
 
 std::string read_text_file(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -131,6 +131,11 @@ void write_comparison(const fs::path& dir, const std::string& title,
       } else {
         s = v.get<std::string>();
       }
+      if (s.find_first_of(",\"\n") != std::string::npos) {  // RFC 4180 quoting
+        std::string q = "\"";
+        for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+        s = q + "\"";
+      }
       csv += (i ? "," : "") + s;
     }
     csv += "\n";
@@ -140,7 +145,7 @@ void write_comparison(const fs::path& dir, const std::string& title,
   doc["title"] = title;
   doc["rows"] = rows;
   write_file_atomic(dir / "comparison.json",
-                    doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+                    doc.dump(2, ' ', false, json::error_handler_t::replace) + "\n");
   std::string md = fmt::format("# {}\n\n", title);
   md +=
       "| run | status | settling [s] | rise [s] | steady RMSE ‖e_p‖ [m] | chattering u1 [N/s] | "

@@ -34,6 +34,15 @@ std::string fmt_opt(const std::optional<double>& v, const char* unit) {
   return v ? fmt::format("{:.3f} {}", *v, unit) : std::string("never");
 }
 
+/// A scenario name as one directory name: no separators, no leading dot.
+std::string safe_dir_name(const std::string& name) {
+  std::string s;
+  for (char c : name)
+    s += (c == '/' || c == '\\' || static_cast<unsigned char>(c) < 0x20) ? '_' : c;
+  if (s.empty() || s[0] == '.') s = "_" + s;
+  return s;
+}
+
 LoadedScenario load(const std::string& spec, std::vector<std::string> sets,
                     const std::string& controller) {
   if (!controller.empty()) {
@@ -87,7 +96,7 @@ void print_summary(const LoadedScenario& ls, const RunResult& r, const fs::path&
 int cmd_run(const std::string& spec, const std::vector<std::string>& sets,
             const std::string& controller, std::string out_dir, bool no_timeseries, bool no_plots) {
   const LoadedScenario ls = load(spec, sets, controller);
-  if (out_dir.empty()) out_dir = (fs::path("results") / ls.name).string();
+  if (out_dir.empty()) out_dir = (fs::path("results") / safe_dir_name(ls.name)).string();
   const fs::path dir(out_dir);
   // Long runs show progress on stderr (about every 2^16 samples; a line per 10 % off a TTY).
   const bool tty = ::isatty(STDERR_FILENO) != 0;

@@ -40,29 +40,78 @@ std::string verdict(bool attitude, bool none) {
   if (none) return "**holds only in the as-printed model** (`coupling: none`)";
   return "**does not hold**";
 }
-double settle_or_inf(const RunRecord& r) { return r.result.metrics.settling_time.value_or(kInf); }
 
-/// λ1 (position x) at the end of the window containing t (the last window if beyond).
+/// λ1 at the last sample of the 1-s window containing t; NaN when the run did not get there.
 double lambda1_at(const RunRecord& r, double t, int axis = 0) {
   const auto& w = r.windows.windows();
-  if (w.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::size_t i = static_cast<std::size_t>(std::max(0.0, std::floor(t)));
-  if (i >= w.size()) i = w.size() - 1;
+  const auto i = static_cast<std::size_t>(std::max(0.0, std::floor(t)));
+  if (i >= w.size() || w[i].rows == 0) return std::numeric_limits<double>::quiet_NaN();
   return w[i].lambda1_end[axis];
 }
 
-/// Growth of λ1 (max over position axes) over the second half of the run, relative to its
-/// maximum: ≈ 0 when the gain settles, ≈ 0.5 when it grows linearly.
+/// Growth of λ1 between the third and the last quarter of the run: the difference of the
+/// mean λ1 (window ends) over each quarter, divided by the maximum λ1; the worst position
+/// axis. ≈ 0.25 for a gain that grows linearly, ≈ 0 for one that settles (oscillation
+/// around a level averages out).
 double late_growth(const RunRecord& r) {
-  const double t_end = r.result.final_time;
+  const auto& w = r.windows.windows();
+  const std::size_t n = w.size();
+  if (n < 4) return std::numeric_limits<double>::quiet_NaN();
   double worst = 0.0;
   for (int a = 0; a < 3; ++a) {
-    const double l_end = r.result.metrics.lambda1_final[a];
-    const double l_half = lambda1_at(r, 0.5 * t_end - 1.0, a);
+    double q3 = 0.0, q4 = 0.0;
+    std::size_t n3 = 0, n4 = 0;
+    for (std::size_t i = n / 2; i < n; ++i) {
+      if (i < 3 * n / 4) {
+        q3 += w[i].lambda1_end[a];
+        ++n3;
+      } else {
+        q4 += w[i].lambda1_end[a];
+        ++n4;
+      }
+    }
     const double l_max = r.result.metrics.lambda1_max[a];
-    if (l_max > 0.0) worst = std::max(worst, (l_end - l_half) / l_max);
+    if (n3 > 0 && n4 > 0 && l_max > 0.0) {
+      worst =
+          std::max(worst, (q4 / static_cast<double>(n4) - q3 / static_cast<double>(n3)) / l_max);
+    }
   }
   return worst;
+}
+
+/// "Faster": settles, and at least 5 % earlier than the other (one sample is no difference).
+bool settles_faster(const RunRecord& a, const RunRecord& b) {
+  const auto& ta = a.result.metrics.settling_time;
+  const auto& tb = b.result.metrics.settling_time;
+  return a.result.status == RunStatus::kOk && ta && (!tb || *ta < 0.95 * *tb);
+}
+
+std::string reference_text(const ReferenceParams& r) {
+  switch (r.type) {
+    case ReferenceType::kHelix:
+      return fmt::format("helix r = {:g} m, w = {:g} rad/s, z0 = {:g} m, climb {:g} m/s", r.radius,
+                         r.omega, r.z0, r.climb_rate);
+    case ReferenceType::kLemniscate:
+      return fmt::format("lemniscate a = {:g} m, w = {:g} rad/s, z0 = {:g} m", r.amplitude, r.omega,
+                         r.z0);
+    case ReferenceType::kSetpoint:
+      return fmt::format("setpoint ({:g}, {:g}, {:g}) m", r.position[0], r.position[1],
+                         r.position[2]);
+  }
+  return "?";
+}
+
+std::string yaw_text(const YawParams& y) {
+  return y.type == YawType::kConstant
+             ? fmt::format("ψ_d = {:g} rad", y.value)
+             : fmt::format("ψ_d = {:g} + {:g} sin({:g} t) rad", y.offset, y.amplitude, y.omega);
+}
+
+/// Console text without the Markdown emphasis.
+std::string plain(std::string s) {
+  for (std::size_t p; (p = s.find("**")) != std::string::npos;) s.erase(p, 2);
+  for (std::size_t p; (p = s.find('`')) != std::string::npos;) s.erase(p, 1);
+  return s;
 }
 
 double max_abs_s_last_second(const RunRecord& r) {
@@ -182,12 +231,8 @@ int cmd_reproduce(const ReproduceArgs& a) {
       fmt::format("| surface gains | not given | α1 = {:g}, β1 = {}, β2 = {}, β3 = {} (SPEC §9, "
                   "chosen by a sweep) |\n",
                   c.alpha1, vec6(c.beta1), vec6(c.beta2), vec6(c.beta3)));
-  add(
-      fmt::format("| trajectory | not given (a helix in Fig. 3) | helix r = {:g} m, w = {:g} "
-                  "rad/s, z0 = {:g} m, climb {:g} m/s, "
-                  "ψ_d = {:g} rad (SPEC §3, §9) |\n",
-                  sc.reference.radius, sc.reference.omega, sc.reference.z0, sc.reference.climb_rate,
-                  sc.reference.yaw.value));
+  add(fmt::format("| trajectory | not given (a helix in Fig. 3) | {}; {} (SPEC §3, §9) |\n",
+                  reference_text(sc.reference), yaw_text(sc.reference.yaw)));
   add(
       fmt::format("| disturbance | \"uncertainties\", not given | {} deterministic term(s); "
                   "implied bound on |ḋ|: {} (SPEC §6) |\n",
@@ -261,16 +306,18 @@ int cmd_reproduce(const ReproduceArgs& a) {
                   fine(paper), g3(max_abs_s_last_second(paper))));
   add(fmt::format("| {} | {} | {} | {} |\n\n", fix.label, opt3(s_conv_fix), fine(fix),
                   g3(max_abs_s_last_second(fix))));
-  add(
-      fmt::format("Verdict (tolerance {:g}): {}. In the cascade the paper's law never stays on the "
-                  "sliding set: it "
-                  "diverges. As printed, the residual |s| grows with λ1 (the discrete "
-                  "super-twisting band scales with "
-                  "the gain). With the dead-band fix s reaches |s| ≤ 2μ = {:g} at {} and stays "
-                  "near the band |s| ≈ μ, "
-                  "not at zero (practical sliding by design).\n\n",
-                  s_tol, verdict(s_conv_att.has_value(), s_conv_none.has_value()), 2.0 * mu_fix,
-                  opt3(s_conv_fix_band)));
+  add(fmt::format(
+      "Verdict (tolerance {:g}): {}. {} As printed, the residual |s| is {} in the "
+      "last second and grows with λ1 (the discrete super-twisting band scales with "
+      "the gain). With the dead-band fix s reaches |s| ≤ 2μ = {:g} at {} and stays "
+      "near the band |s| ≈ μ, not at zero (practical sliding by design).\n\n",
+      s_tol, verdict(s_conv_att.has_value(), s_conv_none.has_value()),
+      paper.result.status != RunStatus::kOk
+          ? "In the cascade the paper's law never stays on the sliding set: it diverges."
+          : (s_conv_att ? "In the cascade the paper's law stays on the sliding set."
+                        : "In the cascade the paper's law never stays on the sliding "
+                          "set within the run."),
+      g3(max_abs_s_last_second(eq1)), 2.0 * mu_fix, opt3(s_conv_fix_band)));
 
   add("### Claim 2 — faster response than traditional sliding mode\n\n");
   add("| coupling | astsmc settling | smc settling | astsmc rise | smc rise "
@@ -283,13 +330,11 @@ int cmd_reproduce(const ReproduceArgs& a) {
                   opt3(smc_none.result.metrics.settling_time),
                   opt3(eq1.result.metrics.rise_time, "—"),
                   opt3(smc_none.result.metrics.rise_time, "—")));
-  const bool c2_att =
-      paper.result.metrics.settling_time && settle_or_inf(paper) < settle_or_inf(smc_att);
-  const bool c2_none =
-      eq1.result.metrics.settling_time && settle_or_inf(eq1) < settle_or_inf(smc_none);
+  const bool c2_att = settles_faster(paper, smc_att);
+  const bool c2_none = settles_faster(eq1, smc_none);
   add(fmt::format(
-      "Verdict: {} (settling time to ‖e_p‖ ≤ {:g} m). The dead-band fix settles in {} in the "
-      "cascade.\n\n",
+      "Verdict: {} (\"faster\" = settles to ‖e_p‖ ≤ {:g} m at least 5 % earlier; a difference of "
+      "a few samples is no difference). The dead-band fix settles in {} in the cascade.\n\n",
       verdict(c2_att, c2_none), sc.metrics.settle_band, opt3(fix.result.metrics.settling_time)));
 
   add("### Claim 3 — higher tracking accuracy\n\n");
@@ -332,10 +377,10 @@ int cmd_reproduce(const ReproduceArgs& a) {
       verdict(c4_att, c4_none), less_chattering(fix, smc_att, 2.0) ? "does" : "does not"));
 
   add("### Claim 5 — the gains adjust themselves\n\n");
-  add("Measured: λ1 at 1, 5, 10 s and at the end, and the growth of λ1 over the second half of the "
-      "run relative to "
-      "its maximum (≈ 0.5 for a gain that grows linearly, ≈ 0 for one that settles; \"adapts\" is "
-      "read as ≤ 0.1).\n\n");
+  add("Measured: λ1 at 1, 5, 10 s and at the end, and its late growth: the mean λ1 over the last "
+      "quarter of the run minus that over the third quarter, divided by the maximum λ1 (≈ 0.25 "
+      "for a gain that grows linearly, ≈ 0 for one that settles; \"adapts\" is read as ≤ "
+      "0.05).\n\n");
   add("| run | λ1_x(1 s) | λ1_x(5 s) | λ1_x(10 s) | λ1_x end | late growth "
       "|\n|---|---|---|---|---|---|\n");
   for (const RunRecord* r : {&paper, &eq1, &fix}) {
@@ -343,8 +388,8 @@ int cmd_reproduce(const ReproduceArgs& a) {
                     g4(lambda1_at(*r, 4.5)), g4(lambda1_at(*r, 9.5)),
                     g4(r->result.metrics.lambda1_final[0]), late_growth(*r)));
   }
-  const bool c5_att = paper.result.status == RunStatus::kOk && late_growth(paper) <= 0.1;
-  const bool c5_none = late_growth(eq1) <= 0.1;
+  const bool c5_att = paper.result.status == RunStatus::kOk && late_growth(paper) <= 0.05;
+  const bool c5_none = late_growth(eq1) <= 0.05;
   add(fmt::format(
       "\nVerdict: {}. With μ = 0 the law of eq. (13) raises λ1 at ω1√(γ1/2) = {:g}/s whenever s ≠ "
       "0, "
@@ -353,7 +398,9 @@ int cmd_reproduce(const ReproduceArgs& a) {
       verdict(c5_att, c5_none), c.omega1[0] * std::sqrt(c.gamma1[0] / 2.0), late_growth(fix)));
 
   // 4. The finding.
-  add("## 4. Why the paper's law diverges in the cascade, and the fix\n\n");
+  const bool paper_diverged = paper.result.status != RunStatus::kOk;
+  add(paper_diverged ? "## 4. Why the paper's law diverges in the cascade, and the fix\n\n"
+                     : "## 4. The paper's law in the cascade, and the fix\n\n");
   const double rate_x = c.omega1[0] * std::sqrt(c.gamma1[0] / 2.0);
   const double bound_x = lambda1_bound(c.epsilon[0], c.chi[0], delta[0]);
   const auto tilt30 = paper.windows.tilt_exceeds(30.0 * std::numbers::pi / 180.0);
@@ -369,13 +416,19 @@ int cmd_reproduce(const ReproduceArgs& a) {
       "the run {}{}.\n",
       opt3(tilt30), paper.result.events.thrust_floor, status(paper),
       paper.result.status == RunStatus::kOk ? "" : fmt::format(" ({})", paper.result.reason)));
-  add("- The position super-twisting loop switches ever harder while the attitude loop and the "
-      "command filter "
-      "(ωn) lag behind it: the two form a growing limit cycle, the tilt saturates the thrust "
-      "floor, and the vehicle "
-      "climbs away. As printed (`coupling: none`) the attitude loop cannot feed back into "
-      "position, so the same law "
-      "tracks — but λ1 and the chattering still grow without bound.\n\n");
+  if (paper_diverged) {
+    add("- The position super-twisting loop switches ever harder while the attitude loop and the "
+        "command filter (ωn) lag behind it: the two form a growing limit cycle, the tilt saturates "
+        "the thrust floor, and the vehicle climbs away. As printed (`coupling: none`) the attitude "
+        "loop cannot feed back into position, so the same law tracks — but λ1 and the chattering "
+        "still grow without bound.\n\n");
+  } else {
+    add(
+        fmt::format("- In this configuration the paper's law did not diverge within the {:g} s of "
+                    "the run; λ1 still grows at the rate above, so a longer run is the test (the "
+                    "`paper` preset diverges at t ≈ 15.4 s).\n\n",
+                    sc.duration));
+  }
   add("Window by window (1-s windows; chattering = total variation per second):\n\n");
   add("| window [s] | λ1_x paper | max tilt paper [°] | max ‖e_p‖ paper [m] | chattering u2 paper "
       "| λ1_x as printed | "
@@ -402,19 +455,21 @@ int cmd_reproduce(const ReproduceArgs& a) {
         get(fix, [](const WindowStat& w, const Vec4&) { return g4(w.lambda1_end[0]); }),
         get(fix, [](const WindowStat& w, const Vec4&) { return g3(w.max_pos_error); })));
   }
-  add(
-      fmt::format("\n**The fix** (`paper-deadband`: `adaptation: shtessel`, μ = {:g}; Shtessel, "
-                  "Taleb, Plestan 2012): λ1 "
-                  "rises while |s| > μ and falls while |s| < μ. In the cascade the run ends {}, "
-                  "settles in {}, with steady RMSE "
-                  "‖e_p‖ = {} m and final λ1 = {}. **Its cost in accuracy**: the as-printed paper "
-                  "law reaches {} m, the "
-                  "dead band keeps s near |s| ≈ μ instead of 0, so the error stays at the {} m "
-                  "level — the price of a "
-                  "bounded gain.\n\n",
-                  mu_fix, status(fix), opt3(fix.result.metrics.settling_time),
-                  g3(steady_rmse_norm(fix)), vec6(fix.result.metrics.lambda1_final),
-                  g3(steady_rmse_norm(eq1)), g3(steady_rmse_norm(fix))));
+  add(fmt::format(
+      "\n**The fix** (`paper-deadband`: `adaptation: shtessel`, μ = {:g}; Shtessel, "
+      "Taleb, Plestan 2012): λ1 "
+      "rises while |s| > μ and falls while |s| < μ. In the cascade the run ends {}, "
+      "settles in {}, with steady RMSE "
+      "‖e_p‖ = {} m and final λ1 = {}. **Its cost in accuracy**: the as-printed paper "
+      "law reaches {} m; the dead band keeps s near |s| ≈ μ instead of 0, so the "
+      "cascade's error stays at the {} m level. The fix makes the *adaptive* law "
+      "usable; it does not make it the most accurate controller here: the fixed-gain "
+      "stsmc with small position gains reaches {} m in the same cascade, with "
+      "chattering u1 {} N/s against the fix's {} N/s.\n\n",
+      mu_fix, status(fix), opt3(fix.result.metrics.settling_time), g3(steady_rmse_norm(fix)),
+      vec6(fix.result.metrics.lambda1_final), g3(steady_rmse_norm(eq1)), g3(steady_rmse_norm(fix)),
+      g3(steady_rmse_norm(runs[3])), g4(runs[3].result.metrics.chattering[0]),
+      g4(fix.result.metrics.chattering[0])));
 
   // 5. Errata.
   add("## 5. Errata of the paper (SPEC §10)\n\n");
@@ -477,12 +532,12 @@ int cmd_reproduce(const ReproduceArgs& a) {
   }
   write_file_atomic(out / "report.md", md);
   fmt::print("reproduce: {} runs; report {}\n", runs.size(), (out / "report.md").string());
-  fmt::print("  claim 1 finite-time convergence of s: {}\n",
-             verdict(s_conv_att.has_value(), s_conv_none.has_value()));
-  fmt::print("  claim 2 faster than smc:              {}\n", verdict(c2_att, c2_none));
-  fmt::print("  claim 3 more accurate than smc:       {}\n", verdict(c3_att, c3_none));
-  fmt::print("  claim 4 significantly less chattering: {}\n", verdict(c4_att, c4_none));
-  fmt::print("  claim 5 self-adjusting gains:         {}\n", verdict(c5_att, c5_none));
+  fmt::print("  claim 1 finite-time convergence of s:  {}\n",
+             plain(verdict(s_conv_att.has_value(), s_conv_none.has_value())));
+  fmt::print("  claim 2 faster than smc:               {}\n", plain(verdict(c2_att, c2_none)));
+  fmt::print("  claim 3 more accurate than smc:        {}\n", plain(verdict(c3_att, c3_none)));
+  fmt::print("  claim 4 significantly less chattering: {}\n", plain(verdict(c4_att, c4_none)));
+  fmt::print("  claim 5 self-adjusting gains:          {}\n", plain(verdict(c5_att, c5_none)));
   return kExitOk;
 }
 

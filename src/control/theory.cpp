@@ -99,6 +99,21 @@ TheoryReport check_theory(const Scenario& sc, const std::optional<Vec6>& delta) 
     rep.lambda1_max = r.metrics.lambda1_max;
     rep.diverged = r.status == RunStatus::kDiverged;
     rep.diverged_at = r.diverged_at;
+    if (c.adaptation == Adaptation::kPaper) {
+      // The proof of the paper's law needs λ1 above the bound: say whether its adaptation gets
+      // there in this run (the Shtessel law keeps λ1 near what s needs, by design).
+      bool all_met = true;
+      std::string which;
+      for (int i = 0; i < 6; ++i) {
+        if (!rep.met_at[static_cast<std::size_t>(i)]) {
+          all_met = false;
+          which +=
+              (which.empty() ? "" : ", ") + std::string(kAxisNames[static_cast<std::size_t>(i)]);
+        }
+      }
+      rep.conditions.push_back({"lambda1 exceeds the eq. (24) bound on every axis within the run",
+                                all_met ? "yes" : "not on " + which, all_met});
+    }
   }
   return rep;
 }

@@ -7,9 +7,9 @@
 #include <unistd.h>
 
 #include <cmath>
-#include <limits>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "quadtwist/control/theory.hpp"
@@ -113,8 +113,9 @@ std::vector<fs::path> render(const fs::path& figures_dir, const std::string& tag
   }
   if (first_error.empty()) first_error = first_line;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    const std::string msg = fmt::format("gnuplot failed on {}: {}", (figures_dir / (tag + ".gp")).string(),
-                                        first_error.empty() ? "no message" : first_error);
+    const std::string msg =
+        fmt::format("gnuplot failed on {}: {}", (figures_dir / (tag + ".gp")).string(),
+                    first_error.empty() ? "no message" : first_error);
     std::string kept = script;
     write_file_atomic(figures_dir / (tag + ".gp"), kept);  // keep the script to look at
     fs::remove_all(tmp, ec);
@@ -515,7 +516,8 @@ std::vector<fs::path> plot_comparison(const fs::path& out_dir, const std::string
   };
   // One zoom window for all: 0.2 s from the middle of the shortest run.
   double t_min = std::numeric_limits<double>::infinity();
-  for (const ComparedRun& r : runs) t_min = std::min(t_min, last_time(r.run_dir / "timeseries.csv"));
+  for (const ComparedRun& r : runs)
+    t_min = std::min(t_min, last_time(r.run_dir / "timeseries.csv"));
   if (!std::isfinite(t_min)) t_min = 0.0;
   const double zoom0 = 0.5 * t_min, zoom1 = zoom0 + std::min(0.2, std::max(0.5 * t_min, 1e-3));
   std::vector<std::string> data, zoom_data;
@@ -576,9 +578,9 @@ std::vector<fs::path> plot_comparison(const fs::path& out_dir, const std::string
                  data[i], colour(r), r.label);
            }))});
   for (const bool zoom : {false, true}) {
-    std::string b =
-        fmt::format("set multiplot layout 4,1 title '{}: control inputs{}' noenhanced\n", title,
-                    zoom ? fmt::format(" (zoom {:.2f}–{:.2f} s)", zoom_from, zoom_to) : std::string());
+    std::string b = fmt::format(
+        "set multiplot layout 4,1 title '{}: control inputs{}' noenhanced\n", title,
+        zoom ? fmt::format(" (zoom {:.2f}–{:.2f} s)", zoom_from, zoom_to) : std::string());
     if (zoom) b += fmt::format("set xrange [{}:{}]\n", zoom_from, zoom_to);
     const char* names[4] = {"u1", "u2", "u3", "u4"};
     const char* units[4] = {"u_1 [N]", "u_2 [N·m]", "u_3 [N·m]", "u_4 [N·m]"};
@@ -613,7 +615,8 @@ std::vector<fs::path> plot_comparison(const fs::path& out_dir, const std::string
     fs::create_directories(out_dir / "figures", ec);
     write_file_atomic(dat, table);
     std::string b = fmt::format(
-        "set multiplot layout 2,2 title '{}: metrics (no settling/RMSE bar: never settled or diverged)' "
+        "set multiplot layout 2,2 title '{}: metrics (no settling/RMSE bar: never settled or "
+        "diverged)' "
         "noenhanced\n"
         "set datafile separator whitespace\nset style fill solid 0.85 border -1\nset boxwidth 0.6\n"
         "set xtics rotate by -30\nunset key\nset yrange [0:*]\n",

@@ -584,7 +584,12 @@ void check_duplicates(const YAML::Node& n, const std::string& path, const std::s
 YAML::Node load_yaml(const std::string& text, const std::string& source) {
   YAML::Node n;
   try {
-    n = YAML::Load(text);
+    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.size() > 1) {
+      throw InputError(source, "",
+                       fmt::format("holds {} YAML documents; a scenario is one", docs.size()));
+    }
+    n = docs.empty() ? YAML::Node() : docs.front();
   } catch (const YAML::ParserException& e) {
     throw InputError(source, "",
                      fmt::format("malformed YAML at line {}, column {}: {}", e.mark.line + 1,
@@ -637,8 +642,21 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
     }
     // SPEC §9: a new reference (or yaw) type starts from that type's defaults — also when the
     // new type comes from --set over a file that spells out the old type's keys.
-    if ((key == "reference.type" || key == "reference.yaw.type") && v.IsScalar()) {
-      const bool yaw = key == "reference.yaw.type";
+    // The type comes as `reference.type=T`, or inside a map: `reference={type: T, ...}`.
+    const YAML::Node& cv = v;
+    std::string new_type;
+    bool yaw = false, type_change = false;
+    if ((key == "reference.type" || key == "reference.yaw.type") && cv.IsScalar()) {
+      yaw = key == "reference.yaw.type";
+      new_type = cv.Scalar();
+      type_change = true;
+    } else if ((key == "reference" || key == "reference.yaw") && cv.IsMap() && cv["type"] &&
+               cv["type"].IsScalar()) {
+      yaw = key == "reference.yaw";
+      new_type = cv["type"].Scalar();
+      type_change = true;
+    }
+    if (type_change) {
       const YAML::Node& croot = root;
       const YAML::Node ref = croot["reference"];
       const YAML::Node blk = yaw ? (ref && ref.IsMap() ? ref["yaw"] : YAML::Node()) : ref;
@@ -646,7 +664,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
         const YAML::Node old_type = blk["type"];
         const std::string old =
             old_type && old_type.IsScalar() ? old_type.Scalar() : (yaw ? "constant" : "helix");
-        if (old != v.Scalar()) {
+        if (old != new_type) {
           YAML::Node fresh(YAML::NodeType::Map);
           if (!yaw && blk["yaw"]) fresh["yaw"] = YAML::Clone(blk["yaw"]);
           YAML::Node new_ref = YAML::Clone(ref);

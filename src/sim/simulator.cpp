@@ -67,7 +67,8 @@ std::string describe(const FaultInfo& f) {
 
 }  // namespace
 
-RunResult simulate(const Scenario& sc, RowSink* sink, const ProgressFn* progress) {
+RunResult simulate(const Scenario& sc, RowSink* sink, const ProgressFn* progress,
+                   RowSink* observer) {
   RunResult res;
   const std::int64_t n = sc.samples();
   const double ts = sc.sample_time;
@@ -110,6 +111,7 @@ RunResult simulate(const Scenario& sc, RowSink* sink, const ProgressFn* progress
     const Vec6 e = x.head<6>() - out.desired;
     acc.add(t, e, u, out.lambda1, out.lambda2);
     if (sink != nullptr && k % sc.decimation == 0) sink->on_row(k, t, x, out);
+    if (observer != nullptr) observer->on_row(k, t, x, out);
     // 6. the plant over [t_k, t_k + Ts], U_k held.
     for (std::int64_t j = 0; j < sc.substeps; ++j) {
       x = rk4_step(sc.vehicle, sc.coupling, x, out.input, t + static_cast<double>(j) * h, h, dist);

@@ -46,7 +46,8 @@ struct RunResult {
 using ProgressFn = std::function<void(double fraction, double t)>;
 
 /// Runs the scenario (which must be valid). `sink` may be null (no time series).
+/// `observer` (may be null) sees every sample, whatever `output.decimation`.
 [[nodiscard]] RunResult simulate(const Scenario& sc, RowSink* sink = nullptr,
-                                 const ProgressFn* progress = nullptr);
+                                 const ProgressFn* progress = nullptr, RowSink* observer = nullptr);
 
 }  // namespace quadtwist
