@@ -68,6 +68,24 @@ TEST(Reproduce, ChangingAScenarioValueChangesTheReport) {
   EXPECT_DOUBLE_EQ(sa["scenario"]["duration"].get<double>(), 6.0);
 }
 
+// The windowed analysis sees every sample: thinning the CSV does not change the report's
+// gain and chattering tables.
+TEST(Reproduce, WindowTablesDoNotDependOnDecimation) {
+  const Reproduction a = reproduce("reproduce_dec1", "--set duration=6");
+  const Reproduction b =
+      reproduce("reproduce_dec50", "--set duration=6 --set output.decimation=50");
+  ASSERT_EQ(a.cli.exit_code, 0) << a.cli.err;
+  ASSERT_EQ(b.cli.exit_code, 0) << b.cli.err;
+  auto section = [](const std::string& r, const std::string& from, const std::string& to) {
+    const auto i = r.find(from), j = r.find(to, i);
+    return i == std::string::npos ? std::string() : r.substr(i, j - i);
+  };
+  const std::string wa = section(a.report, "Window by window", "**The fix**");
+  ASSERT_FALSE(wa.empty());
+  EXPECT_EQ(wa, section(b.report, "Window by window", "**The fix**"));
+  EXPECT_EQ(section(a.report, "### Claim 5", "## 4."), section(b.report, "### Claim 5", "## 4."));
+}
+
 TEST(Reproduce, BadOverrideIsBadInput) {
   const Reproduction r = reproduce("reproduce_bad", "--set controller.alpha1=2");
   EXPECT_EQ(r.cli.exit_code, 2);
