@@ -112,9 +112,10 @@ int cmd_run(const std::string& spec, const std::vector<std::string>& sets,
   const double csv_bytes = 880.0 * static_cast<double>(ls.scenario.samples()) /
                            static_cast<double>(ls.scenario.decimation);
   if (!no_timeseries && csv_bytes > 2e9) {
-    std::cerr << fmt::format("note: the time series will be about {:.1f} GB; --no-timeseries or "
-                             "output.decimation make it smaller\n",
-                             csv_bytes / 1e9);
+    std::cerr << fmt::format(
+        "note: the time series will be about {:.1f} GB; --no-timeseries or "
+        "output.decimation make it smaller\n",
+        csv_bytes / 1e9);
   }
   const bool long_run =
       static_cast<double>(ls.scenario.samples()) * static_cast<double>(ls.scenario.substeps) > 4e6;

@@ -456,7 +456,7 @@ std::vector<fs::path> plot_run(const fs::path& run_dir) {
     const Vec6 delta = DisturbanceModel(sc.disturbance).derivative_bound();
     std::string b = fmt::format(
         "set multiplot layout 2,1 title '{}: super-twisting gains' noenhanced\n"
-        "set key outside right top\n",
+        "set key outside right top\nset lmargin at screen 0.09\nset rmargin at screen 0.70\n",
         title);
     const char* ax[6] = {"x", "y", "z", "phi", "theta", "psi"};
     const char* sym[6] = {"x", "y", "z", "{/Symbol f}", "{/Symbol q}", "{/Symbol y}"};
