@@ -12,6 +12,7 @@ option(QUADTWIST_WERROR "Treat warnings as errors" OFF)
 option(QUADTWIST_BUILD_TESTS "Build the tests" ON)
 option(QUADTWIST_BUILD_BENCH "Build the benchmarks" ON)
 option(QUADTWIST_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(QUADTWIST_FUZZ "Build the libFuzzer harnesses (tests/fuzz, needs clang++-15)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -45,6 +46,11 @@ add_library(quadtwist
   src/io/run_output.cpp
   src/io/plot.cpp
   src/metrics/windows.cpp
+  src/io/scenario_layers.cpp
+  src/random/streams.cpp
+  src/wind/wind.cpp
+  src/actuators/rotors.cpp
+  src/sensors/sensors.cpp
 )
 target_include_directories(quadtwist PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(quadtwist
@@ -61,6 +67,9 @@ target_link_libraries(quadtwist_cli PRIVATE quadtwist CLI11::CLI11 TBB::tbb nloh
 if(QUADTWIST_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(QUADTWIST_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(QUADTWIST_BUILD_BENCH)
   find_package(benchmark QUIET)

@@ -2,6 +2,26 @@
 
 namespace quadtwist {
 
+namespace {
+
+// SPEC §17.
+#define QUADTWIST_PAPER_WIND_BODY                                                       \
+  "controller: {adaptation: shtessel, mu: 0.05, model: {drag: 0.02, rot_drag: 0.02}}\n" \
+  "vehicle: {drag: 0.4, rot_drag: 0.02}\n"                                              \
+  "wind:\n"                                                                             \
+  "  mean: [2, 0, 0]\n"                                                                 \
+  "  gusts: [{t_start: 8, rise: 1, hold: 2, fall: 1, amplitude: [0, 3, 0]}]\n"          \
+  "  turbulence: {model: dryden, w20: 15.43, altitude: 3}\n"                            \
+  "seed: 1\n"
+
+constexpr const char* kPaperWind = "name: paper-wind\n" QUADTWIST_PAPER_WIND_BODY;
+constexpr const char* kPaperRealistic = "name: paper-realistic\n" QUADTWIST_PAPER_WIND_BODY
+                                        "actuators: {model: rotors}\n"
+                                        "sensors: {model: noisy}\n";
+#undef QUADTWIST_PAPER_WIND_BODY
+
+}  // namespace
+
 const std::vector<Preset>& presets() {
   static const std::vector<Preset> kPresets = {
       {"paper",
@@ -15,6 +35,14 @@ const std::vector<Preset>& presets() {
       {"paper-deadband",
        "paper with adaptation: shtessel, mu: 0.05 (the dead-band fix of SPEC §4.3)",
        "name: paper-deadband\ncontroller: {adaptation: shtessel, mu: 0.05}\n"},
+      {"paper-wind",
+       "paper-deadband in moderate Dryden turbulence, a 2 m/s mean wind and a 3 m/s gust at "
+       "t = 8 s, with a real rotor drag (0.4) the controller does not know (it believes 0.02)",
+       kPaperWind},
+      {"paper-realistic",
+       "paper-wind flown through four rotors (PX4 allocation, 50 ms motor lag) and noisy, "
+       "delayed sensors",
+       kPaperRealistic},
   };
   return kPresets;
 }

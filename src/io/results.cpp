@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <system_error>
@@ -40,15 +41,93 @@ fs::path partial_name(const fs::path& path) {
   return path.string() + fmt::format(".partial-{}-{}", ::getpid(), counter++);
 }
 
-CsvSink::CsvSink(const fs::path& path, bool has_surface, bool has_gains)
-    : path_(path), tmp_(partial_name(path)), has_surface_(has_surface), has_gains_(has_gains) {
+std::vector<std::string> timeseries_columns(const LayerRow& layers) {
+  std::vector<std::string> c = timeseries_columns();
+  if (layers.wind_on) {
+    for (const char* n : {"wind_x", "wind_y", "wind_z"}) c.emplace_back(n);
+  }
+  if (layers.rotors_on) {
+    for (const char* n : {"f1", "f2", "f3", "f4"}) c.emplace_back(n);
+    for (const char* suffix : {"_alloc", "_act"}) {
+      for (const char* u : {"u1", "u2", "u3", "u4"}) c.push_back(std::string(u) + suffix);
+    }
+  }
+  if (layers.sensors_on) {
+    for (const char* n :
+         {"x", "y", "z", "phi", "theta", "psi", "vx", "vy", "vz", "dphi", "dtheta", "dpsi"}) {
+      c.push_back(std::string("y_") + n);
+    }
+  }
+  return c;
+}
+
+void row_values(double t, const Vec12& x, const ControlOutput& c, const LayerRow& l,
+                bool has_surface, bool has_gains, double* out) noexcept {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  double* o = out;
+  *o++ = t;
+  for (int i = 0; i < 12; ++i) *o++ = x[i];
+  for (int i = 0; i < 6; ++i) *o++ = c.desired[i];
+  *o++ = c.input.u1;
+  for (int i = 0; i < 3; ++i) *o++ = c.input.torque[i];
+  for (int i = 0; i < 6; ++i) *o++ = has_surface ? c.s[i] : nan;
+  for (int i = 0; i < 6; ++i) *o++ = has_gains ? c.lambda1[i] : nan;
+  for (int i = 0; i < 6; ++i) *o++ = has_gains ? c.lambda2[i] : nan;
+  *o++ = c.phi_raw;
+  *o++ = c.theta_raw;
+  for (int i = 0; i < 3; ++i) *o++ = c.input.force[i];
+  if (l.wind_on) {
+    for (int i = 0; i < 3; ++i) *o++ = l.wind[i];
+  }
+  if (l.rotors_on) {
+    for (int i = 0; i < 4; ++i) *o++ = l.rotor_thrust[i];
+    for (int i = 0; i < 4; ++i) *o++ = l.u_alloc[i];
+    for (int i = 0; i < 4; ++i) *o++ = l.u_act[i];
+  }
+  if (l.sensors_on) {
+    for (int i = 0; i < 12; ++i) *o++ = l.measured[i];
+  }
+}
+
+ColumnRecorder::ColumnRecorder(const LayerRow& layers, bool has_surface, bool has_gains)
+    : layers_(layers),
+      has_surface_(has_surface),
+      has_gains_(has_gains),
+      names_(timeseries_columns(layers)),
+      columns_(names_.size()),
+      row_(names_.size()) {}
+
+void ColumnRecorder::reserve(std::size_t rows) {
+  for (auto& c : columns_) c.reserve(rows);
+}
+
+void ColumnRecorder::on_row(std::int64_t k, double t, const Vec12& x, const ControlOutput& c) {
+  on_sample(k, t, x, c, layers_);
+}
+
+void ColumnRecorder::on_sample(std::int64_t /*k*/, double t, const Vec12& x, const ControlOutput& c,
+                               const LayerRow& layers) {
+  LayerRow l = layers;  // the groups are those this recorder was made for
+  l.wind_on = layers_.wind_on;
+  l.rotors_on = layers_.rotors_on;
+  l.sensors_on = layers_.sensors_on;
+  row_values(t, x, c, l, has_surface_, has_gains_, row_.data());
+  for (std::size_t i = 0; i < row_.size(); ++i) columns_[i].push_back(row_[i]);
+}
+
+CsvSink::CsvSink(const fs::path& path, bool has_surface, bool has_gains, const LayerRow& layers)
+    : path_(path),
+      tmp_(partial_name(path)),
+      has_surface_(has_surface),
+      has_gains_(has_gains),
+      layers_(layers) {
   file_ = std::fopen(tmp_.c_str(), "wb");
   if (file_ == nullptr) {
     throw std::runtime_error(
         fmt::format("cannot write {}: {}", tmp_.string(), std::strerror(errno)));
   }
   buf_.reserve(1 << 21);
-  const auto& cols = timeseries_columns();
+  const auto cols = timeseries_columns(layers);
   for (std::size_t i = 0; i < cols.size(); ++i) {
     if (i) buf_.push_back(',');
     fmt::format_to(std::back_inserter(buf_), "{}", cols[i]);
@@ -64,7 +143,12 @@ CsvSink::~CsvSink() {
   }
 }
 
-void CsvSink::on_row(std::int64_t /*k*/, double t, const Vec12& x, const ControlOutput& c) {
+void CsvSink::on_row(std::int64_t k, double t, const Vec12& x, const ControlOutput& c) {
+  on_sample(k, t, x, c, layers_);
+}
+
+void CsvSink::on_sample(std::int64_t /*k*/, double t, const Vec12& x, const ControlOutput& c,
+                        const LayerRow& layers) {
   fmt::appender out(buf_);  // straight into the memory_buffer
   auto num = [&](double v) {
     buf_.push_back(',');
@@ -90,6 +174,18 @@ void CsvSink::on_row(std::int64_t /*k*/, double t, const Vec12& x, const Control
   num(c.phi_raw);
   num(c.theta_raw);
   for (int i = 0; i < 3; ++i) num(c.input.force[i]);
+  // The layer groups this file was opened with (SPEC §7).
+  if (layers_.wind_on) {
+    for (int i = 0; i < 3; ++i) num(layers.wind[i]);
+  }
+  if (layers_.rotors_on) {
+    for (int i = 0; i < 4; ++i) num(layers.rotor_thrust[i]);
+    for (int i = 0; i < 4; ++i) num(layers.u_alloc[i]);
+    for (int i = 0; i < 4; ++i) num(layers.u_act[i]);
+  }
+  if (layers_.sensors_on) {
+    for (int i = 0; i < 12; ++i) num(layers.measured[i]);
+  }
   buf_.push_back('\n');
   if (buf_.size() > (1u << 20)) flush();
 }
@@ -225,6 +321,14 @@ std::string summary_json(const Scenario& sc, const RunResult& r, const RunInfo& 
     metrics["hf_fraction"] = {{"u1", f[0]}, {"u2", f[1]}, {"u3", f[2]}, {"u4", f[3]}};
   } else {
     metrics["hf_fraction"] = nullptr;
+  }
+  metrics["max_tilt_deg"] = num(m.max_tilt_deg);
+  metrics["saturation_share"] = opt(m.saturation_share);
+  if (m.rotor_chattering) {
+    const Vec4& f = *m.rotor_chattering;
+    metrics["rotor_chattering"] = {{"f1", f[0]}, {"f2", f[1]}, {"f3", f[2]}, {"f4", f[3]}};
+  } else {
+    metrics["rotor_chattering"] = nullptr;
   }
   metrics["energy"] = {
       {"u1", m.energy[0]}, {"u2", m.energy[1]}, {"u3", m.energy[2]}, {"u4", m.energy[3]}};

@@ -34,7 +34,8 @@ RunResult run_and_write(const LoadedScenario& ls, const fs::path& dir, bool time
   } else {
     // Columns of quantities a controller does not have stay empty (SPEC §7).
     const auto probe = make_controller(ls.scenario.controller);
-    CsvSink csv(dir / "timeseries.csv", probe->has_surface(), probe->has_gains());
+    CsvSink csv(dir / "timeseries.csv", probe->has_surface(), probe->has_gains(),
+                layers_of(ls.scenario));
     r = simulate(ls.scenario, &csv, progress, extra);
     csv.finish();
   }

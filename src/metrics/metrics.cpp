@@ -1,5 +1,6 @@
 #include "quadtwist/metrics/metrics.hpp"
 
+#include <algorithm>
 #include <numbers>
 
 namespace quadtwist {
@@ -74,6 +75,25 @@ void MetricsAccumulator::add(double t, const Vec6& e, const Vec4& u, const Vec6&
   ++n_;
 }
 
+void MetricsAccumulator::add_tilt(double phi, double theta) noexcept {
+  // tilt = acos(cos φ cos θ) ≤ |φ| + |θ| while |φ| + |θ| ≤ π, so a sample whose bound does
+  // not exceed the tilt found so far cannot raise the maximum: skip its two cosines.
+  const double bound = std::abs(phi) + std::abs(theta);
+  if (bound <= max_tilt_bound_ && bound <= std::numbers::pi) return;
+  const double c = std::cos(phi) * std::cos(theta);
+  if (c < min_cos_tilt_) {
+    min_cos_tilt_ = c;
+    max_tilt_bound_ = std::acos(std::clamp(c, -1.0, 1.0));
+  }
+}
+
+void MetricsAccumulator::add_rotors(bool saturated, const Vec4& thrust) noexcept {
+  if (saturated) ++n_saturated_;
+  if (n_rotor_ > 0) f_tv_ += (thrust - f_prev_).cwiseAbs();
+  f_prev_ = thrust;
+  ++n_rotor_;
+}
+
 RunMetrics MetricsAccumulator::finish(const Vec6& lambda1_final, const Vec6& lambda2_final) const {
   RunMetrics m;
   m.samples = n_;
@@ -97,6 +117,11 @@ RunMetrics MetricsAccumulator::finish(const Vec6& lambda1_final, const Vec6& lam
     Vec4 f;
     for (int i = 0; i < 4; ++i) f[i] = m2_[i] > 0.0 ? hp_energy_[i] / m2_[i] : 0.0;
     m.hf_fraction = f;
+  }
+  m.max_tilt_deg = std::acos(std::clamp(min_cos_tilt_, -1.0, 1.0)) * 180.0 / std::numbers::pi;
+  if (n_rotor_ > 0) {
+    m.saturation_share = static_cast<double>(n_saturated_) / static_cast<double>(n_rotor_);
+    m.rotor_chattering = m.simulated_time > 0.0 ? Vec4(f_tv_ / m.simulated_time) : Vec4::Zero();
   }
   m.lambda1_final = lambda1_final;
   m.lambda2_final = lambda2_final;

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <optional>
+
 namespace quadtwist {
 
 namespace {
@@ -67,6 +69,14 @@ std::string describe(const FaultInfo& f) {
 
 }  // namespace
 
+LayerRow layers_of(const Scenario& sc) noexcept {
+  LayerRow l;
+  l.wind_on = sc.wind.active();
+  l.rotors_on = sc.actuators.model == ActuatorModel::kRotors;
+  l.sensors_on = sc.sensors.model == SensorModel::kNoisy;
+  return l;
+}
+
 RunResult simulate(const Scenario& sc, RowSink* sink, const ProgressFn* progress,
                    RowSink* observer) {
   RunResult res;
@@ -79,6 +89,14 @@ RunResult simulate(const Scenario& sc, RowSink* sink, const ProgressFn* progress
   res.has_surface = ctrl->has_surface();
   res.has_gains = ctrl->has_gains();
   MetricsAccumulator acc(ts, sc.metrics.steady_after, sc.metrics.settle_band, sc.metrics.hf_cutoff);
+  // The layers of SPEC §6.1, §12, §13; each is absent (and costs nothing) when off.
+  LayerRow layer = layers_of(sc);
+  res.layers = layer;
+  WindField wind(sc.wind, ts, sc.seed);
+  std::optional<Rotors> rotors;
+  if (layer.rotors_on) rotors.emplace(sc.actuators);
+  std::optional<Sensors> sensors;
+  if (layer.sensors_on) sensors.emplace(sc.sensors, ts, sc.seed);
   Vec12 x = sc.initial_state.state();
   ControlOutput out;
   FaultInfo fault;
@@ -91,30 +109,52 @@ RunResult simulate(const Scenario& sc, RowSink* sink, const ProgressFn* progress
     if (progress != nullptr && k > 0 && k % progress_every == 0) {
       (*progress)(static_cast<double>(k) / static_cast<double>(n), t);
     }
-    // 1. state and reference at t_k.
+    // 1. state and reference at t_k; the wind w_k and the measurement Y_k.
     const ReferenceSample r = evaluate_reference(sc.reference, t);
     fault = check_state(x, r.pos);
     if (fault.fault != Fault::kNone) {
       fault_t = t;
       break;
     }
-    // 2–4. the controller.
-    ctrl->compute(t, x, r, out);
+    if (layer.wind_on) layer.wind = wind.sample(k, t);
+    const Vec12* seen = &x;
+    if (sensors) {
+      sensors->measure(k, x, layer.measured);
+      seen = &layer.measured;
+    }
+    // 2–4. the controller, on what it sees.
+    ctrl->compute(t, *seen, r, out);
     if (!std::isfinite(out.input.u1) || !out.input.torque.allFinite() ||
         !out.input.force.allFinite()) {
       fault = {Fault::kNonFiniteInput, 0.0, 0};
       fault_t = t;
       break;
     }
-    // 5. log and metrics.
     const Vec4 u(out.input.u1, out.input.torque[0], out.input.torque[1], out.input.torque[2]);
+    // 4b. the allocation turns U_k into rotor thrust commands.
+    PlantInput applied = out.input;
+    if (rotors) {
+      const Allocation& a = rotors->command(u);
+      layer.rotor_thrust = rotors->thrust();
+      layer.u_alloc = a.wrench;
+      layer.u_act = rotors->wrench();
+      acc.add_rotors(a.saturated, layer.rotor_thrust);
+    }
+    // 5. log and metrics (on the true state).
     const Vec6 e = x.head<6>() - out.desired;
     acc.add(t, e, u, out.lambda1, out.lambda2);
-    if (sink != nullptr && k % sc.decimation == 0) sink->on_row(k, t, x, out);
-    if (observer != nullptr) observer->on_row(k, t, x, out);
-    // 6. the plant over [t_k, t_k + Ts], U_k held.
+    acc.add_tilt(x[3], x[4]);
+    if (sink != nullptr && k % sc.decimation == 0) sink->on_sample(k, t, x, out, layer);
+    if (observer != nullptr) observer->on_sample(k, t, x, out, layer);
+    // 6. the plant over [t_k, t_k + Ts], U_k (or, with rotors, U_act per substep) and w_k held.
     for (std::int64_t j = 0; j < sc.substeps; ++j) {
-      x = rk4_step(sc.vehicle, sc.coupling, x, out.input, t + static_cast<double>(j) * h, h, dist);
+      if (rotors) {
+        const Vec4& ua = rotors->advance(h);
+        applied.u1 = ua[0];
+        applied.torque = ua.tail<3>();
+      }
+      x = rk4_step(sc.vehicle, sc.coupling, x, applied, t + static_cast<double>(j) * h, h, dist,
+                   layer.wind);
     }
     // 7. controller states.
     ctrl->advance(ts);

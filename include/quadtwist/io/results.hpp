@@ -17,15 +17,50 @@ namespace quadtwist {
 /// The SPEC §7 columns, then the extras (raw eq. 2 commands, floored u_p).
 [[nodiscard]] const std::vector<std::string>& timeseries_columns();
 
+/// The base columns, then the groups of the layers that are on (SPEC §7), in this order:
+/// wind_x..wind_z; f1..f4, u1_alloc..u4_alloc, u1_act..u4_act; y_x..y_dpsi.
+[[nodiscard]] std::vector<std::string> timeseries_columns(const LayerRow& layers);
+
+/// Every value of one row, in the order of `timeseries_columns(layers)`; quantities the
+/// controller does not have (s, λ) are NaN. `out` must hold the column count.
+void row_values(double t, const Vec12& x, const ControlOutput& c, const LayerRow& layers,
+                bool has_surface, bool has_gains, double* out) noexcept;
+
+/// Keeps every logged row in memory, column by column (no CSV round trip): for the
+/// Python module and the tests. Memory grows with the rows logged.
+class ColumnRecorder final : public RowSink {
+ public:
+  ColumnRecorder(const LayerRow& layers, bool has_surface, bool has_gains);
+  void on_row(std::int64_t k, double t, const Vec12& x, const ControlOutput& c) override;
+  void on_sample(std::int64_t k, double t, const Vec12& x, const ControlOutput& c,
+                 const LayerRow& layers) override;
+  [[nodiscard]] const std::vector<std::string>& names() const noexcept { return names_; }
+  [[nodiscard]] const std::vector<std::vector<double>>& columns() const noexcept {
+    return columns_;
+  }
+  void reserve(std::size_t rows);
+
+ private:
+  LayerRow layers_;
+  bool has_surface_, has_gains_;
+  std::vector<std::string> names_;
+  std::vector<std::vector<double>> columns_;
+  std::vector<double> row_;
+};
+
 /// Streams rows to `DIR/timeseries.csv` through a `.partial` file and a fixed-size buffer.
-/// Doubles are printed in the shortest form that round-trips exactly.
+/// Doubles are printed in the shortest form that round-trips exactly; NaN (a quantity the
+/// controller does not have) is an empty cell.
 class CsvSink final : public RowSink {
  public:
-  CsvSink(const std::filesystem::path& path, bool has_surface, bool has_gains);
+  CsvSink(const std::filesystem::path& path, bool has_surface, bool has_gains,
+          const LayerRow& layers = {});
   ~CsvSink() override;
   CsvSink(const CsvSink&) = delete;
   CsvSink& operator=(const CsvSink&) = delete;
   void on_row(std::int64_t k, double t, const Vec12& x, const ControlOutput& c) override;
+  void on_sample(std::int64_t k, double t, const Vec12& x, const ControlOutput& c,
+                 const LayerRow& layers) override;
   /// Flushes, closes and renames the file into place.
   void finish();
 
@@ -35,6 +70,7 @@ class CsvSink final : public RowSink {
   std::FILE* file_ = nullptr;
   fmt::memory_buffer buf_;
   bool has_surface_, has_gains_;
+  LayerRow layers_;
 };
 
 /// A fresh temporary name beside `path` (`path.partial-<pid>-<n>`).

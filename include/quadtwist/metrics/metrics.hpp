@@ -8,6 +8,9 @@
 //   t(‖e_p‖ ≤ 0.9 e0), e0 = ‖e_p(0)‖; and the high-frequency fraction of each input: the
 //   energy of a 2nd-order Butterworth high-pass (bilinear, cut-off `hf_cutoff`, default
 //   50 Hz) of u over the energy of u − mean(u).
+//   With the layers (SPEC §7): the maximum tilt acos(cos φ cos θ) of the true state [deg],
+//   the share of samples whose allocation saturated, and the chattering index of each
+//   actual rotor thrust f1..f4.
 // Sums are left Riemann sums over k = 0 … N−1, logged or not.
 #pragma once
 
@@ -33,7 +36,10 @@ struct RunMetrics {
   double hf_cutoff = 50.0;              ///< [Hz]
   Vec6 lambda1_final = Vec6::Zero(), lambda1_max = Vec6::Zero();
   Vec6 lambda2_final = Vec6::Zero(), lambda2_max = Vec6::Zero();
-  double simulated_time = 0.0;  ///< samples × Ts [s]
+  double max_tilt_deg = 0.0;               ///< max over k of acos(cos φ cos θ) [deg]
+  std::optional<double> saturation_share;  ///< rotors only: saturated samples / samples
+  std::optional<Vec4> rotor_chattering;    ///< rotors only: Σ|f_{k+1} − f_k| / time [N/s]
+  double simulated_time = 0.0;             ///< samples × Ts [s]
   std::int64_t samples = 0;
   std::int64_t steady_samples = 0;  ///< samples with t ≥ steady_after
 };
@@ -45,6 +51,10 @@ class MetricsAccumulator {
   /// Sample k at time t: error e = q − q_d (6 axes), inputs u, gains in use.
   void add(double t, const Vec6& e, const Vec4& u, const Vec6& lambda1,
            const Vec6& lambda2) noexcept;
+  /// The true attitude at sample k, for the maximum tilt.
+  void add_tilt(double phi, double theta) noexcept;
+  /// Rotors only: whether the allocation saturated, and the actual rotor thrusts at t_k.
+  void add_rotors(bool saturated, const Vec4& thrust) noexcept;
   /// Closes the run: `samples` taken, gains after the last update.
   [[nodiscard]] RunMetrics finish(const Vec6& lambda1_final, const Vec6& lambda2_final) const;
 
@@ -65,6 +75,10 @@ class MetricsAccumulator {
   double b0_ = 0, b1_ = 0, b2_ = 0, a1_ = 0, a2_ = 0;
   Vec4 x1_ = Vec4::Zero(), x2_ = Vec4::Zero(), y1_ = Vec4::Zero(), y2_ = Vec4::Zero();
   Vec4 hp_energy_ = Vec4::Zero(), mean_ = Vec4::Zero(), m2_ = Vec4::Zero();
+  // Tilt: the smallest cos φ cos θ so far, and a cheap upper bound test (|φ| + |θ|).
+  double min_cos_tilt_ = 1.0, max_tilt_bound_ = 0.0;
+  std::int64_t n_rotor_ = 0, n_saturated_ = 0;
+  Vec4 f_prev_ = Vec4::Zero(), f_tv_ = Vec4::Zero();
   Vec6 l1_max_ = Vec6::Constant(-std::numeric_limits<double>::infinity());
   Vec6 l2_max_ = Vec6::Constant(-std::numeric_limits<double>::infinity());
 };

@@ -10,6 +10,9 @@
 //   u_x = u1(cφ sθ cψ + sφ sψ),  u_y = u1(cφ sθ sψ − sφ cψ),  u_z = u1 cφ cθ.
 // With `coupling: none` (eq. 1 read literally) the translational equations take the
 // position controller's (u_x, u_y, u_z) directly, and attitude does not act on translation.
+//
+// Wind w (world frame, SPEC §6.1) enters through the drag on the air-relative velocity:
+//   m v̇ = −k_f (v − w) + u_xyz + m d      (w = 0: eq. 1 exactly, bit for bit)
 #pragma once
 
 #include "quadtwist/types.hpp"
@@ -38,24 +41,27 @@ struct PlantInput {
 /// Thrust projection of SPEC §2: world-frame force of total thrust u1 at attitude (φ, θ, ψ).
 [[nodiscard]] Vec3 thrust_projection(double u1, double phi, double theta, double psi) noexcept;
 
-/// Time derivative Ẋ of eq. (1). `d` holds the additive accelerations (SPEC §6).
+/// Time derivative Ẋ of eq. (1). `d` holds the additive accelerations (SPEC §6), `wind`
+/// the air velocity [m/s] (SPEC §6.1).
 [[nodiscard]] Vec12 state_derivative(const VehicleParams& p, Coupling coupling, const Vec12& x,
-                                     const PlantInput& u, const Vec6& d) noexcept;
+                                     const PlantInput& u, const Vec6& d,
+                                     const Vec3& wind = Vec3::Zero()) noexcept;
 
 /// One classical RK4 step of size h from time t. `dist(t, d)` fills the disturbance at the
 /// stage time (SPEC §5: deterministic terms are evaluated at the RK4 stage times).
+/// The wind `w` is held over the step (SPEC §5: stochastic terms are held over a sample).
 template <class Disturbance>
 [[nodiscard]] Vec12 rk4_step(const VehicleParams& p, Coupling coupling, const Vec12& x,
-                             const PlantInput& u, double t, double h,
-                             const Disturbance& dist) noexcept {
+                             const PlantInput& u, double t, double h, const Disturbance& dist,
+                             const Vec3& w = Vec3::Zero()) noexcept {
   Vec6 d0, dh, d1;
   dist(t, d0);
   dist(t + 0.5 * h, dh);
   dist(t + h, d1);
-  const Vec12 k1 = state_derivative(p, coupling, x, u, d0);
-  const Vec12 k2 = state_derivative(p, coupling, x + (0.5 * h) * k1, u, dh);
-  const Vec12 k3 = state_derivative(p, coupling, x + (0.5 * h) * k2, u, dh);
-  const Vec12 k4 = state_derivative(p, coupling, x + h * k3, u, d1);
+  const Vec12 k1 = state_derivative(p, coupling, x, u, d0, w);
+  const Vec12 k2 = state_derivative(p, coupling, x + (0.5 * h) * k1, u, dh, w);
+  const Vec12 k3 = state_derivative(p, coupling, x + (0.5 * h) * k2, u, dh, w);
+  const Vec12 k4 = state_derivative(p, coupling, x + h * k3, u, d1, w);
   return x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
 }
 

@@ -5,10 +5,13 @@
 #include <cstdint>
 #include <string>
 
+#include "quadtwist/actuators/rotors.hpp"
 #include "quadtwist/control/controller.hpp"
 #include "quadtwist/disturbance/disturbance.hpp"
 #include "quadtwist/model/quadrotor.hpp"
 #include "quadtwist/reference/reference.hpp"
+#include "quadtwist/sensors/sensors.hpp"
+#include "quadtwist/wind/wind.hpp"
 
 namespace quadtwist {
 
@@ -54,6 +57,10 @@ struct Scenario {
   ControllerParams controller;
   MetricsParams metrics;
   std::int64_t decimation = 1;  ///< log every n-th sample
+  std::uint64_t seed = 1;       ///< every stochastic term draws from it (SPEC §14)
+  WindParams wind;              ///< SPEC §6.1; default: no wind
+  ActuatorParams actuators;     ///< SPEC §12; default: ideal (U_k reaches the plant)
+  SensorParams sensors;         ///< SPEC §13; default: ideal (the controller sees X_k)
 
   /// N = round(duration / Ts) (SPEC §5).
   [[nodiscard]] std::int64_t samples() const {

@@ -6,6 +6,11 @@
 //   5. log row k (every `decimation`-th sample; metrics take every sample)
 //   6. integrate the plant over [t_k, t_k + Ts] with U_k held (RK4, `substeps` steps)
 //   7. update every controller state by forward Euler with Ts
+// With the layers of SPEC §6.1, §12 and §13 on, the same order reads:
+//   1. X_k, the wind w_k and the measurement Y_k (steps 2–4 use Y_k in place of X_k)
+//   4b. the allocation turns U_k into rotor thrust commands
+//   6. on each substep the motors advance and the plant integrates with U_act and w_k held
+// Metrics use the true X_k.
 // N = round(duration/Ts) samples, rows k = 0 … N−1; X_N and the gains after the last
 // update go to the summary only. Divergence (SPEC §7): non-finite state or input,
 // ‖e_p‖ > 1e3 m, or |angle| > 10 rad; the run stops at that sample, which is not logged.
@@ -20,12 +25,31 @@
 
 namespace quadtwist {
 
-/// Receives the logged rows. Implementations live at the edge (io); `on_row` is called
-/// from the sample loop.
+/// The realistic-world quantities of sample k (SPEC §7); each group is meaningful only when
+/// its layer is on.
+struct LayerRow {
+  bool wind_on = false, rotors_on = false, sensors_on = false;
+  Vec3 wind = Vec3::Zero();          ///< w_k [m/s]
+  Vec4 rotor_thrust = Vec4::Zero();  ///< actual rotor thrusts f1..f4 at t_k [N]
+  Vec4 u_alloc = Vec4::Zero();       ///< U_alloc = B f, what the allocation can deliver
+  Vec4 u_act = Vec4::Zero();         ///< the actual wrench at t_k
+  Vec12 measured = Vec12::Zero();    ///< Y_k, what the controller saw
+};
+
+/// Which layer groups a scenario turns on (they decide the extra CSV columns).
+[[nodiscard]] LayerRow layers_of(const Scenario& sc) noexcept;
+
+/// Receives the logged rows. Implementations live at the edge (io); they are called from
+/// the sample loop.
 class RowSink {
  public:
   virtual ~RowSink() = default;
   virtual void on_row(std::int64_t k, double t, const Vec12& x, const ControlOutput& c) = 0;
+  /// With the layers (SPEC §7); by default the layer quantities are ignored.
+  virtual void on_sample(std::int64_t k, double t, const Vec12& x, const ControlOutput& c,
+                         const LayerRow& /*layers*/) {
+    on_row(k, t, x, c);
+  }
 };
 
 enum class RunStatus { kOk, kDiverged };
@@ -40,6 +64,7 @@ struct RunResult {
   RunMetrics metrics;
   EventCounts events;
   bool has_surface = true, has_gains = true;
+  LayerRow layers;  ///< which layers were on (the values are those of the last sample)
 };
 
 /// Called about every 2^16 RK4 steps with the fraction of samples done and t_k.

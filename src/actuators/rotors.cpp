@@ -1,0 +1,137 @@
+#include "quadtwist/actuators/rotors.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace quadtwist {
+
+Mixer::Mixer(RotorLayout layout, double arm, double yaw_coefficient) noexcept
+    : layout_(layout), c_(yaw_coefficient) {
+  if (layout == RotorLayout::kX) {
+    a_ = arm / std::sqrt(2.0);
+    // f1 = (u1 + u2/a − u3/a + u4/c)/4, f2 = (u1 − u2/a − u3/a − u4/c)/4,
+    // f3 = (u1 − u2/a + u3/a + u4/c)/4, f4 = (u1 + u2/a + u3/a − u4/c)/4.
+    const double r = 1.0 / (4.0 * a_);
+    vt_ << 0.25, 0.25, 0.25, 0.25;
+    vr_ << r, -r, -r, r;
+    vp_ << -r, -r, r, r;
+  } else {
+    a_ = arm;
+    // f1 = (u1 + u4/c)/4 − u3/(2l), f2 = (u1 − u4/c)/4 + u2/(2l),
+    // f3 = (u1 + u4/c)/4 + u3/(2l), f4 = (u1 − u4/c)/4 − u2/(2l).
+    const double r = 1.0 / (2.0 * a_);
+    vt_ << 0.25, 0.25, 0.25, 0.25;
+    vr_ << 0.0, r, 0.0, -r;
+    vp_ << -r, 0.0, r, 0.0;
+  }
+  const double y = 1.0 / (4.0 * c_);
+  vy_ << y, -y, y, -y;
+}
+
+Vec4 Mixer::wrench(const Vec4& f) const noexcept {
+  Vec4 u;
+  u[0] = f[0] + f[1] + f[2] + f[3];
+  if (layout_ == RotorLayout::kX) {
+    u[1] = a_ * (f[0] - f[1] - f[2] + f[3]);
+    u[2] = a_ * (-f[0] - f[1] + f[2] + f[3]);
+  } else {
+    u[1] = a_ * (f[1] - f[3]);
+    u[2] = a_ * (f[2] - f[0]);
+  }
+  u[3] = c_ * (f[0] - f[1] + f[2] - f[3]);
+  return u;
+}
+
+Vec4 Mixer::thrusts(const Vec4& u) const noexcept {
+  return vt_ * u[0] + vr_ * u[1] + vp_ * u[2] + vy_ * u[3];
+}
+
+double desaturation_gain(const Vec4& f, const Vec4& v, double f_min, double f_max) noexcept {
+  const double vmax = v.cwiseAbs().maxCoeff();
+  double k_min = 0.0, k_max = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    if (!(std::abs(v[i]) >= 0.2 * vmax) || v[i] == 0.0) continue;
+    double k = 0.0;
+    if (f[i] < f_min) {
+      k = (f_min - f[i]) / v[i];
+    } else if (f[i] > f_max) {
+      k = (f_max - f[i]) / v[i];
+    } else {
+      continue;
+    }
+    k_min = std::min(k_min, k);
+    k_max = std::max(k_max, k);
+  }
+  return k_min + k_max;  // min(0, min k) + max(0, max k)
+}
+
+void desaturate(Vec4& f, const Vec4& v, double f_min, double f_max, bool reduce_only) noexcept {
+  const double k = desaturation_gain(f, v, f_min, f_max);
+  if (reduce_only && k > 0.0) return;
+  f += k * v;
+  f += 0.5 * desaturation_gain(f, v, f_min, f_max) * v;
+}
+
+namespace {
+Vec4 clipped(const Vec4& f, double f_min, double f_max) noexcept {
+  return f.cwiseMax(f_min).cwiseMin(f_max);
+}
+}  // namespace
+
+Vec4 allocate_clip(const Mixer& b, const Vec4& u, double f_min, double f_max) noexcept {
+  return clipped(b.thrusts(u), f_min, f_max);
+}
+
+Vec4 allocate_px4(const Mixer& b, const Vec4& u, double f_min, double f_max) noexcept {
+  Vec4 f = b.thrusts(Vec4(u[0], u[1], u[2], 0.0));
+  desaturate(f, b.v_thrust(), f_min, f_max, true);
+  desaturate(f, b.v_roll(), f_min, f_max, false);
+  desaturate(f, b.v_pitch(), f_min, f_max, false);
+  f += b.v_yaw() * u[3];
+  desaturate(f, b.v_yaw(), f_min, f_max + 0.15 * (f_max - f_min), false);
+  desaturate(f, b.v_thrust(), f_min, f_max, true);
+  return clipped(f, f_min, f_max);
+}
+
+Rotors::Rotors(const ActuatorParams& p) noexcept
+    : p_(p),
+      mixer_(p.layout, p.arm, p.yaw_coefficient),
+      f_min_(p.thrust_min()),
+      f_max_(p.thrust_max()) {}
+
+const Allocation& Rotors::command(const Vec4& u) noexcept {
+  const Vec4 raw = mixer_.thrusts(u);
+  alloc_.saturated = (raw.array() < f_min_).any() || (raw.array() > f_max_).any();
+  alloc_.thrust = p_.allocation == AllocationMethod::kClip
+                      ? clipped(raw, f_min_, f_max_)
+                      : allocate_px4(mixer_, u, f_min_, f_max_);
+  alloc_.wrench = mixer_.wrench(alloc_.thrust);
+  for (int i = 0; i < 4; ++i) omega_cmd_[i] = std::sqrt(alloc_.thrust[i] / p_.thrust_coefficient);
+  if (!started_) {  // SPEC §12: no spin-up transient
+    omega_ = omega_cmd_;
+    started_ = true;
+    update_actual();
+  }
+  return alloc_;
+}
+
+void Rotors::update_actual() noexcept {
+  for (int i = 0; i < 4; ++i) f_act_[i] = p_.thrust_coefficient * omega_[i] * omega_[i];
+  u_act_ = mixer_.wrench(f_act_);
+}
+
+const Vec4& Rotors::advance(double h) noexcept {
+  if (p_.time_constant > 0.0) {
+    if (h != last_h_) {
+      decay_h_ = std::exp(-h / p_.time_constant);
+      last_h_ = h;
+    }
+    omega_ = omega_cmd_ + (omega_ - omega_cmd_) * decay_h_;
+  } else {
+    omega_ = omega_cmd_;
+  }
+  update_actual();
+  return u_act_;
+}
+
+}  // namespace quadtwist

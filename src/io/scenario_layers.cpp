@@ -1,0 +1,270 @@
+#include "scenario_layers.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+
+namespace quadtwist::detail {
+
+namespace {
+
+std::string num(double v) { return fmt::format("{}", v); }
+std::string list3(const Vec3& v) {
+  return fmt::format("[{}, {}, {}]", num(v[0]), num(v[1]), num(v[2]));
+}
+std::string opt(const std::optional<double>& v) { return v ? num(*v) : std::string("null"); }
+
+/// A number that must be ≥ 0 (`strict`: > 0).
+double read_nonneg(const Reader& r, const YAML::Node& n, const std::string& key, bool strict) {
+  const double v = r.number(n, key);
+  if (strict) {
+    positive(r, key, v);
+  } else {
+    non_negative(r, key, v);
+  }
+  return v;
+}
+
+}  // namespace
+
+void read_seed(const Reader& r, const YAML::Node& n, Scenario& sc) {
+  // SPEC §14: an unsigned 64-bit integer. Digits only: no sign, no fraction, no exponent.
+  if (!n.IsScalar()) {
+    r.fail("seed", fmt::format("expected a non-negative integer, got {}", describe_node(n)));
+  }
+  const std::string& s = n.Scalar();
+  std::uint64_t v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || s[0] == '+' || s[0] == '-' || ec == std::errc::invalid_argument ||
+      end != s.data() + s.size()) {
+    r.fail("seed", fmt::format("must be a non-negative integer, got {}", describe_node(n)));
+  }
+  if (ec == std::errc::result_out_of_range) {
+    r.fail("seed", fmt::format("must be at most 2^64 - 1, got {}", describe_node(n)));
+  }
+  sc.seed = v;
+}
+
+void read_wind(const Reader& r, const YAML::Node& n, Scenario& sc) {
+  r.check_keys(n, "wind", {"mean", "gusts", "turbulence"});
+  WindParams& w = sc.wind;
+  if (auto v = n["mean"]) w.mean = r.vec<3>(v, "wind.mean", false, "x, y, z in m/s");
+  if (auto g = n["gusts"]) {
+    w.gusts.clear();  // SPEC §9: lists replace
+    if (!g.IsNull()) {
+      if (!g.IsSequence()) {
+        r.fail("wind.gusts", fmt::format("expected a list of gusts, got {}", describe_node(g)));
+      }
+      for (std::size_t i = 0; i < g.size(); ++i) {
+        const std::string path = fmt::format("wind.gusts[{}]", i);
+        const YAML::Node e = g[i];
+        r.check_keys(e, path, {"t_start", "rise", "hold", "fall", "amplitude"});
+        GustParams gp;
+        if (auto v = e["t_start"]) gp.t_start = r.number(v, path + ".t_start");
+        if (auto v = e["rise"]) gp.rise = read_nonneg(r, v, path + ".rise", true);
+        if (auto v = e["hold"]) gp.hold = read_nonneg(r, v, path + ".hold", false);
+        if (auto v = e["fall"]) gp.fall = read_nonneg(r, v, path + ".fall", true);
+        if (auto v = e["amplitude"]) {
+          gp.amplitude = r.vec<3>(v, path + ".amplitude", false, "x, y, z in m/s");
+        }
+        w.gusts.push_back(gp);
+      }
+    }
+  }
+  if (auto t = n["turbulence"]) {
+    const std::string path = "wind.turbulence";
+    r.check_keys(t, path, {"model", "w20", "altitude", "airspeed", "heading"});
+    TurbulenceParams& tp = w.turbulence;
+    if (auto v = t["model"]) {
+      const std::string m = r.string(v, path + ".model");
+      if (m == "none") {
+        tp.model = TurbulenceModel::kNone;
+      } else if (m == "dryden") {
+        tp.model = TurbulenceModel::kDryden;
+      } else {
+        r.fail(path + ".model",
+               fmt::format("unknown turbulence model '{}' (allowed: none, dryden)", m));
+      }
+    }
+    if (auto v = t["w20"]) tp.w20 = read_nonneg(r, v, path + ".w20", false);
+    if (auto v = t["altitude"]) tp.altitude = read_nonneg(r, v, path + ".altitude", false);
+    if (auto v = t["airspeed"]) {
+      tp.airspeed.reset();
+      if (!v.IsNull()) tp.airspeed = read_nonneg(r, v, path + ".airspeed", true);
+    }
+    if (auto v = t["heading"]) {
+      tp.heading.reset();
+      if (!v.IsNull()) tp.heading = r.number(v, path + ".heading");
+    }
+  }
+}
+
+void read_actuators(const Reader& r, const YAML::Node& n, Scenario& sc) {
+  const std::string path = "actuators";
+  r.check_keys(n, path,
+               {"model", "layout", "arm", "thrust_coefficient", "yaw_coefficient", "speed_min",
+                "speed_max", "time_constant", "allocation"});
+  ActuatorParams& a = sc.actuators;
+  if (auto v = n["model"]) {
+    const std::string m = r.string(v, path + ".model");
+    if (m == "ideal") {
+      a.model = ActuatorModel::kIdeal;
+    } else if (m == "rotors") {
+      a.model = ActuatorModel::kRotors;
+    } else {
+      r.fail(path + ".model",
+             fmt::format("unknown actuator model '{}' (allowed: ideal, rotors)", m));
+    }
+  }
+  if (auto v = n["layout"]) {
+    const std::string l = r.string(v, path + ".layout");
+    if (l == "x") {
+      a.layout = RotorLayout::kX;
+    } else if (l == "plus") {
+      a.layout = RotorLayout::kPlus;
+    } else {
+      r.fail(path + ".layout", fmt::format("unknown rotor layout '{}' (allowed: x, plus)", l));
+    }
+  }
+  if (auto v = n["allocation"]) {
+    const std::string m = r.string(v, path + ".allocation");
+    if (m == "clip") {
+      a.allocation = AllocationMethod::kClip;
+    } else if (m == "px4") {
+      a.allocation = AllocationMethod::kPx4;
+    } else {
+      r.fail(path + ".allocation", fmt::format("unknown allocation '{}' (allowed: clip, px4)", m));
+    }
+  }
+  if (auto v = n["arm"]) a.arm = read_nonneg(r, v, path + ".arm", true);
+  if (auto v = n["thrust_coefficient"]) {
+    a.thrust_coefficient = read_nonneg(r, v, path + ".thrust_coefficient", true);
+  }
+  if (auto v = n["yaw_coefficient"]) {
+    a.yaw_coefficient = read_nonneg(r, v, path + ".yaw_coefficient", true);
+  }
+  if (auto v = n["speed_min"]) a.speed_min = read_nonneg(r, v, path + ".speed_min", false);
+  if (auto v = n["speed_max"]) a.speed_max = read_nonneg(r, v, path + ".speed_max", true);
+  if (auto v = n["time_constant"]) {
+    a.time_constant = read_nonneg(r, v, path + ".time_constant", false);
+  }
+  if (!(a.speed_max > a.speed_min)) {
+    r.fail_related(
+        path + ".speed_max", {path + ".speed_max", path + ".speed_min"},
+        fmt::format("must be greater than speed_min ({} <= {})", a.speed_max, a.speed_min));
+  }
+}
+
+void read_sensors(const Reader& r, const YAML::Node& n, Scenario& sc) {
+  const std::string path = "sensors";
+  r.check_keys(n, path, {"model", "position", "velocity", "attitude", "rates"});
+  SensorParams& s = sc.sensors;
+  if (auto v = n["model"]) {
+    const std::string m = r.string(v, path + ".model");
+    if (m == "ideal") {
+      s.model = SensorModel::kIdeal;
+    } else if (m == "noisy") {
+      s.model = SensorModel::kNoisy;
+    } else {
+      r.fail(path + ".model", fmt::format("unknown sensor model '{}' (allowed: ideal, noisy)", m));
+    }
+  }
+  struct Ch {
+    const char* name;
+    SensorChannel* c;
+  };
+  for (const Ch& ch : {Ch{"position", &s.position}, Ch{"velocity", &s.velocity},
+                       Ch{"attitude", &s.attitude}, Ch{"rates", &s.rates}}) {
+    const YAML::Node c = n[ch.name];
+    if (!c) continue;
+    const std::string cp = Reader::sub(path, ch.name);
+    r.check_keys(c, cp, {"std", "bias", "rate", "delay"});
+    if (auto v = c["std"]) ch.c->std = read_nonneg(r, v, cp + ".std", false);
+    if (auto v = c["bias"]) ch.c->bias = read_nonneg(r, v, cp + ".bias", false);
+    if (auto v = c["rate"]) ch.c->rate = read_nonneg(r, v, cp + ".rate", true);
+    if (auto v = c["delay"]) ch.c->delay = read_nonneg(r, v, cp + ".delay", false);
+  }
+}
+
+void validate_layers(const Reader& r, const Scenario& sc) {
+  if (sc.actuators.model == ActuatorModel::kRotors && sc.coupling == Coupling::kNone) {
+    r.fail_related("actuators.model", {"actuators.model", "vehicle.coupling"},
+                   "rotors need vehicle.coupling: attitude (with coupling: none the plant takes "
+                   "the position controller's force, which no rotor can deliver)");
+  }
+  // SPEC §13: n_s = 1/(rate·Ts) an integer ≥ 1, n_d = delay/Ts an integer ≥ 0. Checked only
+  // with model: noisy (the ideal sensors ignore them, so any sample_time stays valid).
+  if (sc.sensors.model != SensorModel::kNoisy) return;
+  const double ts = sc.sample_time;
+  struct Ch {
+    const char* name;
+    const SensorChannel* c;
+  };
+  for (const Ch& ch : {Ch{"position", &sc.sensors.position}, Ch{"velocity", &sc.sensors.velocity},
+                       Ch{"attitude", &sc.sensors.attitude}, Ch{"rates", &sc.sensors.rates}}) {
+    const std::string cp = fmt::format("sensors.{}", ch.name);
+    const double ns = 1.0 / (ch.c->rate * ts);
+    const double ns_round = std::round(ns);
+    if (!(ns_round >= 1.0) || std::abs(ns - ns_round) > 1e-9 * ns_round) {
+      r.fail_related(
+          cp + ".rate", {cp + ".rate", "sample_time", "sensors.model"},
+          fmt::format("{} Hz does not divide the sample rate 1/{} s = {} Hz (1/(rate·Ts) "
+                      "= {:.6g} must be an integer >= 1)",
+                      ch.c->rate, ts, 1.0 / ts, ns));
+    }
+    const double nd = ch.c->delay / ts;
+    const double nd_round = std::round(nd);
+    if (std::abs(nd - nd_round) > 1e-9 * std::max(1.0, nd_round) || nd_round > 1e9) {
+      r.fail_related(
+          cp + ".delay", {cp + ".delay", "sample_time", "sensors.model"},
+          fmt::format("{} s is not a multiple of the sample time {} s", ch.c->delay, ts));
+    }
+  }
+}
+
+std::string layers_yaml(const Scenario& sc) {
+  std::string y;
+  auto line = [&y](const std::string& s) { y += s + "\n"; };
+  line(fmt::format("seed: {}", sc.seed));
+  const WindParams& w = sc.wind;
+  line("wind:");
+  line("  mean: " + list3(w.mean));
+  if (w.gusts.empty()) {
+    line("  gusts: []");
+  } else {
+    line("  gusts:");
+    for (const GustParams& g : w.gusts) {
+      line(fmt::format("    - {{t_start: {}, rise: {}, hold: {}, fall: {}, amplitude: {}}}",
+                       num(g.t_start), num(g.rise), num(g.hold), num(g.fall), list3(g.amplitude)));
+    }
+  }
+  const TurbulenceParams& t = w.turbulence;
+  line(fmt::format("  turbulence: {{model: {}, w20: {}, altitude: {}, airspeed: {}, heading: {}}}",
+                   t.model == TurbulenceModel::kDryden ? "dryden" : "none", num(t.w20),
+                   num(t.altitude), opt(t.airspeed), opt(t.heading)));
+  const ActuatorParams& a = sc.actuators;
+  line("actuators:");
+  line(fmt::format("  model: {}", a.model == ActuatorModel::kRotors ? "rotors" : "ideal"));
+  line(fmt::format("  layout: {}", a.layout == RotorLayout::kX ? "x" : "plus"));
+  line("  arm: " + num(a.arm));
+  line("  thrust_coefficient: " + num(a.thrust_coefficient));
+  line("  yaw_coefficient: " + num(a.yaw_coefficient));
+  line("  speed_min: " + num(a.speed_min));
+  line("  speed_max: " + num(a.speed_max));
+  line("  time_constant: " + num(a.time_constant));
+  line(fmt::format("  allocation: {}", a.allocation == AllocationMethod::kPx4 ? "px4" : "clip"));
+  const SensorParams& s = sc.sensors;
+  line("sensors:");
+  line(fmt::format("  model: {}", s.model == SensorModel::kNoisy ? "noisy" : "ideal"));
+  auto ch = [&](const char* name, const SensorChannel& c) {
+    line(fmt::format("  {}: {{std: {}, bias: {}, rate: {}, delay: {}}}", name, num(c.std),
+                     num(c.bias), num(c.rate), num(c.delay)));
+  };
+  ch("position", s.position);
+  ch("velocity", s.velocity);
+  ch("attitude", s.attitude);
+  ch("rates", s.rates);
+  return y;
+}
+
+}  // namespace quadtwist::detail

@@ -1,0 +1,21 @@
+// quadtwist — internal: the realistic-world sections of a scenario file (SPEC §6.1 wind,
+// §12 actuators, §13 sensors, §14 seed): reading, cross-key validation and printing.
+#pragma once
+
+#include <string>
+
+#include "reader.hpp"
+
+namespace quadtwist::detail {
+
+void read_seed(const Reader& r, const YAML::Node& n, Scenario& sc);
+void read_wind(const Reader& r, const YAML::Node& n, Scenario& sc);
+void read_actuators(const Reader& r, const YAML::Node& n, Scenario& sc);
+void read_sensors(const Reader& r, const YAML::Node& n, Scenario& sc);
+/// Checks that need several sections (rotors need coupling: attitude; sensor rates and
+/// delays against sample_time). Called after every section is read.
+void validate_layers(const Reader& r, const Scenario& sc);
+/// `seed:`, `wind:`, `actuators:` and `sensors:` as YAML lines (every key, re-runnable).
+[[nodiscard]] std::string layers_yaml(const Scenario& sc);
+
+}  // namespace quadtwist::detail

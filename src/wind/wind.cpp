@@ -1,0 +1,157 @@
+#include "quadtwist/wind/wind.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "quadtwist/random/streams.hpp"
+
+namespace quadtwist {
+
+double gust_shape(double tau, double rise, double hold, double fall) noexcept {
+  // SPEC §6.1: 1-cosine rise, hold, 1-cosine fall.
+  constexpr double pi = std::numbers::pi;
+  if (tau < 0.0) return 0.0;
+  if (tau < rise) return (1.0 - std::cos(pi * tau / rise)) / 2.0;
+  if (tau < rise + hold) return 1.0;
+  const double tf = tau - rise - hold;
+  if (tf < fall) return (1.0 + std::cos(pi * tf / fall)) / 2.0;
+  return 0.0;
+}
+
+DrydenScales dryden_scales(const TurbulenceParams& p, const Vec3& mean) noexcept {
+  constexpr double kFt = 0.3048;
+  DrydenScales s;
+  // SPEC §6.1: h in ft, clamped below at 10 ft.
+  const double h = std::max(p.altitude / kFt, 10.0);
+  const double q = 0.177 + 0.000823 * h;
+  s.length_w = h * kFt;
+  s.length_u = h / std::pow(q, 1.2) * kFt;
+  s.length_v = s.length_u;
+  s.sigma_w = 0.1 * p.w20;
+  s.sigma_u = s.sigma_w / std::pow(q, 0.4);
+  s.sigma_v = s.sigma_u;
+  s.airspeed = p.airspeed ? *p.airspeed : std::max(mean.norm(), 1.0);
+  s.tau_u = s.length_u / s.airspeed;
+  s.tau_v = s.length_v / s.airspeed;
+  s.tau_w = s.length_w / s.airspeed;
+  if (p.heading) {
+    s.heading = *p.heading;
+  } else {
+    s.heading = (mean[0] == 0.0 && mean[1] == 0.0) ? 0.0 : std::atan2(mean[1], mean[0]);
+  }
+  return s;
+}
+
+namespace {
+
+/// Σ_{m≥3} c_m y^m with c_m = −(−2)^m (m−1)(m−2)/(2 m!): 1 − e^(−2y)(1 + 2y + 2y²).
+/// Σ_{m≥1} d_m y^m with d_m = −(−2)^m (m² + m + 2)/(2 m!): 1 − e^(−2y)(1 − 2y + 2y²).
+void qd_brackets(double y, double& g11, double& g22) noexcept {
+  if (y > 0.25) {
+    const double e = std::exp(-2.0 * y);
+    g11 = 1.0 - e * (1.0 + 2.0 * y + 2.0 * y * y);
+    g22 = 1.0 - e * (1.0 - 2.0 * y + 2.0 * y * y);
+    return;
+  }
+  // Power series (terms fall like (2y)^m/m!): 30 terms reach rounding for y ≤ 0.25.
+  double p = 1.0;  // (−2y)^m / m!
+  g11 = 0.0;
+  g22 = 0.0;
+  for (int m = 1; m <= 30; ++m) {
+    p *= -2.0 * y / m;
+    const double md = m;
+    g22 -= p * (md * md + md + 2.0) / 2.0;
+    if (m >= 3) g11 -= p * (md - 1.0) * (md - 2.0) / 2.0;
+  }
+}
+
+}  // namespace
+
+Vec3 dryden_qd(double beta, double ts) noexcept {
+  const double y = beta * ts;
+  double g11 = 0, g22 = 0;
+  qd_brackets(y, g11, g22);
+  // Q11 = [1 − e^(−2y)(1 + 2y + 2y²)]/(4β³), Q12 = e^(−2y) Ts²/2, Q22 = [1 − e^(−2y)(1 − 2y +
+  // 2y²)]/(4β)
+  return Vec3(g11 / (4.0 * beta * beta * beta), std::exp(-2.0 * y) * ts * ts / 2.0,
+              g22 / (4.0 * beta));
+}
+
+DrydenTurbulence::Second DrydenTurbulence::make_second(double sigma, double tau,
+                                                       double ts) noexcept {
+  Second c;
+  const double beta = 1.0 / tau;
+  const double e = std::exp(-beta * ts);
+  c.phi11 = e * (1.0 + beta * ts);
+  c.phi12 = e * ts;
+  c.phi21 = -e * beta * beta * ts;
+  c.phi22 = e * (1.0 - beta * ts);
+  const Vec3 q = dryden_qd(beta, ts);
+  c.l11 = std::sqrt(q[0]);
+  c.l21 = c.l11 > 0.0 ? q[1] / c.l11 : 0.0;
+  c.l22 = std::sqrt(std::max(q[2] - c.l21 * c.l21, 0.0));
+  c.p11 = std::sqrt(1.0 / (4.0 * beta * beta * beta));
+  c.p22 = std::sqrt(1.0 / (4.0 * beta));
+  const double g = sigma * std::sqrt(tau);
+  c.c1 = g * beta * beta;
+  c.c2 = g * std::sqrt(3.0) * beta;
+  return c;
+}
+
+DrydenTurbulence::DrydenTurbulence(const TurbulenceParams& p, const Vec3& mean, double ts,
+                                   std::uint64_t seed) noexcept
+    : sc_(dryden_scales(p, mean)), seed_(seed) {
+  a_u_ = std::exp(-ts / sc_.tau_u);
+  s_u_ = sc_.sigma_u * std::sqrt(-std::expm1(-2.0 * ts / sc_.tau_u));  // σ_u √(1 − a²)
+  v_ = make_second(sc_.sigma_v, sc_.tau_v, ts);
+  w_ = make_second(sc_.sigma_w, sc_.tau_w, ts);
+  ch_ = std::cos(sc_.heading);
+  sh_ = std::sin(sc_.heading);
+}
+
+Vec3 DrydenTurbulence::sample(std::int64_t k) noexcept {
+  using random::Stream;
+  const auto kk = static_cast<std::uint64_t>(k);
+  const double nu = random::normals2(seed_, kk, Stream::kTurbulenceU)[0];
+  const auto nv = random::normals2(seed_, kk, Stream::kTurbulenceV);
+  const auto nw = random::normals2(seed_, kk, Stream::kTurbulenceW);
+  auto step = [](Second& c, const std::array<double, 2>& n, bool first) {
+    if (first) {  // ξ_0 ~ N(0, P∞)
+      c.xi1 = c.p11 * n[0];
+      c.xi2 = c.p22 * n[1];
+      return;
+    }
+    const double x1 = c.phi11 * c.xi1 + c.phi12 * c.xi2 + c.l11 * n[0];
+    const double x2 = c.phi21 * c.xi1 + c.phi22 * c.xi2 + (c.l21 * n[0] + c.l22 * n[1]);
+    c.xi1 = x1;
+    c.xi2 = x2;
+  };
+  if (k == 0) {
+    x_u_ = sc_.sigma_u * nu;  // x_0 ~ N(0, σ_u²)
+  } else {
+    x_u_ = a_u_ * x_u_ + s_u_ * nu;
+  }
+  step(v_, nv, k == 0);
+  step(w_, nw, k == 0);
+  const double u = x_u_;
+  const double v = v_.c1 * v_.xi1 + v_.c2 * v_.xi2;
+  const double w = w_.c1 * w_.xi1 + w_.c2 * w_.xi2;
+  // Longitudinal and lateral rotated by the heading into x, y (SPEC §6.1).
+  return Vec3(u * ch_ - v * sh_, u * sh_ + v * ch_, w);
+}
+
+WindField::WindField(const WindParams& p, double ts, std::uint64_t seed)
+    : p_(p), active_(p.active()) {
+  if (p.turbulence.model == TurbulenceModel::kDryden) turb_.emplace(p.turbulence, p.mean, ts, seed);
+}
+
+Vec3 WindField::sample(std::int64_t k, double t) noexcept {
+  Vec3 w = p_.mean;
+  for (const GustParams& g : p_.gusts) {
+    w += g.amplitude * gust_shape(t - g.t_start, g.rise, g.hold, g.fall);
+  }
+  if (turb_) w += turb_->sample(k);
+  return w;
+}
+
+}  // namespace quadtwist
