@@ -1,6 +1,6 @@
+// The simulator's controllers: the embeddable cascade (embedded/law.hpp, SPEC §19) in
+// double behind the Controller interface (SPEC §4, §5 steps 2–4 and 7).
 #include "quadtwist/control/controller.hpp"
-
-#include "quadtwist/control/laws.hpp"
 
 namespace quadtwist {
 
@@ -20,87 +20,123 @@ std::string_view to_string(ControllerType t) noexcept {
 
 namespace {
 
-/// The Fig. 2 cascade around a per-axis law (SPEC §4.1–§4.2, §5 steps 2–4 and 7).
-template <class Law>
+void copy6(const Vec6& from, double (&to)[kNumAxes]) noexcept {
+  for (int i = 0; i < kNumAxes; ++i) to[i] = from[i];
+}
+
+embedded::ControllerType to_embedded(ControllerType t) noexcept {
+  switch (t) {
+    case ControllerType::kStsmc:
+      return embedded::ControllerType::kStsmc;
+    case ControllerType::kSmc:
+      return embedded::ControllerType::kSmc;
+    case ControllerType::kPid:
+      return embedded::ControllerType::kPid;
+    case ControllerType::kAstsmc:
+      break;
+  }
+  return embedded::ControllerType::kAstsmc;
+}
+
+/// Eigen in, Eigen out around embedded::Cascade<double>; the arithmetic is all the core's.
 class CascadeController final : public Controller {
  public:
-  explicit CascadeController(const ControllerParams& p)
-      : p_(p), law_(p), filter_(p.command_filter) {}
+  explicit CascadeController(const ControllerParams& p) noexcept : core_(to_embedded(p)) {}
 
-  void reset() noexcept override {
-    law_.reset();
-    filter_.reset();
-    events_ = {};
-  }
+  void reset() noexcept override { core_.reset(); }
 
   void compute(double /*t*/, const Vec12& x, const ReferenceSample& r,
                ControlOutput& out) noexcept override {
-    const VehicleParams& m = p_.model;
-    // Step 2 — position loop: u_p = m (P̈_d + (k_f/m) V − G + v), G = (0, 0, −g) (eq. 10, 12).
-    Vec3 u_p;
-    for (int i = 0; i < 3; ++i) {
-      const double e = x[i] - r.pos[i];       // eq. (6)
-      const double de = x[6 + i] - r.vel[i];  // eq. (7)
-      const double v = law_.axis(i, e, de);
-      const double h = (m.drag / m.mass) * x[6 + i] + (i == 2 ? m.gravity : 0.0);
-      u_p[i] = m.mass * (r.acc[i] + h + v);
-    }
-    // Step 3 — eq. (2) and the command filter (SPEC §4.2).
-    const AttitudeCommand cmd = attitude_command(u_p, r.psi, p_.thrust_floor, p_.max_tilt, events_);
-    filter_.set_input(Vec2(cmd.phi, cmd.theta));
-    const Vec2& th_d = filter_.value();
-    const Vec2& dth_d = filter_.rate();
-    const Vec2& ddth_d = filter_.accel();
-    // Step 4 — attitude loop: τ = J (Θ̈_d + J⁻¹(Ω × JΩ) + J⁻¹ k_r Ω + v) (eq. 10, 12).
-    const Vec3 omega = x.segment<3>(9);
-    const Vec3& jd = m.inertia;
-    const Vec3 gyro = omega.cross(Vec3(jd[0] * omega[0], jd[1] * omega[1], jd[2] * omega[2]));
-    const double att_d[3] = {th_d[0], th_d[1], r.psi};
-    const double datt_d[3] = {dth_d[0], dth_d[1], r.dpsi};
-    const double ddatt_d[3] = {ddth_d[0], ddth_d[1], r.ddpsi};
-    Vec3 tau;
+    double xs[embedded::kStateSize];
+    for (int i = 0; i < embedded::kStateSize; ++i) xs[i] = x[i];
+    embedded::Reference<double> ref;
     for (int j = 0; j < 3; ++j) {
-      const int i = 3 + j;
-      const double e = x[i] - att_d[j];
-      const double de = x[6 + i] - datt_d[j];
-      const double v = law_.axis(i, e, de);
-      const double h = (gyro[j] + m.rot_drag * omega[j]) / jd[j];
-      tau[j] = jd[j] * (ddatt_d[j] + h + v);
+      ref.pos[j] = r.pos[j];
+      ref.vel[j] = r.vel[j];
+      ref.acc[j] = r.acc[j];
     }
-    out.input.u1 = cmd.u1;
-    out.input.torque = tau;
-    out.input.force = cmd.force;
-    out.phi_raw = cmd.phi;
-    out.theta_raw = cmd.theta;
-    out.desired << r.pos, th_d[0], th_d[1], r.psi;
-    out.desired_rate << r.vel, dth_d[0], dth_d[1], r.dpsi;
-    out.s = law_.s();
-    out.lambda1 = law_.lambda1();
-    out.lambda2 = law_.lambda2();
+    ref.psi = r.psi;
+    ref.dpsi = r.dpsi;
+    ref.ddpsi = r.ddpsi;
+    embedded::Output<double> o;
+    core_.compute(xs, ref, o);
+    out.input.u1 = o.u1;
+    for (int j = 0; j < 3; ++j) {
+      out.input.torque[j] = o.torque[j];
+      out.input.force[j] = o.force[j];
+    }
+    out.phi_raw = o.phi_raw;
+    out.theta_raw = o.theta_raw;
+    for (int i = 0; i < kNumAxes; ++i) {
+      out.desired[i] = o.desired[i];
+      out.desired_rate[i] = o.desired_rate[i];
+      out.s[i] = o.s[i];
+      out.lambda1[i] = o.lambda1[i];
+      out.lambda2[i] = o.lambda2[i];
+    }
   }
 
-  void advance(double ts) noexcept override {
-    law_.advance(ts);
-    filter_.advance(ts);
+  void advance(double ts) noexcept override { core_.advance(ts); }
+  [[nodiscard]] const EventCounts& events() const noexcept override { return core_.events(); }
+  [[nodiscard]] Vec6 lambda1() const noexcept override {
+    Vec6 l;
+    for (int i = 0; i < kNumAxes; ++i) l[i] = core_.law().lambda1()[i];
+    return l;
   }
-  [[nodiscard]] const EventCounts& events() const noexcept override { return events_; }
-  [[nodiscard]] Vec6 lambda1() const noexcept override { return law_.lambda1(); }
-  [[nodiscard]] Vec6 lambda2() const noexcept override { return law_.lambda2_now(); }
-  [[nodiscard]] bool has_surface() const noexcept override { return law_.has_surface(); }
-  [[nodiscard]] bool has_gains() const noexcept override { return law_.has_gains(); }
+  [[nodiscard]] Vec6 lambda2() const noexcept override {
+    Vec6 l;
+    for (int i = 0; i < kNumAxes; ++i) l[i] = core_.law().lambda2_now(i);
+    return l;
+  }
+  [[nodiscard]] bool has_surface() const noexcept override { return core_.law().has_surface(); }
+  [[nodiscard]] bool has_gains() const noexcept override { return core_.law().has_gains(); }
 
  private:
-  ControllerParams p_;
-  Law law_;
-  CommandFilter filter_;
-  EventCounts events_;
+  embedded::Cascade<double> core_;
 };
 
 }  // namespace
 
+embedded::Params<double> to_embedded(const ControllerParams& p) noexcept {
+  embedded::Params<double> e;
+  e.type = to_embedded(p.type);
+  e.model.mass = p.model.mass;
+  e.model.drag = p.model.drag;
+  e.model.rot_drag = p.model.rot_drag;
+  e.model.gravity = p.model.gravity;
+  for (int j = 0; j < 3; ++j) e.model.inertia[j] = p.model.inertia[j];
+  e.alpha1 = p.alpha1;
+  copy6(p.beta1, e.beta1);
+  copy6(p.beta2, e.beta2);
+  copy6(p.beta3, e.beta3);
+  copy6(p.omega1, e.omega1);
+  copy6(p.gamma1, e.gamma1);
+  copy6(p.chi, e.chi);
+  copy6(p.epsilon, e.epsilon);
+  copy6(p.lambda1_init, e.lambda1_init);
+  copy6(p.mu, e.mu);
+  e.adaptation = p.adaptation == Adaptation::kShtessel ? embedded::Adaptation::kShtessel
+                                                       : embedded::Adaptation::kPaper;
+  copy6(p.lambda1_min, e.lambda1_min);
+  copy6(p.eta, e.eta);
+  e.switching_form = p.switching_form == SwitchingForm::kLiteral
+                         ? embedded::SwitchingForm::kLiteral
+                         : embedded::SwitchingForm::kIntegral;
+  copy6(p.lambda1, e.lambda1);
+  copy6(p.lambda2, e.lambda2);
+  copy6(p.k, e.k);
+  copy6(p.boundary_layer, e.boundary_layer);
+  copy6(p.kp, e.kp);
+  copy6(p.ki, e.ki);
+  copy6(p.kd, e.kd);
+  e.command_filter = p.command_filter;
+  e.thrust_floor = p.thrust_floor;
+  e.max_tilt = p.max_tilt;
+  return e;
+}
+
 std::unique_ptr<Controller> make_controller(const ControllerParams& p) {
-  if (p.type == ControllerType::kPid) return std::make_unique<CascadeController<PidLaw>>(p);
-  return std::make_unique<CascadeController<SlidingLaw>>(p);
+  return std::make_unique<CascadeController>(p);
 }
 
 }  // namespace quadtwist

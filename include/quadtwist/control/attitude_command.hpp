@@ -8,21 +8,18 @@
 //   optional |φ_d|, |θ_d| ≤ max_tilt
 // Command filter per channel, state (p, q):  Θ_d = p, Θ̇_d = q,
 //   Θ̈_d = ωn² (r − p) − 2 ζ ωn q,   p(0) = r(0), q(0) = 0.
+//
+// The law itself is the embeddable one (embedded/law.hpp, SPEC §19); this header adapts it
+// to the simulator's Eigen types.
 #pragma once
 
-#include <cstdint>
-
+#include "quadtwist/embedded/law.hpp"
 #include "quadtwist/types.hpp"
 
 namespace quadtwist {
 
 /// How often eq. (2) had to be guarded (SPEC §4.2 / §7): one count per sample and event.
-struct EventCounts {
-  std::int64_t thrust_floor = 0;    ///< u_z floored
-  std::int64_t asin_clamp = 0;      ///< |asin argument| > 1 clamped
-  std::int64_t max_tilt_phi = 0;    ///< |φ_d| limited by max_tilt
-  std::int64_t max_tilt_theta = 0;  ///< |θ_d| limited by max_tilt
-};
+using EventCounts = embedded::EventCounts;
 
 struct AttitudeCommand {
   Vec3 force = Vec3::Zero();  ///< (u_x, u_y, u_z) after the floor [N]
@@ -36,39 +33,25 @@ struct AttitudeCommand {
 [[nodiscard]] AttitudeCommand attitude_command(const Vec3& u_p, double psi_d, double thrust_floor,
                                                double max_tilt, EventCounts& ev) noexcept;
 
-struct CommandFilterParams {
-  double omega_n = 50.0;  ///< ωn [rad/s]
-  double zeta = 1.0;      ///< ζ [-]
-};
+/// ωn [rad/s] and ζ [-] of the command filter.
+using CommandFilterParams = embedded::CommandFilterParams<double>;
 
 /// Two independent second-order filters (φ and θ channels), advanced by forward Euler
 /// (SPEC §5 step 7).
 class CommandFilter {
  public:
-  explicit CommandFilter(const CommandFilterParams& p = {}) noexcept : p_(p) {}
-  void reset() noexcept { initialized_ = false; }
+  explicit CommandFilter(const CommandFilterParams& p = {}) noexcept : f_(p) {}
+  void reset() noexcept { f_.reset(); }
   /// Sets the input r at the current sample; on the first call p = r, q = 0.
-  void set_input(const Vec2& r) noexcept {
-    if (!initialized_) {
-      pos_ = r;
-      vel_.setZero();
-      initialized_ = true;
-    }
-    acc_ = p_.omega_n * p_.omega_n * (r - pos_) - 2.0 * p_.zeta * p_.omega_n * vel_;
-  }
-  [[nodiscard]] const Vec2& value() const noexcept { return pos_; }
-  [[nodiscard]] const Vec2& rate() const noexcept { return vel_; }
-  [[nodiscard]] const Vec2& accel() const noexcept { return acc_; }
+  void set_input(const Vec2& r) noexcept { f_.set_input(r[0], r[1]); }
+  [[nodiscard]] Vec2 value() const noexcept { return {f_.value()[0], f_.value()[1]}; }
+  [[nodiscard]] Vec2 rate() const noexcept { return {f_.rate()[0], f_.rate()[1]}; }
+  [[nodiscard]] Vec2 accel() const noexcept { return {f_.accel()[0], f_.accel()[1]}; }
   /// (p, q) += Ts (q, q̇).
-  void advance(double ts) noexcept {
-    pos_ += ts * vel_;
-    vel_ += ts * acc_;
-  }
+  void advance(double ts) noexcept { f_.advance(ts); }
 
  private:
-  CommandFilterParams p_;
-  Vec2 pos_ = Vec2::Zero(), vel_ = Vec2::Zero(), acc_ = Vec2::Zero();
-  bool initialized_ = false;
+  embedded::CommandFilter<double> f_;
 };
 
 }  // namespace quadtwist

@@ -19,7 +19,9 @@
 //   pid (§4.6):      v = −Kp e − Kd ė − Ki ∫e
 //
 // The step (`compute` then `advance`) is noexcept and allocation-free; states are updated
-// by forward Euler in `advance` (SPEC §5 step 7).
+// by forward Euler in `advance` (SPEC §5 step 7). The law has one source, the embeddable
+// quadtwist::embedded::Cascade (embedded/law.hpp, SPEC §19); the Controller made here adapts
+// it to the simulator's Eigen types.
 #pragma once
 
 #include <memory>
@@ -109,19 +111,22 @@ class Controller {
 /// Builds the controller of `p.type`. Parameters must be valid (io validates them).
 [[nodiscard]] std::unique_ptr<Controller> make_controller(const ControllerParams& p);
 
+/// The same parameters as the embeddable law takes them (SPEC §19, embedded/law.hpp).
+[[nodiscard]] embedded::Params<double> to_embedded(const ControllerParams& p) noexcept;
+
 /// Surface acceleration A = β1 sig(e)^α1 + β2 sig(ė)^α2 + β3 e, α2 = 2α1/(1+α1) (eq. 9).
 [[nodiscard]] inline double surface_accel(double e, double de, double alpha1, double alpha2,
                                           double b1, double b2, double b3) noexcept {
-  return b1 * sig(e, alpha1) + b2 * sig(de, alpha2) + b3 * e;
+  return embedded::surface_accel(e, de, alpha1, alpha2, b1, b2, b3);
 }
 [[nodiscard]] inline double surface_accel(double e, double de, double alpha1, double b1, double b2,
                                           double b3) noexcept {
-  return surface_accel(e, de, alpha1, 2.0 * alpha1 / (1.0 + alpha1), b1, b2, b3);
+  return surface_accel(e, de, alpha1, embedded::alpha2_of(alpha1), b1, b2, b3);
 }
 
 /// λ2 = χ + ε²/4 + λ1 ε/4 (eq. 13 / 22).
 [[nodiscard]] inline double lambda2_of(double lambda1, double chi, double eps) noexcept {
-  return chi + eps * eps / 4.0 + lambda1 * eps / 4.0;
+  return embedded::lambda2_of(lambda1, chi, eps);
 }
 
 }  // namespace quadtwist

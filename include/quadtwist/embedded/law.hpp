@@ -1,0 +1,540 @@
+// quadtwist — the embeddable control law: one source for the simulator (double) and a
+// flight computer (float). SPEC §19.
+//
+// Everything the cascade of the paper's Fig. 2 computes lives here, templated on the scalar
+// type T: the sliding surface (eqs. 8–9), the equivalent control (eq. 10), the switching
+// laws of astsmc / stsmc / smc and the cascade PID (SPEC §4.3–§4.6), the gain adaptation
+// (eq. 13 and the Shtessel law), eq. (2) with its floor, clamp, tilt limit and event counts
+// (SPEC §4.2), and the second-order command filter (SPEC §4.2). The host-side
+// `quadtwist::Controller` (control/controller.hpp) is a thin adapter that copies Eigen
+// vectors in and out of the plain arrays used here.
+//
+// Constraints (SPEC §19): header-only; no heap, no exceptions, no RTTI, no I/O; no
+// dependency but <stdint.h> and the compiler's math builtins (they lower to libm: sqrt,
+// pow, sin, cos, asin, atan), so it builds with arm-none-eabi-g++ and newlib without a C++
+// standard library; every array has a size known at compile time.
+//
+// Floating point: the double instantiation performs the same operations in the same order
+// as the simulator always has (its results are bit-identical to the pre-SPEC §19 code).
+// Compile with -ffp-contract=off (GCC contracts a·b + c into an FMA by default in C++ where
+// the target has one, e.g. Cortex-M4F) to get the same float results on every target, up to
+// the last-ulp differences of the libm transcendental functions.
+//
+// Use (one sample, SPEC §5 steps 2–4 and 7):
+//   quadtwist::embedded::Cascade<float> law(params);   // once
+//   law.compute(x, ref, out);                          // every Ts: x, setpoint → out
+//   apply(out.u1, out.torque);                         // thrust [N], torques [N·m]
+//   law.advance(ts);                                   // forward-Euler state update
+#pragma once
+
+#include <stdint.h>  // NOLINT(modernize-deprecated-headers): no C++ library on the target
+
+namespace quadtwist::embedded {
+
+inline constexpr int kNumAxes = 6;     ///< (x, y, z, φ, θ, ψ) — SPEC §1
+inline constexpr int kStateSize = 12;  ///< X = (x, y, z, φ, θ, ψ, ẋ, ẏ, ż, φ̇, θ̇, ψ̇)
+
+// ---- scalar math: the compiler's builtins, overloaded on the scalar type ---------------
+namespace math {
+inline float sqrt(float v) noexcept { return __builtin_sqrtf(v); }
+inline double sqrt(double v) noexcept { return __builtin_sqrt(v); }
+inline float abs(float v) noexcept { return __builtin_fabsf(v); }
+inline double abs(double v) noexcept { return __builtin_fabs(v); }
+inline float pow(float b, float e) noexcept { return __builtin_powf(b, e); }
+inline double pow(double b, double e) noexcept { return __builtin_pow(b, e); }
+inline float sin(float v) noexcept { return __builtin_sinf(v); }
+inline double sin(double v) noexcept { return __builtin_sin(v); }
+inline float cos(float v) noexcept { return __builtin_cosf(v); }
+inline double cos(double v) noexcept { return __builtin_cos(v); }
+inline float asin(float v) noexcept { return __builtin_asinf(v); }
+inline double asin(double v) noexcept { return __builtin_asin(v); }
+inline float atan(float v) noexcept { return __builtin_atanf(v); }
+inline double atan(double v) noexcept { return __builtin_atan(v); }
+inline float copysign(float m, float s) noexcept { return __builtin_copysignf(m, s); }
+inline double copysign(double m, double s) noexcept { return __builtin_copysign(m, s); }
+template <class T>
+inline bool isfinite(T v) noexcept {
+  return __builtin_isfinite(v);
+}
+}  // namespace math
+
+/// sign(0) = 0 (SPEC §1).
+template <class T>
+[[nodiscard]] inline T sign(T v) noexcept {
+  return static_cast<T>((v > T(0)) - (v < T(0)));
+}
+
+/// sig(v)^a = |v|^a sign(v) (eq. 3); sig(v)^0 = sign(v); a = ½ uses the exact square root.
+template <class T>
+[[nodiscard]] inline T sig(T v, T a) noexcept {
+  if (a == T(0)) return sign(v);
+  if (a == T(0.5)) return math::sqrt(math::abs(v)) * sign(v);
+  return math::pow(math::abs(v), a) * sign(v);
+}
+
+/// sig(v)^(1/2), the super-twisting term.
+template <class T>
+[[nodiscard]] inline T sig_half(T v) noexcept {
+  return math::sqrt(math::abs(v)) * sign(v);
+}
+
+/// sat(v) = clamp(v, −1, 1), the boundary layer of SPEC §4.5.
+template <class T>
+[[nodiscard]] inline T sat(T v) noexcept {
+  return v > T(1) ? T(1) : (v < T(-1) ? T(-1) : v);
+}
+
+/// Surface acceleration A = β1 sig(e)^α1 + β2 sig(ė)^α2 + β3 e (eq. 9), α2 = 2α1/(1+α1).
+template <class T>
+[[nodiscard]] inline T surface_accel(T e, T de, T alpha1, T alpha2, T b1, T b2, T b3) noexcept {
+  return b1 * sig(e, alpha1) + b2 * sig(de, alpha2) + b3 * e;
+}
+
+/// α2 = 2α1/(1+α1) (eq. 9).
+template <class T>
+[[nodiscard]] inline T alpha2_of(T alpha1) noexcept {
+  return T(2) * alpha1 / (T(1) + alpha1);
+}
+
+/// λ2 = χ + ε²/4 + λ1 ε/4 (eq. 13 / 22).
+template <class T>
+[[nodiscard]] inline T lambda2_of(T lambda1, T chi, T eps) noexcept {
+  return chi + eps * eps / T(4) + lambda1 * eps / T(4);
+}
+
+// ---- parameters ------------------------------------------------------------------------
+enum class ControllerType : uint8_t { kAstsmc, kStsmc, kSmc, kPid };  ///< SPEC §4.3–§4.6
+enum class Adaptation : uint8_t { kPaper, kShtessel };                ///< SPEC §4.3
+enum class SwitchingForm : uint8_t { kIntegral, kLiteral };           ///< SPEC §4.3
+
+/// The controller's nominal vehicle model (SPEC §2, §4.1). Units: kg, N·s/m, N·m·s/rad,
+/// kg·m², m/s².
+template <class T>
+struct Vehicle {
+  T mass = T(1.0);
+  T drag = T(0.02);                                        ///< k_f
+  T rot_drag = T(0.02);                                    ///< k_r
+  T inertia[3] = {T(0.005445), T(0.005445), T(0.010890)};  ///< (I_x, I_y, I_z)
+  T gravity = T(9.81);
+};
+
+/// Second-order command filter of φ_d, θ_d (SPEC §4.2).
+template <class T>
+struct CommandFilterParams {
+  T omega_n = T(50.0);  ///< ωn [rad/s]
+  T zeta = T(1.0);      ///< ζ [-]
+};
+
+/// Every parameter of the law (SPEC §4, §9); per-axis arrays in the order (x, y, z, φ, θ, ψ).
+/// The defaults are the paper's (SPEC §4.3) and the spec's (SPEC §4.4–§4.6).
+template <class T>
+struct Params {
+  ControllerType type = ControllerType::kAstsmc;
+  Vehicle<T> model;
+  // Surface (eqs. 8–9): astsmc, stsmc, smc.
+  T alpha1 = T(0.5);
+  T beta1[kNumAxes] = {T(1), T(1), T(1), T(10), T(10), T(10)};
+  T beta2[kNumAxes] = {T(2), T(2), T(2), T(20), T(20), T(20)};
+  T beta3[kNumAxes] = {T(1), T(1), T(1), T(100), T(100), T(100)};
+  // astsmc (SPEC §4.3).
+  T omega1[kNumAxes] = {T(5), T(5), T(5), T(10), T(10), T(5)};
+  T gamma1[kNumAxes] = {T(2), T(2), T(2), T(2), T(2), T(2)};
+  T chi[kNumAxes] = {T(1), T(1), T(1), T(1), T(1), T(1)};
+  T epsilon[kNumAxes] = {T(5), T(5), T(5), T(5), T(5), T(5)};
+  T lambda1_init[kNumAxes] = {};
+  T mu[kNumAxes] = {};  ///< dead band μ [units of s]
+  Adaptation adaptation = Adaptation::kPaper;
+  T lambda1_min[kNumAxes] = {T(0.01), T(0.01), T(0.01), T(0.01), T(0.01), T(0.01)};
+  T eta[kNumAxes] = {T(0.1), T(0.1), T(0.1), T(0.1), T(0.1), T(0.1)};
+  SwitchingForm switching_form = SwitchingForm::kIntegral;
+  // stsmc (SPEC §4.4).
+  T lambda1[kNumAxes] = {T(2), T(2), T(2), T(10), T(10), T(10)};
+  T lambda2[kNumAxes] = {T(1), T(1), T(1), T(20), T(20), T(20)};
+  // smc (SPEC §4.5).
+  T k[kNumAxes] = {T(2), T(2), T(2), T(2), T(2), T(2)};
+  T boundary_layer[kNumAxes] = {};  ///< Φ; 0 = pure sign
+  // pid (SPEC §4.6).
+  T kp[kNumAxes] = {T(6), T(6), T(6), T(100), T(100), T(100)};
+  T ki[kNumAxes] = {T(2), T(2), T(2), T(0), T(0), T(0)};
+  T kd[kNumAxes] = {T(4), T(4), T(4), T(20), T(20), T(20)};
+  // Attitude command (SPEC §4.2).
+  CommandFilterParams<T> command_filter;
+  T thrust_floor = T(0.1 * 1.0 * 9.81);  ///< [N], 0.1·m·g of the nominal model
+  T max_tilt = T(0);                     ///< [rad]; ≤ 0 or infinite = none
+};
+
+/// The same parameters in another scalar type (e.g. the simulator's double → float).
+template <class To, class From>
+[[nodiscard]] constexpr Params<To> convert(const Params<From>& f) noexcept {
+  Params<To> t;
+  t.type = f.type;
+  t.model.mass = static_cast<To>(f.model.mass);
+  t.model.drag = static_cast<To>(f.model.drag);
+  t.model.rot_drag = static_cast<To>(f.model.rot_drag);
+  t.model.gravity = static_cast<To>(f.model.gravity);
+  for (int j = 0; j < 3; ++j) t.model.inertia[j] = static_cast<To>(f.model.inertia[j]);
+  t.alpha1 = static_cast<To>(f.alpha1);
+  t.adaptation = f.adaptation;
+  t.switching_form = f.switching_form;
+  for (int i = 0; i < kNumAxes; ++i) {
+    t.beta1[i] = static_cast<To>(f.beta1[i]);
+    t.beta2[i] = static_cast<To>(f.beta2[i]);
+    t.beta3[i] = static_cast<To>(f.beta3[i]);
+    t.omega1[i] = static_cast<To>(f.omega1[i]);
+    t.gamma1[i] = static_cast<To>(f.gamma1[i]);
+    t.chi[i] = static_cast<To>(f.chi[i]);
+    t.epsilon[i] = static_cast<To>(f.epsilon[i]);
+    t.lambda1_init[i] = static_cast<To>(f.lambda1_init[i]);
+    t.mu[i] = static_cast<To>(f.mu[i]);
+    t.lambda1_min[i] = static_cast<To>(f.lambda1_min[i]);
+    t.eta[i] = static_cast<To>(f.eta[i]);
+    t.lambda1[i] = static_cast<To>(f.lambda1[i]);
+    t.lambda2[i] = static_cast<To>(f.lambda2[i]);
+    t.k[i] = static_cast<To>(f.k[i]);
+    t.boundary_layer[i] = static_cast<To>(f.boundary_layer[i]);
+    t.kp[i] = static_cast<To>(f.kp[i]);
+    t.ki[i] = static_cast<To>(f.ki[i]);
+    t.kd[i] = static_cast<To>(f.kd[i]);
+  }
+  t.command_filter.omega_n = static_cast<To>(f.command_filter.omega_n);
+  t.command_filter.zeta = static_cast<To>(f.command_filter.zeta);
+  t.thrust_floor = static_cast<To>(f.thrust_floor);
+  t.max_tilt = static_cast<To>(f.max_tilt);
+  return t;
+}
+
+// ---- eq. (2): position command → attitude command (SPEC §4.2) -------------------------
+
+/// How often eq. (2) had to be guarded (SPEC §4.2 / §7): one count per sample and event.
+struct EventCounts {
+  int64_t thrust_floor = 0;    ///< u_z floored
+  int64_t asin_clamp = 0;      ///< |asin argument| > 1 clamped
+  int64_t max_tilt_phi = 0;    ///< |φ_d| limited by max_tilt
+  int64_t max_tilt_theta = 0;  ///< |θ_d| limited by max_tilt
+};
+
+template <class T>
+struct AttitudeCommand {
+  T force[3] = {};  ///< (u_x, u_y, u_z) after the floor [N]
+  T u1 = T(0);      ///< total thrust [N]
+  T phi = T(0);     ///< raw φ_d [rad]
+  T theta = T(0);   ///< raw θ_d [rad]
+};
+
+/// Eq. (2) with the floor, the asin clamp and the optional tilt limit (SPEC §4.2):
+///   u_z ← max(u_z, thrust_floor),  u1 = ‖u_p‖,
+///   φ_d = asin(clamp((u_x sin ψ_d − u_y cos ψ_d)/u1, −1, 1)),
+///   θ_d = atan((u_x cos ψ_d + u_y sin ψ_d)/u_z),  |φ_d|, |θ_d| ≤ max_tilt if max_tilt > 0.
+/// Counts every guard that fired into `ev`.
+template <class T>
+[[nodiscard]] inline AttitudeCommand<T> attitude_command(const T (&u_p)[3], T psi_d, T thrust_floor,
+                                                         T max_tilt, EventCounts& ev) noexcept {
+  AttitudeCommand<T> c;
+  c.force[0] = u_p[0];
+  c.force[1] = u_p[1];
+  c.force[2] = u_p[2];
+  if (c.force[2] < thrust_floor) {  // SPEC §4.2 [decision]: floor u_z before eq. (2)
+    c.force[2] = thrust_floor;
+    ++ev.thrust_floor;
+  }
+  const T ux = c.force[0], uy = c.force[1], uz = c.force[2];
+  c.u1 = math::sqrt((ux * ux + uy * uy) + uz * uz);
+  const T sp = math::sin(psi_d), cp = math::cos(psi_d);
+  T arg = (ux * sp - uy * cp) / c.u1;
+  if (arg > T(1) || arg < T(-1)) {
+    arg = arg > T(1) ? T(1) : T(-1);
+    ++ev.asin_clamp;
+  }
+  c.phi = math::asin(arg);
+  c.theta = math::atan((ux * cp + uy * sp) / uz);
+  if (max_tilt > T(0) && math::isfinite(max_tilt)) {
+    if (math::abs(c.phi) > max_tilt) {
+      c.phi = math::copysign(max_tilt, c.phi);
+      ++ev.max_tilt_phi;
+    }
+    if (math::abs(c.theta) > max_tilt) {
+      c.theta = math::copysign(max_tilt, c.theta);
+      ++ev.max_tilt_theta;
+    }
+  }
+  return c;
+}
+
+// ---- command filter (SPEC §4.2) --------------------------------------------------------
+
+/// Two second-order filters (φ, θ channels), state (p, q): Θ_d = p, Θ̇_d = q,
+/// Θ̈_d = ωn²(r − p) − 2ζωn q, p(0) = r(0), q(0) = 0; forward Euler (SPEC §5 step 7).
+template <class T>
+class CommandFilter {
+ public:
+  explicit CommandFilter(const CommandFilterParams<T>& p = {}) noexcept : p_(p) {}
+  void reset() noexcept { initialized_ = false; }
+  /// Sets the input r at the current sample; on the first call p = r, q = 0.
+  void set_input(T r0, T r1) noexcept {
+    const T r[2] = {r0, r1};
+    if (!initialized_) {
+      pos_[0] = r0;
+      pos_[1] = r1;
+      vel_[0] = vel_[1] = T(0);
+      initialized_ = true;
+    }
+    const T wn2 = p_.omega_n * p_.omega_n;
+    const T damp = T(2) * p_.zeta * p_.omega_n;
+    for (int c = 0; c < 2; ++c) acc_[c] = wn2 * (r[c] - pos_[c]) - damp * vel_[c];
+  }
+  [[nodiscard]] const T (&value() const noexcept)[2] { return pos_; }  ///< Θ_d
+  [[nodiscard]] const T (&rate() const noexcept)[2] { return vel_; }   ///< Θ̇_d
+  [[nodiscard]] const T (&accel() const noexcept)[2] { return acc_; }  ///< Θ̈_d
+  /// (p, q) += Ts (q, q̇).
+  void advance(T ts) noexcept {
+    for (int c = 0; c < 2; ++c) {
+      pos_[c] += ts * vel_[c];
+      vel_[c] += ts * acc_[c];
+    }
+  }
+
+ private:
+  CommandFilterParams<T> p_;
+  T pos_[2] = {}, vel_[2] = {}, acc_[2] = {};
+  bool initialized_ = false;
+};
+
+// ---- per-axis laws (SPEC §4.1, §4.3–§4.6) ----------------------------------------------
+
+/// The per-axis law of every controller type. `axis(i, e, ė)` returns the acceleration v_i
+/// of u_i = M_i (q̈_d,i + h_i + v_i) and caches what `advance` needs:
+///   sliding family: v = −A(e, ė) + u_sw/M, s = ė + I, İ = A (eqs. 8–9), with
+///     astsmc  u_sw/M = −λ1 sig(s)^½ + z, ż = −λ2 sign(s)   (integral form, SPEC §4.3)
+///             u_sw/M = −λ1 sig(s)^½ − λ2 w, ẇ = sign(s)    (literal form)
+///             λ̇1 = ω1√(γ1/2) while |s| > μ, else 0 (eq. 13), or the Shtessel law;
+///             λ2 = χ + ε²/4 + λ1 ε/4
+///     stsmc   u_sw/M = −λ1 sig(s)^½ + z, ż = −λ2 sign(s), constant gains (SPEC §4.4)
+///     smc     u_sw/M = −k sign(s), or −k sat(s/Φ) with Φ > 0 (SPEC §4.5)
+///   pid:      v = −Kp e − Kd ė − Ki ∫e (SPEC §4.6), no surface, no gains.
+template <class T>
+class AxisLaws {
+ public:
+  explicit AxisLaws(const Params<T>& p) noexcept : p_(p) {
+    for (int i = 0; i < kNumAxes; ++i) rate1_[i] = p.omega1[i] * math::sqrt(p.gamma1[i] / T(2));
+    alpha2_ = alpha2_of(p.alpha1);  // eq. (9)
+    reset();
+  }
+  void reset() noexcept {
+    const bool pid = p_.type == ControllerType::kPid;
+    for (int i = 0; i < kNumAxes; ++i) {
+      integral_[i] = z_[i] = a_[i] = s_[i] = T(0);
+      lambda1_[i] = pid                                 ? T(0)
+                    : p_.type == ControllerType::kStsmc ? p_.lambda1[i]
+                                                        : p_.lambda1_init[i];
+      lambda2_[i] = pid ? T(0) : current_lambda2(i);
+    }
+  }
+  /// v_i at the current sample (i in 0…5, the axis order of SPEC §1).
+  T axis(int i, T e, T de) noexcept {
+    if (p_.type == ControllerType::kPid) {
+      a_[i] = e;  // the integrand of ∫e
+      return -p_.kp[i] * e - p_.kd[i] * de - p_.ki[i] * integral_[i];
+    }
+    a_[i] = surface_accel(e, de, p_.alpha1, alpha2_, p_.beta1[i], p_.beta2[i], p_.beta3[i]);
+    const T s = de + integral_[i];  // eq. (8): s = ė + ∫A dt
+    s_[i] = s;
+    T sw = T(0);
+    switch (p_.type) {
+      case ControllerType::kAstsmc:
+        lambda2_[i] = current_lambda2(i);
+        sw = p_.switching_form == SwitchingForm::kIntegral
+                 ? -lambda1_[i] * sig_half(s) + z_[i]                 // SPEC §4.3 (default)
+                 : -lambda1_[i] * sig_half(s) - lambda2_[i] * z_[i];  // literal eq. (11), z ≡ w
+        break;
+      case ControllerType::kStsmc:
+        sw = -lambda1_[i] * sig_half(s) + z_[i];  // SPEC §4.4
+        break;
+      case ControllerType::kSmc: {
+        const T phi = p_.boundary_layer[i];
+        sw = phi > T(0) ? -p_.k[i] * sat(s / phi) : -p_.k[i] * sign(s);  // SPEC §4.5
+        break;
+      }
+      case ControllerType::kPid:
+        break;
+    }
+    return -a_[i] + sw;
+  }
+  /// SPEC §5 step 7: I += Ts·A (pid: ∫e += Ts·e), z += −Ts·λ2·sign(s) (or w += Ts·sign(s)),
+  /// λ1 += Ts·λ̇1.
+  void advance(T ts) noexcept {
+    for (int i = 0; i < kNumAxes; ++i) {
+      integral_[i] += ts * a_[i];
+      const T sg = sign(s_[i]);
+      switch (p_.type) {
+        case ControllerType::kAstsmc: {
+          if (p_.switching_form == SwitchingForm::kIntegral) {
+            z_[i] += -ts * lambda2_[i] * sg;
+          } else {
+            z_[i] += ts * sg;
+          }
+          T rate;
+          const T abs_s = math::abs(s_[i]);
+          if (p_.adaptation == Adaptation::kPaper) {
+            rate = abs_s > p_.mu[i] ? rate1_[i] : T(0);  // eq. (13), dead band μ (SPEC §4.3)
+          } else {
+            // Shtessel, Taleb, Plestan (2012): λ̇1 = ω1√(γ1/2) sign(|s| − μ) while
+            // λ1 > λ1_min, else η (SPEC §4.3).
+            rate = lambda1_[i] > p_.lambda1_min[i] ? rate1_[i] * sign(abs_s - p_.mu[i]) : p_.eta[i];
+          }
+          lambda1_[i] += ts * rate;
+          break;
+        }
+        case ControllerType::kStsmc:
+          z_[i] += -ts * lambda2_[i] * sg;
+          break;
+        default:
+          break;
+      }
+    }
+  }
+  [[nodiscard]] const Params<T>& params() const noexcept { return p_; }
+  [[nodiscard]] const T (&s() const noexcept)[kNumAxes] { return s_; }  ///< zero for pid
+  /// I of eq. (8) (sliding family) or ∫e (pid).
+  [[nodiscard]] const T (&integral() const noexcept)[kNumAxes] { return integral_; }
+  /// z (integral form) or w (literal form).
+  [[nodiscard]] const T (&z() const noexcept)[kNumAxes] { return z_; }
+  [[nodiscard]] const T (&lambda1() const noexcept)[kNumAxes] { return lambda1_; }
+  /// λ2 in use at the last `axis` call.
+  [[nodiscard]] const T (&lambda2() const noexcept)[kNumAxes] { return lambda2_; }
+  /// λ2 of the current λ1 (after the last `advance`).
+  [[nodiscard]] T lambda2_now(int i) const noexcept {
+    return p_.type == ControllerType::kPid ? T(0) : current_lambda2(i);
+  }
+  [[nodiscard]] bool has_surface() const noexcept { return p_.type != ControllerType::kPid; }
+  [[nodiscard]] bool has_gains() const noexcept {
+    return p_.type == ControllerType::kAstsmc || p_.type == ControllerType::kStsmc;
+  }
+
+ private:
+  [[nodiscard]] T current_lambda2(int i) const noexcept {
+    return p_.type == ControllerType::kStsmc ? p_.lambda2[i]
+                                             : lambda2_of(lambda1_[i], p_.chi[i], p_.epsilon[i]);
+  }
+  Params<T> p_;
+  T alpha2_ = T(0);
+  T rate1_[kNumAxes] = {};
+  T integral_[kNumAxes] = {}, z_[kNumAxes] = {}, a_[kNumAxes] = {}, s_[kNumAxes] = {};
+  T lambda1_[kNumAxes] = {}, lambda2_[kNumAxes] = {};
+};
+
+// ---- the Fig. 2 cascade (SPEC §4.1–§4.2, §5 steps 2–4 and 7) --------------------------
+
+/// The reference at one sample: P_d, Ṗ_d, P̈_d [m, m/s, m/s²] and ψ_d, ψ̇_d, ψ̈_d [rad, rad/s,
+/// rad/s²] (SPEC §3).
+template <class T>
+struct Reference {
+  T pos[3] = {}, vel[3] = {}, acc[3] = {};
+  T psi = T(0), dpsi = T(0), ddpsi = T(0);
+};
+
+/// What the law produces at one sample; a flight loop needs only u1 and torque.
+template <class T>
+struct Output {
+  T u1 = T(0);                    ///< total thrust [N]
+  T torque[3] = {};               ///< (u2, u3, u4) [N·m]
+  T force[3] = {};                ///< floored (u_x, u_y, u_z) of the position loop [N]
+  T phi_raw = T(0);               ///< raw φ_d of eq. (2) [rad]
+  T theta_raw = T(0);             ///< raw θ_d of eq. (2) [rad]
+  T desired[kNumAxes] = {};       ///< (x_d, y_d, z_d, filtered φ_d, filtered θ_d, ψ_d)
+  T desired_rate[kNumAxes] = {};  ///< their rates
+  T s[kNumAxes] = {};             ///< sliding variables (zero for pid)
+  T lambda1[kNumAxes] = {};       ///< gains in use (astsmc, stsmc)
+  T lambda2[kNumAxes] = {};
+};
+
+/// The whole law: position loop → eq. (2) → command filter → attitude loop. The state is
+/// fixed-size (no heap); `compute` then `advance` is one sample.
+template <class T>
+class Cascade {
+ public:
+  explicit Cascade(const Params<T>& p) noexcept : law_(p), filter_(p.command_filter) {}
+
+  /// Back to the initial state (integrals, z, λ1, filter, events).
+  void reset() noexcept {
+    law_.reset();
+    filter_.reset();
+    events_ = {};
+  }
+
+  /// SPEC §5 steps 2–4 for the (measured) state x and the reference r.
+  void compute(const T (&x)[kStateSize], const Reference<T>& r, Output<T>& out) noexcept {
+    const Params<T>& p = law_.params();
+    const Vehicle<T>& m = p.model;
+    // Step 2 — position loop: u_p = m (P̈_d + (k_f/m) V − G + v), G = (0, 0, −g) (eqs. 10, 12).
+    T u_p[3];
+    for (int i = 0; i < 3; ++i) {
+      const T e = x[i] - r.pos[i];       // eq. (6)
+      const T de = x[6 + i] - r.vel[i];  // eq. (7)
+      const T v = law_.axis(i, e, de);
+      const T h = (m.drag / m.mass) * x[6 + i] + (i == 2 ? m.gravity : T(0));
+      u_p[i] = m.mass * (r.acc[i] + h + v);
+    }
+    // Step 3 — eq. (2) and the command filter (SPEC §4.2).
+    const AttitudeCommand<T> cmd =
+        attitude_command(u_p, r.psi, p.thrust_floor, p.max_tilt, events_);
+    filter_.set_input(cmd.phi, cmd.theta);
+    const T(&th_d)[2] = filter_.value();
+    const T(&dth_d)[2] = filter_.rate();
+    const T(&ddth_d)[2] = filter_.accel();
+    // Step 4 — attitude loop: τ = J (Θ̈_d + J⁻¹(Ω × JΩ) + J⁻¹ k_r Ω + v) (eqs. 10, 12).
+    const T w[3] = {x[9], x[10], x[11]};
+    const T(&jd)[3] = m.inertia;
+    const T jw[3] = {jd[0] * w[0], jd[1] * w[1], jd[2] * w[2]};
+    const T gyro[3] = {w[1] * jw[2] - w[2] * jw[1], w[2] * jw[0] - w[0] * jw[2],
+                       w[0] * jw[1] - w[1] * jw[0]};  // Ω × JΩ
+    const T att_d[3] = {th_d[0], th_d[1], r.psi};
+    const T datt_d[3] = {dth_d[0], dth_d[1], r.dpsi};
+    const T ddatt_d[3] = {ddth_d[0], ddth_d[1], r.ddpsi};
+    for (int j = 0; j < 3; ++j) {
+      const int i = 3 + j;
+      const T e = x[i] - att_d[j];
+      const T de = x[6 + i] - datt_d[j];
+      const T v = law_.axis(i, e, de);
+      const T h = (gyro[j] + m.rot_drag * w[j]) / jd[j];
+      out.torque[j] = jd[j] * (ddatt_d[j] + h + v);
+    }
+    out.u1 = cmd.u1;
+    for (int j = 0; j < 3; ++j) {
+      out.force[j] = cmd.force[j];
+      out.desired[j] = r.pos[j];
+      out.desired_rate[j] = r.vel[j];
+    }
+    out.phi_raw = cmd.phi;
+    out.theta_raw = cmd.theta;
+    out.desired[3] = th_d[0];
+    out.desired[4] = th_d[1];
+    out.desired[5] = r.psi;
+    out.desired_rate[3] = dth_d[0];
+    out.desired_rate[4] = dth_d[1];
+    out.desired_rate[5] = r.dpsi;
+    for (int i = 0; i < kNumAxes; ++i) {
+      out.s[i] = law_.s()[i];
+      out.lambda1[i] = law_.lambda1()[i];
+      out.lambda2[i] = law_.lambda2()[i];
+    }
+  }
+
+  /// SPEC §5 step 7: forward-Euler update of every state with the values of the last
+  /// `compute`.
+  void advance(T ts) noexcept {
+    law_.advance(ts);
+    filter_.advance(ts);
+  }
+
+  [[nodiscard]] const EventCounts& events() const noexcept { return events_; }
+  [[nodiscard]] const AxisLaws<T>& law() const noexcept { return law_; }
+  [[nodiscard]] const CommandFilter<T>& filter() const noexcept { return filter_; }
+  [[nodiscard]] const Params<T>& params() const noexcept { return law_.params(); }
+
+ private:
+  AxisLaws<T> law_;
+  CommandFilter<T> filter_;
+  EventCounts events_;
+};
+
+}  // namespace quadtwist::embedded
