@@ -17,6 +17,19 @@ index, control energy and the final state to 1e-6 relative (positions/angles 1e-
 The resolved scenario.yaml is also checked against an independent resolution of the
 input (preset + --set, or the random scenario file) so loader errors cannot hide.
 
+Layers (SPEC §6.1 wind, §12 rotors, §13 sensors, §14 seeds, §17 presets paper-wind and
+paper-realistic): the reference predicts which extra columns exist (wind_x..z when the
+wind is not identically zero; f1..f4, u*_alloc, u*_act with `actuators.model: rotors`;
+y_x..y_dpsi with `sensors.model: noisy`); a missing or unexpected column is a mismatch.
+y_x..y_psi are compared like positions / angles (1e-6 abs), the others relatively.
+Summary: metrics.max_tilt_deg, metrics.saturation_share (a count / samples: exact) and
+metrics.rotor_chattering.f1..f4 (1e-6 relative).  Before any case, the unit checks of
+selftest_layers.py run (Philox4x32-10 KATs, Dryden discretization, px4 desaturation hand
+cases, motor lag, sensor indices); a failure there fails the run.  Random scenarios: the
+first 3 (--quick) / 10 are the layer-free ones of the earlier versions; the others add
+random layers (wind mean / gusts / Dryden, rotors x|plus clip|px4 with random limits
+and lag, noisy sensors with random rate / delay / std / bias, random 64-bit seeds).
+
 Rounding sensitivity: near s = 0, sign(s) and sig(s)^1/2 can amplify rounding
 differences exponentially (discrete super-twisting chatter).  When a value is out of
 tolerance, the reference is re-run three times with rounding-level perturbations (RK4
@@ -41,7 +54,7 @@ sys.path.insert(0, HERE)
 import spec_reference as R  # noqa: E402
 
 ABS_COLS = {'x', 'y', 'z', 'phi', 'theta', 'psi', 'x_d', 'y_d', 'z_d', 'phi_d', 'theta_d',
-            'psi_d', 'phi_cmd', 'theta_cmd'}
+            'psi_d', 'phi_cmd', 'theta_cmd', 'y_x', 'y_y', 'y_z', 'y_phi', 'y_theta', 'y_psi'}
 ABS_TOL = 1e-6
 REL_TOL = 1e-6
 T_TOL = 1e-9
@@ -171,6 +184,172 @@ def fixed_cases():
     C.append(case('coupling none with pid', 'paper-eq1', [D(3), 'controller.type=pid']))
     C.append(case('coupling none with smc boundary layer', 'paper-eq1',
                   [D(3), 'controller.type=smc', 'controller.boundary_layer=0.02']))
+    C.extend(layer_cases())
+    return C
+
+
+# drag of a real 1 kg quadrotor (SPEC §6.1 note), so that the wind matters; rot_drag kept
+DRAG = ['vehicle.drag=0.4', 'vehicle.rot_drag=0.02']
+DRYDEN = 'wind.turbulence.model=dryden'
+
+
+def layer_cases():
+    """SPEC §6.1 wind, §12 actuators, §13 sensors, §14 seeds, §17 presets."""
+    C = []
+    # --- wind (§6.1)
+    C.append(case('wind: mean only', 'paper-deadband',
+                  [D(3)] + DRAG + ['wind.mean=[2,-1,0.3]']))
+    C.append(case('wind: mean, paper drag 0.02 (vehicle barely moved), stsmc', 'paper',
+                  [D(2), 'controller.type=stsmc', 'wind.mean=[5,3,-1]']))
+    C.append(case('wind: two gusts (off-grid start, hold absent = 0), no mean', 'paper-deadband',
+                  [D(3)] + DRAG +
+                  ['wind.gusts=[{t_start: 0.3003, rise: 0.5, hold: 0.4, fall: 0.7, '
+                   'amplitude: [3, -1, 0.5]}, {t_start: 1.2, rise: 0.25, fall: 1.1, '
+                   'amplitude: [-2, 2.5, 0]}]']))
+    C.append(case('wind: gust on the sample grid + mean, turbulence none with w20 given',
+                  'paper-deadband', [D(3)] + DRAG +
+                  ['wind.mean=[1,0,0]', 'wind.turbulence.w20=23.15',
+                   'wind.gusts=[{t_start: 1, rise: 0.5, hold: 0.5, fall: 0.5, '
+                   'amplitude: [0, 3, 0]}]']))
+    C.append(case('dryden defaults (w20 7.72, 3 m), mean [2,0,0], seed 1', 'paper-deadband',
+                  [D(3)] + DRAG + [DRYDEN, 'wind.mean=[2,0,0]']))
+    C.append(case('dryden severe, altitude 20, airspeed 5, heading 0.7, no mean, seed 42',
+                  'paper-deadband', [D(3)] + DRAG +
+                  [DRYDEN, 'wind.turbulence.w20=23.15', 'wind.turbulence.altitude=20',
+                   'wind.turbulence.airspeed=5', 'wind.turbulence.heading=0.7', 'seed=42']))
+    C.append(case('dryden, no mean (V = 1, heading 0), altitude 1 (clamped), seed 2^64-1',
+                  'paper-deadband', [D(3)] + DRAG +
+                  [DRYDEN, 'wind.turbulence.w20=15.43', 'wind.turbulence.altitude=1',
+                   'seed=18446744073709551615']))
+    C.append(case('dryden, mean [1,1,0] (heading 45 deg from the mean, V = |mean|), alt 50, '
+                  'large seed', 'paper-deadband', [D(3)] + DRAG +
+                  [DRYDEN, 'wind.mean=[1,1,0]', 'wind.turbulence.altitude=50',
+                   'wind.turbulence.w20=15.43', 'seed=123456789012345']))
+    C.append(case('dryden, mean [0.6,0,0.8]: |mean| = 1 in 3-D (0.6 horizontal), seed 5',
+                  'paper-deadband', [D(3)] + DRAG +
+                  [DRYDEN, 'wind.mean=[0.6,0,0.8]', 'wind.turbulence.w20=23.15', 'seed=5'],
+                  note='V = max(|mean|, 1): the 3-D norm 1.0 here (horizontal 0.6 -> 1 too); '
+                       'mean [1.5,0,2] below tells the readings apart'))
+    C.append(case('dryden, mean [1.5,0,2] (|mean| 2.5 in 3-D, 1.5 horizontal), seed 6',
+                  'paper-deadband', [D(3)] + DRAG +
+                  [DRYDEN, 'wind.mean=[1.5,0,2]', 'wind.turbulence.w20=23.15', 'seed=6'],
+                  note='V = 3-D norm of the mean (brief); a horizontal-norm reading gives 1.5'))
+    C.append(case('dryden, heading given, mean present (heading overrides), airspeed 12',
+                  'paper', [D(2), 'controller.type=pid'] + DRAG +
+                  [DRYDEN, 'wind.mean=[-2,1,0]', 'wind.turbulence.heading=-2.5',
+                   'wind.turbulence.airspeed=12', 'wind.turbulence.w20=15.43', 'seed=9']))
+    C.append(case('dryden, Ts 0.002, substeps 3, smc, seed 77', 'paper-deadband',
+                  [D(3), 'sample_time=0.002', 'substeps=3', 'controller.type=smc',
+                   'controller.boundary_layer=0.05'] + DRAG +
+                  [DRYDEN, 'wind.mean=[3,-2,0]', 'wind.turbulence.w20=23.15', 'seed=77']))
+    C.append(case('dryden + gust + mean, coupling none (eq. 1 literally)', 'paper-eq1',
+                  [D(2), 'controller.type=pid'] + DRAG +
+                  [DRYDEN, 'wind.mean=[1,2,0]', 'seed=3',
+                   'wind.gusts=[{t_start: 0.5, rise: 0.4, hold: 0.1, fall: 0.4, '
+                   'amplitude: [1, 1, 1]}]']))
+    # --- actuators (§12)
+    C.append(case('rotors x defaults (px4, lag 0.05 s)', 'paper-deadband',
+                  [D(3), 'actuators.model=rotors']))
+    C.append(case('rotors plus, px4, lag 0.05', 'paper-deadband',
+                  [D(3), 'actuators.model=rotors', 'actuators.layout=plus']))
+    C.append(case('rotors x clip, time_constant 0', 'paper-deadband',
+                  [D(3), 'actuators.model=rotors', 'actuators.allocation=clip',
+                   'actuators.time_constant=0']))
+    C.append(case('rotors x px4, time_constant 0, substeps 3', 'paper-deadband',
+                  [D(3), 'substeps=3', 'actuators.model=rotors', 'actuators.time_constant=0']))
+    C.append(case('rotors x px4 saturating (speed_max 750: u1 <= 11.25 N), lag 0.05',
+                  'paper-deadband', [D(3), 'actuators.model=rotors', 'actuators.speed_max=750']))
+    C.append(case('rotors x clip saturating (speed_max 750, speed_min 150)', 'paper-deadband',
+                  [D(3), 'actuators.model=rotors', 'actuators.speed_max=750',
+                   'actuators.speed_min=150', 'actuators.allocation=clip']))
+    C.append(case('rotors plus px4 saturating, substeps 3, lag 0.05', 'paper-deadband',
+                  [D(3), 'substeps=3', 'actuators.model=rotors', 'actuators.layout=plus',
+                   'actuators.speed_max=760', 'actuators.speed_min=100']))
+    C.append(case('rotors plus clip saturating, time_constant 0', 'paper-deadband',
+                  [D(3), 'actuators.model=rotors', 'actuators.layout=plus',
+                   'actuators.speed_max=760', 'actuators.allocation=clip',
+                   'actuators.time_constant=0']))
+    C.append(case('rotors x px4, yaw saturating (yaw_coefficient 0.004, yaw sine), lag 0.02',
+                  'paper-deadband',
+                  [D(3), 'actuators.model=rotors', 'actuators.yaw_coefficient=0.004',
+                   'actuators.time_constant=0.02', 'actuators.speed_max=820',
+                   'reference.yaw={type: sine, offset: 0, amplitude: 1.0, omega: 3}']))
+    C.append(case('rotors x px4, speed_min 450 (f_min 1.01 N), descending setpoint: '
+                  'thrust never raised (reduce_only)', 'paper',
+                  [D(3), 'controller.type=smc', 'controller.boundary_layer=0.05',
+                   'reference.type=setpoint', 'reference.position=[0.5,0,-1.5]',
+                   'reference.yaw={type: sine, offset: 0, amplitude: 0.8, omega: 4}',
+                   'actuators.model=rotors', 'actuators.speed_min=450',
+                   'actuators.time_constant=0.02']))
+    C.append(case('rotors plus px4, speed_min 450, descending setpoint, astsmc', 'paper-deadband',
+                  [D(3), 'reference.type=setpoint', 'reference.position=[-0.5,0.3,-1.5]',
+                   'actuators.model=rotors', 'actuators.layout=plus',
+                   'actuators.speed_min=450']))
+    C.append(case('rotors, other geometry (arm 0.25, k_eta 8e-6), px4, stsmc', 'paper',
+                  [D(3), 'controller.type=stsmc', 'actuators.model=rotors',
+                   'actuators.arm=0.25', 'actuators.thrust_coefficient=8e-6',
+                   'actuators.speed_max=600']))
+    C.append(case('rotors px4, smc boundary layer', 'paper',
+                  [D(3), 'controller.type=smc', 'controller.boundary_layer=0.05',
+                   'actuators.model=rotors']))
+    C.append(case('rotors px4 saturating, pid far setpoint', 'paper',
+                  [D(3), 'controller.type=pid', 'reference.type=setpoint',
+                   'reference.position=[2,-1,2]', 'actuators.model=rotors',
+                   'actuators.speed_max=800']))
+    C.append(case('rotors px4, astsmc paper adaptation (mu 0), Ts 0.002 substeps 2', 'paper',
+                  [D(3), 'sample_time=0.002', 'substeps=2', 'actuators.model=rotors']))
+    # --- sensors (§13)
+    C.append(case('sensors noisy defaults, seed 1', 'paper-deadband',
+                  [D(3), 'sensors.model=noisy']))
+    C.append(case('sensors noisy, various rates/delays/std/bias, seed 7', 'paper-deadband',
+                  [D(3), 'sensors.model=noisy', 'seed=7',
+                   'sensors.position={std: 0.002, bias: 0.01, rate: 100, delay: 0.043}',
+                   'sensors.velocity={std: 0.05, bias: 0.02, rate: 1000, delay: 0}',
+                   'sensors.attitude={std: 0.001, bias: 0.01, rate: 250, delay: 0.002}',
+                   'sensors.rates={std: 0.004, bias: 0.003, rate: 500, delay: 0.003}'],
+                  note='position delay 0.043 s: 0.043/0.001 = 42.99999999999999 in binary, '
+                       'n_d must be 43'))
+    C.append(case('sensors: bias only (std 0), one channel given, seed 11', 'paper-deadband',
+                  [D(3), 'sensors.model=noisy', 'seed=11',
+                   'sensors.position={std: 0, bias: 0.05}']))
+    C.append(case('sensors Ts 0.0005: rate 1000 (n_s 2), delay 0.0015 (n_d 3)',
+                  'paper-deadband',
+                  [D(2), 'sample_time=0.0005', 'sensors.model=noisy', 'seed=13',
+                   'sensors.rates={rate: 1000, delay: 0.0015}',
+                   'sensors.position={rate: 400, delay: 0.0025}']))
+    C.append(case('sensors noisy, stsmc', 'paper',
+                  [D(3), 'controller.type=stsmc', 'sensors.model=noisy', 'seed=21']))
+    C.append(case('sensors noisy, smc boundary layer', 'paper',
+                  [D(3), 'controller.type=smc', 'controller.boundary_layer=0.05',
+                   'sensors.model=noisy', 'seed=22']))
+    C.append(case('sensors noisy, pid (ki on all axes)', 'paper',
+                  [D(3), 'controller.type=pid', 'controller.ki=[1,1,1,2,2,2]',
+                   'sensors.model=noisy', 'seed=23']))
+    C.append(case('sensors noisy, model mismatch (compensation terms use Y)', 'paper-deadband',
+                  [D(3), 'sensors.model=noisy', 'seed=24',
+                   'controller.model={mass: 1.1, drag: 0.2, rot_drag: 0.05}']))
+    C.append(case('sensors noisy, coupling none', 'paper-eq1',
+                  [D(2), 'controller.type=pid', 'sensors.model=noisy', 'seed=25']))
+    # --- presets (§17) and all layers together
+    C.append(case('preset paper-wind (4 s)', 'paper-wind', [D(4)]))
+    C.append(case('preset paper-wind through the gust (t 8-12 s), 12.5 s', 'paper-wind',
+                  [D(12.5)], quick=False))
+    C.append(case('preset paper-realistic (3 s)', 'paper-realistic', [D(3)]))
+    C.append(case('preset paper-realistic, stsmc (3 s)', 'paper-realistic',
+                  [D(3), 'controller.type=stsmc']))
+    C.append(case('preset paper-realistic, smc (3 s)', 'paper-realistic',
+                  [D(3), 'controller.type=smc', 'controller.boundary_layer=0.05']))
+    C.append(case('preset paper-realistic, pid (3 s)', 'paper-realistic',
+                  [D(3), 'controller.type=pid']))
+    C.append(case('preset paper-realistic, astsmc paper adaptation mu 0 (3 s)',
+                  'paper-realistic', [D(3), 'controller.adaptation=paper', 'controller.mu=0']))
+    C.append(case('preset paper-realistic, seed 2, plus clip, substeps 3 (2 s)',
+                  'paper-realistic', [D(2), 'seed=2', 'substeps=3', 'actuators.layout=plus',
+                                      'actuators.allocation=clip']))
+    C.append(case('preset paper-realistic, saturating (speed_max 760), seed 3 (3 s)',
+                  'paper-realistic', [D(3), 'seed=3', 'actuators.speed_max=760']))
+    C.append(case('preset paper-realistic, full 20 s', 'paper-realistic', [], quick=False))
+    C.append(case('preset paper-wind, full 20 s', 'paper-wind', [], quick=False))
     return C
 
 
@@ -267,6 +446,69 @@ def random_scenario(rng, idx):
     return sc
 
 
+def random_layers(lrng, sc):
+    """Add random wind / rotors / sensors / seed to a random scenario (drawn from their own
+    generator lrng, so the base scenarios stay those of the earlier versions)."""
+    def u(a, b):
+        return round(lrng.uniform(a, b), 6)
+    Ts = sc['sample_time']
+    dur = sc['duration']
+    sc['seed'] = lrng.choice([lrng.randrange(2 ** 64), lrng.randrange(1000)])
+    on = lrng.choice(['wind', 'rotors', 'sensors', 'wind+rotors', 'wind+sensors',
+                      'rotors+sensors', 'all'])
+    if 'wind' in on or on == 'all':
+        w = {}
+        if lrng.random() < 0.7:
+            w['mean'] = [u(-3, 3), u(-3, 3), lrng.choice([0.0, u(-0.5, 0.5)])]
+        if lrng.random() < 0.5:
+            w['gusts'] = []
+            for _ in range(lrng.randint(1, 2)):
+                gst = {'t_start': u(-0.5, dur), 'rise': u(0.05, 1.0), 'fall': u(0.05, 1.0),
+                       'amplitude': [u(-3, 3), u(-3, 3), u(-1, 1)]}
+                if lrng.random() < 0.7:
+                    gst['hold'] = u(0, 0.8)
+                w['gusts'].append(gst)
+        if lrng.random() < 0.7 or not w:
+            tb = {'model': 'dryden', 'w20': lrng.choice([7.72, 15.43, 23.15, u(0.5, 20)]),
+                  'altitude': lrng.choice([3.0, u(0, 60)])}
+            if lrng.random() < 0.5:
+                tb['airspeed'] = u(0.5, 20)
+            if lrng.random() < 0.5:
+                tb['heading'] = u(-3.2, 3.2)
+            w['turbulence'] = tb
+        sc['wind'] = w
+        sc['vehicle']['drag'] = u(0.1, 0.5)
+    if ('rotors' in on or on == 'all') and sc['vehicle']['coupling'] == 'attitude':
+        k_eta = u(3e-6, 8e-6)
+        weight = sc['vehicle']['mass'] * sc['vehicle']['gravity']
+        ratio = lrng.choice([u(1.05, 1.4), u(1.4, 2.5)])   # thrust / weight
+        ac = {'model': 'rotors', 'layout': lrng.choice(['x', 'plus']), 'arm': u(0.1, 0.25),
+              'thrust_coefficient': k_eta, 'yaw_coefficient': u(0.005, 0.03),
+              'speed_max': round(math.sqrt(ratio * weight / (4 * k_eta)), 3),
+              'speed_min': lrng.choice([0, u(0, 250)]),
+              'time_constant': lrng.choice([0, u(0.01, 0.08)]),
+              'allocation': lrng.choice(['clip', 'px4'])}
+        sc['actuators'] = ac
+    if 'sensors' in on or on == 'all':
+        se = {'model': 'noisy'}
+        for ch, (std, bias, rate, delay) in R.SENSOR_DEFAULTS.items():
+            must = abs(1 / (rate * Ts) - round(1 / (rate * Ts))) > 1e-9 or \
+                round(1 / (rate * Ts)) < 1 or abs(delay / Ts - round(delay / Ts)) > 1e-9
+            if must or lrng.random() < 0.7:
+                rates = [r for r in (1000, 500, 250, 200, 100)
+                         if 1 / (r * Ts) >= 1 - 1e-12 and
+                         abs(1 / (r * Ts) - round(1 / (r * Ts))) < 1e-9]
+                cd = {'rate': lrng.choice(rates), 'delay': round(lrng.randint(0, 8) * Ts, 9)}
+                if lrng.random() < 0.8:
+                    cd['std'] = u(0, 2.5 * std if std else 0.01)
+                if lrng.random() < 0.6:
+                    cd['bias'] = u(0, 0.02)
+                se[ch] = cd
+        sc['sensors'] = se
+    sc['name'] += '-' + on
+    return on
+
+
 # ----------------------------------------------------------------------------------------
 # Running and comparing
 # ----------------------------------------------------------------------------------------
@@ -317,6 +559,12 @@ def ref_scalars(sc, res):
     names = ['x', 'y', 'z', 'phi', 'theta', 'psi', 'vx', 'vy', 'vz', 'dphi', 'dtheta', 'dpsi']
     for i, n in enumerate(names):
         out['final_state.' + n] = res.final_state[i]
+    met = res.metrics
+    out['metrics.max_tilt_deg'] = met['max_tilt_deg']
+    if 'saturation_share' in met:
+        out['metrics.saturation_share'] = met['saturation_share']
+        for fn, v in met['rotor_chattering'].items():
+            out['rotor_chattering.' + fn] = v
     return out
 
 
@@ -343,6 +591,11 @@ def cpp_scalars(summ, nrows):
                 out['%s.%s.%s' % (lam, which, a)] = v
     for n, v in (summ.get('final_state') or {}).items():
         out['final_state.' + n] = v
+    for key in ('max_tilt_deg', 'saturation_share'):
+        if key in met:
+            out['metrics.' + key] = met[key]
+    for fn, v in (met.get('rotor_chattering') or {}).items():
+        out['rotor_chattering.' + fn] = v
     return out
 
 
@@ -361,11 +614,11 @@ def scalar_dev(key, a, b):
     return d, REL_TOL * max(1.0, abs(a), abs(b))
 
 
-def column_devs(crow, chead, rrows, nrow):
+def column_devs(crow, chead, rrows, nrow, rcols):
     """Per column: (max |diff|, tol, first bad row, worst row, empty-status)."""
     idx = {name: i for i, name in enumerate(chead)}
     out = {}
-    for j, col in enumerate(R.COLUMNS):
+    for j, col in enumerate(rcols):
         if col not in idx:
             continue
         ci = idx[col]
@@ -397,6 +650,8 @@ def column_devs(crow, chead, rrows, nrow):
     return out
 
 
+NRAND_QUICK, NPLAIN_QUICK = 8, 3
+NRAND_FULL, NPLAIN_FULL = 30, 10
 NOISE = 1e-13
 SENS_FACTOR = 3.0
 
@@ -405,10 +660,26 @@ SENS_FACTOR = 3.0
 # misread would otherwise go unnoticed.
 PRESETS = {'paper': {}, 'paper-eq1': {'vehicle': {'coupling': 'none'}},
            'paper-deadband': {'controller': {'adaptation': 'shtessel', 'mu': 0.05}}}
+# SPEC §17
+PRESETS['paper-wind'] = {
+    'controller': {'adaptation': 'shtessel', 'mu': 0.05,
+                   'model': {'drag': 0.02, 'rot_drag': 0.02}},
+    'wind': {'mean': [2, 0, 0],
+             'gusts': [{'t_start': 8, 'rise': 1, 'hold': 2, 'fall': 1, 'amplitude': [0, 3, 0]}],
+             'turbulence': {'model': 'dryden', 'w20': 15.43, 'altitude': 3}},
+    'vehicle': {'drag': 0.4, 'rot_drag': 0.02},
+    'seed': 1}
+PRESETS['paper-realistic'] = dict(PRESETS['paper-wind'], actuators={'model': 'rotors'},
+                                  sensors={'model': 'noisy'})
 COMMON_ATTRS = ('duration', 'Ts', 'substeps', 'm', 'kf', 'kr', 'J', 'g', 'coupling', 'X0',
                 'ref_type', 'yaw_type', 'yaw_offset', 'yaw_amp', 'yaw_omega', 'sines', 'steps',
                 'ctype', 'cm', 'ckf', 'ckr', 'cJ', 'cg', 'wn', 'zeta', 'thrust_floor',
-                'max_tilt', 'steady_after', 'settle_band', 'decimation')
+                'max_tilt', 'steady_after', 'settle_band', 'decimation',
+                # the layers (SPEC §6.1, §12, §13, §14)
+                'seed', 'wind_mean', 'gusts', 'turb_model', 'w20', 'turb_altitude',
+                'turb_airspeed', 'turb_heading', 'has_wind', 'act_model', 'layout', 'arm',
+                'k_eta', 'c_tau', 'speed_min', 'speed_max', 'motor_tau', 'allocation',
+                'sens_model', 'sens')
 CTRL_ATTRS = {'astsmc': ('alpha1', 'beta1', 'beta2', 'beta3', 'omega1', 'gamma1', 'chi',
                          'epsilon', 'lambda1_init', 'mu', 'adaptation', 'lambda1_min', 'eta',
                          'switching_form'),
@@ -442,6 +713,8 @@ def resolve_input(src, sets):
 
 
 def same_value(a, b):
+    if isinstance(a, dict) and isinstance(b, dict):
+        return sorted(a) == sorted(b) and all(same_value(a[k], b[k]) for k in a)
     if isinstance(a, (list, tuple)) and isinstance(b, (list, tuple)):
         return len(a) == len(b) and all(same_value(x, y) for x, y in zip(a, b))
     if isinstance(a, float) and isinstance(b, float):
@@ -471,6 +744,12 @@ def source_columns(key):
         return {parts[1], parts[1] + '_d'}
     if parts[0] == 'final_state':
         return {parts[1]}
+    if parts[0] == 'rotor_chattering':
+        return {parts[1]}
+    if key == 'metrics.max_tilt_deg':
+        return {'phi', 'theta'}
+    if key == 'metrics.saturation_share':
+        return {'u1', 'u2', 'u3', 'u4'}
     if parts[0] in ('lambda1', 'lambda2'):
         return {'s_' + parts[2]}
     if key == 'metrics.settling_time':
@@ -512,7 +791,13 @@ def compare(qt, c, workdir, verbose=False):
         if col not in chead:
             problems.append('column %s missing from timeseries.csv' % col)
     nrow = min(len(crow), len(res.rows))
-    cols = column_devs(crow, chead, res.rows, nrow)
+    for col in res.columns[len(R.COLUMNS):]:
+        if col not in chead:
+            problems.append('column %s (a layer that is on) missing from timeseries.csv' % col)
+    for col in chead:
+        if col not in res.columns:
+            problems.append('column %s in timeseries.csv, not expected by the reference' % col)
+    cols = column_devs(crow, chead, res.rows, nrow, res.columns)
     report['table'] = cols
     rs = ref_scalars(sc, res)
     cs = cpp_scalars(summ, len(crow))
@@ -540,7 +825,8 @@ def compare(qt, c, workdir, verbose=False):
             pr = R.simulate(sc, **kw)
             nstatus.add(pr.status)
             if len(pr.rows) == len(res.rows):
-                for col, v in column_devs(res.rows, R.COLUMNS, pr.rows, len(res.rows)).items():
+                for col, v in column_devs(res.rows, res.columns, pr.rows, len(res.rows),
+                                          res.columns).items():
                     if v[0] is not None:
                         ncols[col] = max(ncols.get(col, 0.0), v[0])
             for key, v in ref_scalars(sc, pr).items():
@@ -556,7 +842,7 @@ def compare(qt, c, workdir, verbose=False):
             msg = ('column %s: max |diff| %.3g > tol %.3g; first > tol at t=%.6g (C++ %.17g, '
                    'ref %.17g); worst at t=%.6g' % (col, worst, tol, crow[fb][0],
                                                     crow[fb][chead.index(col)],
-                                                    res.rows[fb][R.COLUMNS.index(col)],
+                                                    res.rows[fb][res.columns.index(col)],
                                                     crow[kw][0]))
         nd = ncols.get(col)
         if not extra and nd is not None and nd * SENS_FACTOR >= worst:
@@ -644,10 +930,10 @@ def print_report(rep, verbose):
 def main():
     ap = argparse.ArgumentParser(description='cross-check quadtwist against spec_reference.py')
     ap.add_argument('--quadtwist', required=True, help='path to the quadtwist binary')
-    ap.add_argument('--quick', action='store_true', help='CI subset (< 60 s)')
+    ap.add_argument('--quick', action='store_true', help='CI subset (about 2 min on 2 cores)')
     ap.add_argument('--only', help='run only cases whose name contains this text')
     ap.add_argument('--random', type=int, default=None,
-                    help='number of random scenarios (default 10, --quick 3)')
+                    help='number of random scenarios (default %d, --quick %d)' % (NRAND_FULL, NRAND_QUICK))
     ap.add_argument('--seed', type=int, default=20240611)
     ap.add_argument('--verbose', action='store_true')
     ap.add_argument('--keep', help='keep the work directory here')
@@ -655,18 +941,29 @@ def main():
     a = ap.parse_args()
     qt = os.path.abspath(a.quadtwist)
     t_start = time.time()
+    # unit checks of the reference's layers first (Philox KATs, Dryden discretization,
+    # px4 desaturation, motor lag, sensor indices): a broken oracle must not pass
+    import selftest_layers
+    print('self-test of spec_reference.py (selftest_layers.py):')
+    selftest_ok = selftest_layers.run(long=False)
     cases = [c for c in fixed_cases() if (c['quick'] or not a.quick)]
-    nrand = a.random if a.random is not None else (3 if a.quick else 10)
+    nrand = a.random if a.random is not None else (NRAND_QUICK if a.quick else NRAND_FULL)
+    # the first NPLAIN random scenarios are those of the earlier versions (no layers)
+    nplain = min(nrand, NPLAIN_QUICK if a.quick else NPLAIN_FULL)
     work = a.keep or tempfile.mkdtemp(prefix='qt_crosscheck_')
     os.makedirs(work, exist_ok=True)
     rng = random.Random(a.seed)
     for i in range(nrand):
         sd = random_scenario(rng, i)
+        on = random_layers(random.Random(a.seed * 1000 + i), sd) if i >= nplain else 'none'
         path = os.path.join(work, 'random%d.yaml' % i)
         with open(path, 'w') as f:
             json.dump(sd, f)   # JSON is flow-style YAML
         desc = '%s/%s/%s' % (sd['controller']['type'], sd['reference']['type'],
                              sd['vehicle']['coupling'])
+        if on != 'none':
+            desc += ', layers: ' + on + ('' if 'actuators' in sd or 'rotors' not in on
+                                         else ' (no rotors: coupling none)')
         cases.append(case('random #%d (seed %d: %s)' % (i, a.seed, desc), path))
     if a.only:
         cases = [c for c in cases if a.only in c['name']]
@@ -697,7 +994,9 @@ def main():
             json.dump(summary, f, indent=1)
     print('%d case(s), %d failed, %d passed only within rounding sensitivity (PASS*), %.1f s'
           % (len(cases), nfail, nsens, time.time() - t_start))
-    return 1 if nfail else 0
+    if not selftest_ok:
+        print('self-test of the reference FAILED (see the top of this output)')
+    return 1 if (nfail or not selftest_ok) else 0
 
 
 if __name__ == '__main__':

@@ -18,6 +18,24 @@ version used Python's round(), half to even); settling time = t_k of the first s
 from which the error stays in band to sample N-1 (0 if always, null if the last sample
 is out); max_tilt clamps the raw eq. (2) angles before the command filter.
 
+The layers of SPEC §6.1 (wind), §12 (actuators), §13 (sensors) and §14 (randomness) were
+added from the spec and the project's random-number conventions alone (not from the C++):
+Philox4x32-10 (checked against Random123's known-answer vectors), key = the 64-bit seed
+(low word first), counter = (k low, k high, stream id, 0), uniforms (r + 0.5)·2^-32,
+Box–Muller n0..n3 from (u0, u1) and (u2, u3); streams 1-3 turbulence u, v, w, 4-7 sensor
+noise of position, velocity, attitude, rates, 8-11 their turn-on biases (counter 0).
+Turbulence: x_0 / xi_0 drawn from the stationary law at k = 0, then the exact
+discretization at Ts with counter k; h_ft = max(altitude/0.3048, 10); V = airspeed or
+max(|mean| (3-D), 1); heading = given or atan2(mean_y, mean_x) (0 without a horizontal
+mean).  w_k (mean + gusts at t_k + turbulence k) is held over the sample.  Rotors: the
+allocation of U_k (clip | px4 sequential desaturation as the spec's pseudo-code), the
+motor lag on omega before each RK4 substep, U_act = B k_eta omega^2 held over it, omega
+starting at the first sample's allocated thrusts; the logged f1..f4 / u*_act are the actual
+values at t_k (before that sample's substeps).  Sensors: Y_k = X_j + b + sigma n_j with
+j = n_s floor(max(k - n_d, 0)/n_s) (n_s, n_d rounded to the nearest integer), used by the
+controller's steps 2-4 everywhere (errors and model compensation); metrics on X_k.
+selftest_layers.py checks these pieces on their own.
+
 Usage as a script:
     python3 spec_reference.py SCENARIO.yaml [--csv OUT.csv] [--summary OUT.json]
 
@@ -377,12 +395,76 @@ class Scenario:
         self.settle_band = float(_get(mt, 'settle_band', 0.05))
         o = _get(d, 'output', {})
         self.decimation = int(_get(o, 'decimation', 1))
+        self._layers(d)
         for key, allowed in (('ctype', ('astsmc', 'stsmc', 'smc', 'pid')),
                              ('adaptation', ('paper', 'shtessel')),
                              ('switching_form', ('integral', 'literal')),
                              ('ref_type', ('helix', 'lemniscate', 'setpoint'))):
             if getattr(self, key) not in allowed:
                 raise ValueError('%s: %r' % (key, getattr(self, key)))
+
+
+    def _layers(self, d):
+        """SPEC §6.1 wind, §12 actuators, §13 sensors, §14 seed (defaults as shown there)."""
+        self.seed = int(_get(d, 'seed', 1))
+        if not 0 <= self.seed < 2 ** 64:
+            raise ValueError('seed: %r' % self.seed)
+        w = _get(d, 'wind', {})
+        self.wind_mean = [float(a) for a in _get(w, 'mean', [0, 0, 0])]
+        self.gusts = []   # (t_start, rise, hold, fall, amplitude[3])
+        for gst in _get(w, 'gusts', []) or []:
+            amp = gst.get('amplitude')
+            amp = [float(amp)] * 3 if isinstance(amp, (int, float)) else \
+                [float(a) for a in amp]
+            self.gusts.append((float(gst['t_start']), float(gst['rise']),
+                               float(_get(gst, 'hold', 0.0)), float(gst['fall']), amp))
+        tb = _get(w, 'turbulence', {})
+        self.turb_model = _get(tb, 'model', 'none')
+        if self.turb_model not in ('none', 'dryden'):
+            raise ValueError('wind.turbulence.model: %r' % self.turb_model)
+        self.w20 = float(_get(tb, 'w20', 7.72))
+        self.turb_altitude = float(_get(tb, 'altitude', 3.0))
+        a = tb.get('airspeed') if tb else None
+        self.turb_airspeed = None if a is None else float(a)
+        a = tb.get('heading') if tb else None
+        self.turb_heading = None if a is None else float(a)
+        # the wind columns exist when the wind is not identically zero (brief)
+        self.has_wind = (any(v != 0.0 for v in self.wind_mean) or bool(self.gusts) or
+                         self.turb_model == 'dryden')
+        ac = _get(d, 'actuators', {})
+        self.act_model = _get(ac, 'model', 'ideal')
+        if self.act_model not in ('ideal', 'rotors'):
+            raise ValueError('actuators.model: %r' % self.act_model)
+        self.layout = _get(ac, 'layout', 'x')
+        if self.layout not in ('x', 'plus'):
+            raise ValueError('actuators.layout: %r' % self.layout)
+        self.arm = float(_get(ac, 'arm', 0.165))
+        self.k_eta = float(_get(ac, 'thrust_coefficient', 5.0e-6))
+        self.c_tau = float(_get(ac, 'yaw_coefficient', 0.02))
+        self.speed_min = float(_get(ac, 'speed_min', 0.0))
+        self.speed_max = float(_get(ac, 'speed_max', 1000.0))
+        self.motor_tau = float(_get(ac, 'time_constant', 0.05))
+        self.allocation = _get(ac, 'allocation', 'px4')
+        if self.allocation not in ('clip', 'px4'):
+            raise ValueError('actuators.allocation: %r' % self.allocation)
+        if self.act_model == 'rotors' and self.coupling != 'attitude':
+            raise ValueError('actuators.model rotors needs vehicle.coupling attitude')
+        se = _get(d, 'sensors', {})
+        self.sens_model = _get(se, 'model', 'ideal')
+        if self.sens_model not in ('ideal', 'noisy'):
+            raise ValueError('sensors.model: %r' % self.sens_model)
+        self.sens = {}
+        for ch, (std, bias, rate, delay) in SENSOR_DEFAULTS.items():
+            cd = _get(se, ch, {})
+            self.sens[ch] = (float(_get(cd, 'std', std)), float(_get(cd, 'bias', bias)),
+                             float(_get(cd, 'rate', rate)), float(_get(cd, 'delay', delay)))
+
+
+# SPEC §13 channel defaults: (std, bias, rate Hz, delay s)
+SENSOR_DEFAULTS = {'position': (0.001, 0.0, 200.0, 0.005),
+                   'velocity': (0.01, 0.0, 200.0, 0.005),
+                   'attitude': (0.0035, 0.0, 200.0, 0.005),
+                   'rates': (0.0022, 0.001, 1000.0, 0.0)}
 
 
 def load_scenario(path):
@@ -474,6 +556,357 @@ def make_disturbance(sc):
     return dist
 
 
+# ----------------------------------------------------------------------------------------
+# Randomness (§14): Philox4x32-10 (Random123), the project's Box–Muller
+# ----------------------------------------------------------------------------------------
+
+_PH_M0, _PH_M1 = 0xD2511F53, 0xCD9E8D57
+_PH_W0, _PH_W1 = 0x9E3779B9, 0xBB67AE85
+_M32 = 0xFFFFFFFF
+
+# Random123 known-answer vectors (tests/kat_vectors: "philox4x32 10 CTR KEY EXPECTED")
+PHILOX_KAT = (((0, 0, 0, 0), (0, 0), (0x6627e8d5, 0xe169c58d, 0xbc57ac4c, 0x9b00dbd8)),
+              ((_M32,) * 4, (_M32, _M32), (0x408f276d, 0x41c83b0e, 0xa20bc7c6, 0x6d5451fd)),
+              ((0x243f6a88, 0x85a308d3, 0x13198a2e, 0x03707344), (0xa4093822, 0x299f31d0),
+               (0xd16cfe09, 0x94fdcceb, 0x5001e420, 0x24126ea1)))
+
+
+def philox4x32_10(ctr, key):
+    """Philox4x32 with 10 rounds: ctr 4 uint32, key 2 uint32 -> 4 uint32."""
+    c0, c1, c2, c3 = ctr
+    k0, k1 = key
+    for r in range(10):
+        if r:
+            k0 = (k0 + _PH_W0) & _M32
+            k1 = (k1 + _PH_W1) & _M32
+        p0 = _PH_M0 * c0
+        p1 = _PH_M1 * c2
+        c0, c1, c2, c3 = (p1 >> 32) ^ c1 ^ k0, p1 & _M32, (p0 >> 32) ^ c3 ^ k1, p0 & _M32
+    return c0, c1, c2, c3
+
+
+# stream ids (the project's convention)
+STREAM_TURB = {'u': 1, 'v': 2, 'w': 3}
+STREAM_NOISE = {'position': 4, 'velocity': 5, 'attitude': 6, 'rates': 7}
+STREAM_BIAS = {'position': 8, 'velocity': 9, 'attitude': 10, 'rates': 11}
+_TWO_M32 = 2.0 ** -32
+_TWO_PI = 2.0 * math.pi
+
+
+def normals(seed, k, stream):
+    """Four standard normals of counter (k, stream) under key = seed."""
+    r = philox4x32_10((k & _M32, (k >> 32) & _M32, stream, 0), (seed & _M32, seed >> 32))
+    u0, u1, u2, u3 = [(v + 0.5) * _TWO_M32 for v in r]
+    a = math.sqrt(-2.0 * math.log(u0))
+    b = math.sqrt(-2.0 * math.log(u2))
+    return (a * math.cos(_TWO_PI * u1), a * math.sin(_TWO_PI * u1),
+            b * math.cos(_TWO_PI * u3), b * math.sin(_TWO_PI * u3))
+
+
+# ----------------------------------------------------------------------------------------
+# Wind (§6.1): mean + 1-cosine gusts + Dryden turbulence, w_k at t_k
+# ----------------------------------------------------------------------------------------
+
+def gust_shape(tau, rise, hold, fall):
+    if tau < 0.0:
+        return 0.0
+    if tau < rise:
+        return (1.0 - math.cos(math.pi * tau / rise)) / 2.0
+    if tau < rise + hold:
+        return 1.0
+    if tau < rise + hold + fall:
+        return (1.0 + math.cos(math.pi * (tau - rise - hold) / fall)) / 2.0
+    return 0.0
+
+
+def _series_tail(x, n0):
+    """sum_{n >= n0} x^n / n! (x >= 0, small)."""
+    term = 1.0
+    for n in range(1, n0 + 1):
+        term *= x / n
+    tot = 0.0
+    n = n0
+    while True:
+        tot += term
+        n += 1
+        term *= x / n
+        if term <= 1e-18 * tot:
+            return tot
+
+
+def dryden_qd_brackets(y):
+    """The brackets of the closed-form Q_d (§6.1), y = beta*Ts, x = 2y:
+    b1 = 1 - e^(-x)(1 + x + x^2/2) = e^(-x) sum_{n>=3} x^n/n!   (the series for x < 1:
+         no cancellation; Q11 = b1/(4 beta^3) is ~ (2/3) y^3 / beta^3 at 1 ms)
+    b2 = 1 - e^(-x)(1 - x + x^2/2) = -expm1(-x) + e^(-x)(x - x^2/2)   (leading term 2x; the
+         remaining cancellation is benign).  Q22 = b2/(4 beta)."""
+    x = 2.0 * y
+    ex = math.exp(-x)
+    if x < 1.0:
+        b1 = ex * _series_tail(x, 3)
+    else:
+        b1 = 1.0 - ex * (1.0 + x + 0.5 * x * x)
+    b2 = -math.expm1(-x) + ex * (x - 0.5 * x * x)
+    return b1, b2
+
+
+class Dryden:
+    """MIL-F-8785C low-altitude Dryden, exact discretization at Ts (§6.1), streams 1-3."""
+
+    def __init__(self, sc):
+        Ts = sc.Ts
+        self.seed = sc.seed
+        h = max(sc.turb_altitude / 0.3048, 10.0)
+        base = 0.177 + 0.000823 * h
+        Lu = h / base ** 1.2 * 0.3048
+        Lw = h * 0.3048
+        sw = 0.1 * sc.w20
+        su = sw / base ** 0.4
+        mean = sc.wind_mean
+        if sc.turb_airspeed is not None:
+            V = sc.turb_airspeed
+        else:
+            V = max(math.sqrt(mean[0] ** 2 + mean[1] ** 2 + mean[2] ** 2), 1.0)
+        if sc.turb_heading is not None:
+            H = sc.turb_heading
+        elif mean[0] == 0.0 and mean[1] == 0.0:
+            H = 0.0
+        else:
+            H = math.atan2(mean[1], mean[0])
+        self.V, self.heading, self.h_ft = V, H, h
+        self.cH, self.sH = math.cos(H), math.sin(H)
+        self.sigma = {'u': su, 'v': su, 'w': sw}
+        self.tau = {'u': Lu / V, 'v': Lu / V, 'w': Lw / V}
+        # u: first order
+        tu = self.tau['u']
+        self.a_u = math.exp(-Ts / tu)
+        self.g_u = su * math.sqrt(-math.expm1(-2.0 * Ts / tu))
+        # v, w: second order
+        self.v2 = {}
+        for c in ('v', 'w'):
+            tau = self.tau[c]
+            beta = 1.0 / tau
+            y = beta * Ts
+            E = math.exp(-y)
+            Phi = (E * (1.0 + y), E * Ts, -E * beta * y, E * (1.0 - y))
+            b1, b2 = dryden_qd_brackets(y)
+            q11 = b1 / (4.0 * beta ** 3)
+            q12 = math.exp(-2.0 * y) * Ts * Ts / 2.0
+            q22 = b2 / (4.0 * beta)
+            l11 = math.sqrt(q11)
+            l21 = q12 / l11
+            l22 = math.sqrt(q22 - l21 * l21)
+            sig = self.sigma[c]
+            self.v2[c] = {'Phi': Phi, 'L': (l11, l21, l22),
+                          'P0': (math.sqrt(1.0 / (4.0 * beta ** 3)),
+                                 math.sqrt(1.0 / (4.0 * beta))),
+                          'C': (sig * math.sqrt(tau) * beta * beta,
+                                sig * math.sqrt(tau) * math.sqrt(3.0) * beta),
+                          'Q': (q11, q12, q22)}
+        self.k = -1
+        self.xu = 0.0
+        self.xi = {'v': [0.0, 0.0], 'w': [0.0, 0.0]}
+
+    def next(self):
+        """Advance to the next sample index k (0, 1, ...); returns (u, v, w) at k."""
+        self.k += 1
+        k = self.k
+        n = normals(self.seed, k, STREAM_TURB['u'])
+        if k == 0:
+            self.xu = self.sigma['u'] * n[0]
+        else:
+            self.xu = self.a_u * self.xu + self.g_u * n[0]
+        out = [self.xu]
+        for c in ('v', 'w'):
+            d = self.v2[c]
+            n = normals(self.seed, k, STREAM_TURB[c])
+            xi = self.xi[c]
+            if k == 0:
+                xi[0] = d['P0'][0] * n[0]
+                xi[1] = d['P0'][1] * n[1]
+            else:
+                P = d['Phi']
+                l11, l21, l22 = d['L']
+                x1 = P[0] * xi[0] + P[1] * xi[1] + l11 * n[0]
+                x2 = P[2] * xi[0] + P[3] * xi[1] + l21 * n[0] + l22 * n[1]
+                xi[0], xi[1] = x1, x2
+            out.append(d['C'][0] * xi[0] + d['C'][1] * xi[1])
+        return out
+
+    def world(self, uvw):
+        u, v, w = uvw
+        return (u * self.cH - v * self.sH, u * self.sH + v * self.cH, w)
+
+
+class Wind:
+    def __init__(self, sc):
+        self.mean = list(sc.wind_mean)
+        self.gusts = sc.gusts
+        self.dryden = Dryden(sc) if sc.turb_model == 'dryden' else None
+
+    def at_sample(self, t):
+        """w_k at t_k = t; must be called once per sample, in order."""
+        w = list(self.mean)
+        for t0, rise, hold, fall, amp in self.gusts:
+            gs = gust_shape(t - t0, rise, hold, fall)
+            for i in range(3):
+                w[i] += amp[i] * gs
+        if self.dryden is not None:
+            tw = self.dryden.world(self.dryden.next())
+            for i in range(3):
+                w[i] += tw[i]
+        return w
+
+
+# ----------------------------------------------------------------------------------------
+# Actuators (§12): allocation (clip | px4 sequential desaturation) and motor lag
+# ----------------------------------------------------------------------------------------
+
+class Rotors:
+    def __init__(self, sc):
+        self.k_eta = sc.k_eta
+        c = sc.c_tau
+        self.c = c
+        self.layout = sc.layout
+        self.fmin = sc.k_eta * sc.speed_min ** 2
+        self.fmax = sc.k_eta * sc.speed_max ** 2
+        self.tau = sc.motor_tau
+        self.px4 = sc.allocation == 'px4'
+        if sc.layout == 'x':
+            a = sc.arm / math.sqrt(2.0)
+            self.a = a
+            # rows of B (u1..u4 as functions of f1..f4)
+            self.B = ((1.0, 1.0, 1.0, 1.0), (a, -a, -a, a), (-a, -a, a, a), (c, -c, c, -c))
+            # columns of B^-1
+            self.vT = (0.25, 0.25, 0.25, 0.25)
+            self.vR = tuple(s / (4.0 * a) for s in (1, -1, -1, 1))
+            self.vP = tuple(s / (4.0 * a) for s in (-1, -1, 1, 1))
+        else:
+            l = sc.arm
+            self.a = l
+            self.B = ((1.0, 1.0, 1.0, 1.0), (0.0, l, 0.0, -l), (-l, 0.0, l, 0.0),
+                      (c, -c, c, -c))
+            self.vT = (0.25, 0.25, 0.25, 0.25)
+            self.vR = (0.0, 1.0 / (2.0 * l), 0.0, -1.0 / (2.0 * l))
+            self.vP = (-1.0 / (2.0 * l), 0.0, 1.0 / (2.0 * l), 0.0)
+        self.vY = tuple(s / (4.0 * c) for s in (1, -1, 1, -1))
+        self.omega = None
+
+    def binv(self, U):
+        u1, u2, u3, u4 = U
+        return [self.vT[i] * u1 + self.vR[i] * u2 + self.vP[i] * u3 + self.vY[i] * u4
+                for i in range(4)]
+
+    def wrench(self, f):
+        return tuple(sum(self.B[r][i] * f[i] for i in range(4)) for r in range(4))
+
+    def saturated(self, U):
+        return any(v < self.fmin or v > self.fmax for v in self.binv(U))
+
+    def gain(self, f, v, fmax):
+        vmax = max(abs(x) for x in v)
+        kmin = kmax = 0.0
+        for i in range(4):
+            if abs(v[i]) < 0.2 * vmax:
+                continue
+            if f[i] < self.fmin:
+                k = (self.fmin - f[i]) / v[i]
+            elif f[i] > fmax:
+                k = (fmax - f[i]) / v[i]
+            else:
+                continue
+            kmin = min(kmin, k)
+            kmax = max(kmax, k)
+        return kmin + kmax
+
+    def desat(self, f, v, reduce_only=False, fmax=None):
+        fmax = self.fmax if fmax is None else fmax
+        k = self.gain(f, v, fmax)
+        if reduce_only and k > 0:
+            return
+        for i in range(4):
+            f[i] += k * v[i]
+        k = 0.5 * self.gain(f, v, fmax)
+        for i in range(4):
+            f[i] += k * v[i]
+
+    def allocate(self, U):
+        """Rotor thrust commands f (after the limits) for the wrench U."""
+        if not self.px4:
+            f = self.binv(U)
+        else:
+            u1, u2, u3, u4 = U
+            f = self.binv((u1, u2, u3, 0.0))
+            self.desat(f, self.vT, True)
+            self.desat(f, self.vR)
+            self.desat(f, self.vP)
+            for i in range(4):
+                f[i] += self.vY[i] * u4
+            self.desat(f, self.vY, fmax=self.fmax + 0.15 * (self.fmax - self.fmin))
+            self.desat(f, self.vT, True)
+        return [min(max(v, self.fmin), self.fmax) for v in f]
+
+    def thrusts(self):
+        return [self.k_eta * w * w for w in self.omega]
+
+    def start(self, fcmd):
+        self.omega = [math.sqrt(v / self.k_eta) for v in fcmd]
+
+    def substep(self, fcmd, h):
+        """Advance the motors over a substep of length h; returns U_act for it."""
+        wc = [math.sqrt(v / self.k_eta) for v in fcmd]
+        if self.tau > 0:
+            e = math.exp(-h / self.tau)
+            self.omega = [wc[i] + (self.omega[i] - wc[i]) * e for i in range(4)]
+        else:
+            self.omega = wc
+        return self.wrench(self.thrusts())
+
+
+# ----------------------------------------------------------------------------------------
+# Sensors (§13)
+# ----------------------------------------------------------------------------------------
+
+SENSOR_SLICES = {'position': 0, 'attitude': 3, 'velocity': 6, 'rates': 9}
+
+
+def sensor_index(k, ns, nd):
+    """Index j of the measurement the controller sees at sample k (§13)."""
+    return ns * (max(k - nd, 0) // ns)
+
+
+class Sensors:
+    def __init__(self, sc):
+        self.seed = sc.seed
+        self.ch = []
+        for name, (std, bias, rate, delay) in sc.sens.items():
+            ns_f = 1.0 / (rate * sc.Ts)
+            ns = int(round(ns_f))
+            nd_f = delay / sc.Ts
+            nd = int(round(nd_f))
+            if ns < 1 or abs(ns_f - ns) > 1e-9 * ns or nd < 0 or abs(nd_f - nd) > 1e-9 * max(nd, 1):
+                raise ValueError('sensors.%s: rate/delay not a whole number of samples' % name)
+            nb = normals(self.seed, 0, STREAM_BIAS[name])
+            b = [bias * nb[i] for i in range(3)]
+            self.ch.append((name, SENSOR_SLICES[name], std, b, ns, nd))
+        self.hist = []
+        self.cache = {}
+
+    def measure(self, k, X):
+        """Y_k; X = X_k; must be called for k = 0, 1, ... in order."""
+        self.hist.append(list(X))
+        Y = [0.0] * 12
+        for name, i0, std, b, ns, nd in self.ch:
+            j = sensor_index(k, ns, nd)
+            key = (name, j)
+            if key not in self.cache:
+                n = normals(self.seed, j, STREAM_NOISE[name])
+                Xj = self.hist[j]
+                self.cache[key] = [Xj[i0 + i] + b[i] + std * n[i] for i in range(3)]
+            Y[i0:i0 + 3] = self.cache[key]
+        return Y
+
+
 def make_plant(sc, variant=0):
     m, kf, kr, g = sc.m, sc.kf, sc.kr, sc.g
     Ix, Iy, Iz = sc.J
@@ -481,7 +914,7 @@ def make_plant(sc, variant=0):
     attitude = sc.coupling == 'attitude'
     cos, sin = math.cos, math.sin
 
-    def f(t, X, U, upos):
+    def f(t, X, U, upos, w):
         x, y, z, ph, th, ps, vx, vy, vz, p, q, r = X
         u1, u2, u3, u4 = U
         d = dist(t)
@@ -494,6 +927,15 @@ def make_plant(sc, variant=0):
             uz = u1 * cph * cth
         else:
             ux, uy, uz = upos
+        if w is not None:
+            # SPEC §6.1: drag on the air-relative velocity, m v' = -k_f (v - w) + u + m d
+            return (vx, vy, vz, p, q, r,
+                    -kf * (vx - w[0]) / m + ux / m + d[0],
+                    -kf * (vy - w[1]) / m + uy / m + d[1],
+                    -kf * (vz - w[2]) / m + uz / m - g + d[2],
+                    (u2 + q * r * (Iy - Iz) - kr * p) / Ix + d[3],
+                    (u3 + p * r * (Iz - Ix) - kr * q) / Iy + d[4],
+                    (u4 + p * q * (Ix - Iy) - kr * r) / Iz + d[5])
         return (vx, vy, vz, p, q, r,
                 -kf * vx / m + ux / m + d[0],
                 -kf * vy / m + uy / m + d[1],
@@ -502,14 +944,14 @@ def make_plant(sc, variant=0):
                 (u3 + p * r * (Iz - Ix) - kr * q) / Iy + d[4],
                 (u4 + p * q * (Ix - Iy) - kr * r) / Iz + d[5])
 
-    def rk4(t, X, U, upos, h):
-        k1 = f(t, X, U, upos)
+    def rk4(t, X, U, upos, h, w=None):
+        k1 = f(t, X, U, upos, w)
         X2 = [X[i] + 0.5 * h * k1[i] for i in range(12)]
-        k2 = f(t + 0.5 * h, X2, U, upos)
+        k2 = f(t + 0.5 * h, X2, U, upos, w)
         X3 = [X[i] + 0.5 * h * k2[i] for i in range(12)]
-        k3 = f(t + 0.5 * h, X3, U, upos)
+        k3 = f(t + 0.5 * h, X3, U, upos, w)
         X4 = [X[i] + h * k3[i] for i in range(12)]
-        k4 = f(t + h, X4, U, upos)
+        k4 = f(t + h, X4, U, upos, w)
         if variant:
             # the same RK4 with the final combination rounded differently (used only to
             # measure how sensitive a scenario is to rounding, see crosscheck.py)
@@ -533,6 +975,24 @@ COLUMNS = (['t', 'x', 'y', 'z', 'phi', 'theta', 'psi', 'vx', 'vy', 'vz',
            ['lambda2_' + a for a in ('x', 'y', 'z', 'phi', 'theta', 'psi')] +
            ['phi_cmd', 'theta_cmd', 'u_x', 'u_y', 'u_z'])
 AXES = ('x', 'y', 'z', 'phi', 'theta', 'psi')
+STATE_NAMES = ('x', 'y', 'z', 'phi', 'theta', 'psi', 'vx', 'vy', 'vz', 'dphi', 'dtheta',
+               'dpsi')
+WIND_COLUMNS = ['wind_x', 'wind_y', 'wind_z']
+ROTOR_COLUMNS = (['f1', 'f2', 'f3', 'f4'] + ['u%d_alloc' % i for i in range(1, 5)] +
+                 ['u%d_act' % i for i in range(1, 5)])
+SENSOR_COLUMNS = ['y_' + n for n in STATE_NAMES]
+
+
+def columns_for(sc):
+    """Logged columns: §7's, the raw-command extras, then those of the layers that are on."""
+    cols = list(COLUMNS)
+    if sc.has_wind:
+        cols += WIND_COLUMNS
+    if sc.act_model == 'rotors':
+        cols += ROTOR_COLUMNS
+    if sc.sens_model == 'noisy':
+        cols += SENSOR_COLUMNS
+    return cols
 
 
 class Result:
@@ -582,6 +1042,13 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
     has_s = ctype in ('astsmc', 'stsmc', 'smc')
     has_lam = ctype in ('astsmc', 'stsmc')
 
+    wind = Wind(sc) if sc.has_wind else None
+    rotors = Rotors(sc) if sc.act_model == 'rotors' else None
+    sensors = Sensors(sc) if sc.sens_model == 'noisy' else None
+    n_sat = 0
+    f_hist = [[] for _ in range(4)]
+    tilt_max = None
+
     X = list(sc.X0)
     rows = []
     events = {'thrust_floor': 0, 'asin_clamp': 0, 'max_tilt_phi': 0, 'max_tilt_theta': 0}
@@ -609,6 +1076,10 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
         if any(abs(X[i]) > 10.0 for i in (3, 4, 5)):
             status, div_t, div_reason = 'diverged', t, '|angle| > 10 rad'
             break
+        # the layers of step 1: w_k, Y_k (the controller's steps 2-4 use Y_k)
+        w = wind.at_sample(t) if wind is not None else None
+        Y = sensors.measure(k, X) if sensors is not None else X
+        ey = [Y[i] - Pd[i] for i in range(3)]
         s = [0.0] * 6
         A = [0.0] * 6
         lam2 = [0.0] * 6
@@ -636,16 +1107,16 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
         up = [0.0, 0.0, 0.0]
         G = (0.0, 0.0, -g)
         for i in range(3):
-            e = ep[i]
-            de = X[6 + i] - dPd[i]
+            e = ey[i]
+            de = Y[6 + i] - dPd[i]
             if ctype == 'pid':
                 acc = ddPd[i] - sc.kp[i] * e - sc.kd[i] * de - sc.ki[i] * ie[i]
-                up[i] = m * (acc + (kf / m) * X[6 + i] - G[i])
+                up[i] = m * (acc + (kf / m) * Y[6 + i] - G[i])
                 A[i] = e   # stored for the integral update
             else:
                 A[i] = b1[i] * sig(e, a1) + b2[i] * sig(de, a2) + b3[i] * e
                 s[i] = de + I[i]
-                ueq = m * (ddPd[i] + (kf / m) * X[6 + i] - G[i] - A[i])
+                ueq = m * (ddPd[i] + (kf / m) * Y[6 + i] - G[i] - A[i])
                 up[i] = ueq + sw(i)
         # 3. eq. (2) with the thrust floor, max tilt, command filter
         ux, uy, uz = up
@@ -676,14 +1147,14 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
         dThd = (fq[0], fq[1], dpsid)
         ddThd = (fdd[0], fdd[1], ddpsid)
         # 4. attitude loop
-        Om = X[9:12]
+        Om = Y[9:12]
         p_, q_, r_ = Om
         cross = (q_ * r_ * (Jz - Jy), p_ * r_ * (Jx - Jz), p_ * q_ * (Jy - Jx))  # Ω × JΩ
         J3 = (Jx, Jy, Jz)
         ua = [0.0, 0.0, 0.0]
         for j in range(3):
             i = 3 + j
-            e = X[i] - Thd[j]
+            e = Y[i] - Thd[j]
             de = Om[j] - dThd[j]
             if ctype == 'pid':
                 acc = ddThd[j] - sc.kp[i] * e - sc.kd[i] * de - sc.ki[i] * ie[i]
@@ -698,7 +1169,19 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
         if not all(isfinite(v) for v in U):
             status, div_t, div_reason = 'diverged', t, 'non-finite input'
             break
+        # 4b. allocation (§12): rotor thrust commands; actual thrusts at t_k
+        if rotors is not None:
+            if rotors.saturated(U):
+                n_sat += 1
+            fcmd = rotors.allocate(U)
+            if k == 0:
+                rotors.start(fcmd)
+            fk = rotors.thrusts()
+            for j in range(4):
+                f_hist[j].append(fk[j])
         # metrics bookkeeping (every sample)
+        tilt = math.degrees(math.acos(max(-1.0, min(1.0, math.cos(X[3]) * math.cos(X[4])))))
+        tilt_max = tilt if tilt_max is None else max(tilt_max, tilt)
         ep_norm.append(epn)
         for i in range(3):
             e_abs[i].append(ep[i])
@@ -712,11 +1195,18 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
             row += list(s) if has_s else [None] * 6
             row += (list(lam1) + list(lam2)) if has_lam else [None] * 12
             row += [phr, thr, ux, uy, uz]
+            if wind is not None:
+                row += list(w)
+            if rotors is not None:
+                row += fk + list(rotors.wrench(fcmd)) + list(rotors.wrench(fk))
+            if sensors is not None:
+                row += list(Y)
             rows.append(row)
         # 6. integrate the plant with U held
         upos = (ux, uy, uz)
         for j in range(nsub):
-            X = rk4(t + j * h, X, U, upos, h)
+            Uj = rotors.substep(fcmd, h) if rotors is not None else U
+            X = rk4(t + j * h, X, Uj, upos, h, w)
         if noise:
             if noise_pattern == 0:
                 X = [X[i] * (1.0 + noise * ((k + i) % 3 - 1)) for i in range(12)]
@@ -765,7 +1255,7 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
         elif any(abs(X[i]) > 10.0 for i in (3, 4, 5)):
             status, div_t, div_reason = 'diverged', t, '|angle| > 10 rad'
     res = Result()
-    res.columns = COLUMNS
+    res.columns = columns_for(sc)
     res.rows = rows
     res.status = status
     res.divergence_time = div_t
@@ -809,6 +1299,14 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
         tv = sum(abs(u[k + 1] - u[k]) for k in range(len(u) - 1))
         met['chattering']['u%d' % (j + 1)] = tv / simt if simt > 0 else None
         met['energy']['u%d' % (j + 1)] = sum(v * v for v in u) * Ts
+    met['max_tilt_deg'] = tilt_max
+    if rotors is not None:
+        met['saturation_share'] = n_sat / n if n else None
+        met['rotor_chattering'] = {}
+        for j in range(4):
+            fh = f_hist[j]
+            tv = sum(abs(fh[k + 1] - fh[k]) for k in range(len(fh) - 1))
+            met['rotor_chattering']['f%d' % (j + 1)] = tv / simt if simt > 0 else None
     if ctype == 'astsmc':
         met['lambda1_final'] = dict(zip(AXES, lam1))
         met['lambda1_max'] = dict(zip(AXES, lam1_max))
