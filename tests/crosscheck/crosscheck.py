@@ -242,6 +242,11 @@ def layer_cases():
                   [D(3), 'sample_time=0.002', 'substeps=3', 'controller.type=smc',
                    'controller.boundary_layer=0.05'] + DRAG +
                   [DRYDEN, 'wind.mean=[3,-2,0]', 'wind.turbulence.w20=23.15', 'seed=77']))
+    C.append(case('dryden, airspeed 1000, Ts 0.002: tau_w = 3 ms ~ Ts (Q_d away from the '
+                  'small-beta*Ts series), seed 31', 'paper-deadband',
+                  [D(2), 'sample_time=0.002', 'substeps=2'] + DRAG +
+                  [DRYDEN, 'wind.turbulence.airspeed=1000', 'wind.turbulence.w20=7.72',
+                   'seed=31']))
     C.append(case('dryden + gust + mean, coupling none (eq. 1 literally)', 'paper-eq1',
                   [D(2), 'controller.type=pid'] + DRAG +
                   [DRYDEN, 'wind.mean=[1,2,0]', 'seed=3',
