@@ -77,3 +77,18 @@ if(QUADTWIST_BUILD_BENCH)
     add_subdirectory(bench)
   endif()
 endif()
+
+# SPEC §19: the float law cross-compiled for a Cortex-M4F and tested under QEMU (firmware/);
+# on by default when arm-none-eabi-g++ and qemu-system-arm are installed.
+find_program(QUADTWIST_ARM_CXX arm-none-eabi-g++)
+find_program(QUADTWIST_QEMU_ARM qemu-system-arm)
+if(QUADTWIST_ARM_CXX AND QUADTWIST_QEMU_ARM)
+  set(quadtwist_firmware_default ON)
+else()
+  set(quadtwist_firmware_default OFF)
+endif()
+option(QUADTWIST_BUILD_FIRMWARE "Cross-compile the float law for a Cortex-M4F, test it under QEMU"
+       ${quadtwist_firmware_default})
+if(QUADTWIST_BUILD_FIRMWARE AND QUADTWIST_BUILD_TESTS)
+  add_subdirectory(firmware)
+endif()

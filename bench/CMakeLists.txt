@@ -10,3 +10,8 @@ target_compile_options(quadtwist_bench PRIVATE -Werror)
 add_executable(quadtwist_profile profile_driver.cpp)
 target_link_libraries(quadtwist_profile PRIVATE quadtwist quadtwist_warnings)
 target_compile_options(quadtwist_profile PRIVATE -Werror)
+
+# The embeddable law per step, float and double (docs/embedded.md).
+add_executable(quadtwist_embedded_bench embedded_bench.cpp)
+target_link_libraries(quadtwist_embedded_bench PRIVATE quadtwist benchmark::benchmark quadtwist_warnings)
+target_compile_options(quadtwist_embedded_bench PRIVATE -Werror -fno-math-errno)

@@ -1,0 +1,90 @@
+# SPEC §19: the embeddable law (include/quadtwist/embedded/law.hpp) in float on an emulated
+# Cortex-M4F. Added by the root CMakeLists.txt when QUADTWIST_BUILD_FIRMWARE is ON.
+#   quadtwist_fw_record   host: records the law's inputs on a double paper-deadband run
+#                         → trajectory_data.hpp (inputs, parameters, the simulator's U)
+#   fw.elf                cross-compiled firmware: the float law over the recording
+#   fw-mutant.elf         the same with a deliberately wrong gain (the test must notice)
+#   quadtwist_fw_compare  host: float and double law on the recording vs the QEMU output
+#   firmware-report.txt   arm-none-eabi-size and -fstack-usage figures (docs/embedded.md)
+set(QUADTWIST_FW_SAMPLES 4000 CACHE STRING "Samples of the recorded trajectory run on the target")
+find_program(QUADTWIST_ARM_CC arm-none-eabi-gcc REQUIRED)
+find_program(QUADTWIST_ARM_SIZE arm-none-eabi-size REQUIRED)
+
+set(fw_src ${CMAKE_CURRENT_SOURCE_DIR})
+set(fw_bin ${CMAKE_CURRENT_BINARY_DIR})
+set(fw_data ${fw_bin}/trajectory_data.hpp)
+
+add_executable(quadtwist_fw_record record.cpp)
+target_link_libraries(quadtwist_fw_record PRIVATE quadtwist quadtwist_warnings)
+add_custom_command(
+  OUTPUT ${fw_data}
+  COMMAND quadtwist_fw_record ${fw_data} paper-deadband ${QUADTWIST_FW_SAMPLES}
+  DEPENDS quadtwist_fw_record
+  COMMENT "Recording the law's inputs on paper-deadband (${QUADTWIST_FW_SAMPLES} samples)")
+
+# Cortex-M4F, single-precision FPU, hard-float ABI; no exceptions, no RTTI (SPEC §19).
+# -ffp-contract=off: no FMA contraction, so the target performs the host's float operations.
+set(fw_flags -std=c++20 -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard
+    -fno-exceptions -fno-rtti -fno-threadsafe-statics -fno-math-errno -ffp-contract=off -Os
+    -fstack-usage -ffunction-sections -fdata-sections -Wall -Wextra -Wpedantic -Werror
+    -I${PROJECT_SOURCE_DIR}/include -I${fw_src} -I${fw_bin})
+set(fw_link -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -nostartfiles
+    -T${fw_src}/mps2_an386.ld --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections)
+set(fw_headers ${PROJECT_SOURCE_DIR}/include/quadtwist/embedded/law.hpp ${fw_src}/law_step.hpp
+    ${fw_src}/semihost.hpp ${fw_src}/trajectory.hpp ${fw_data})
+
+foreach(obj startup law_step main)
+  add_custom_command(
+    OUTPUT ${fw_bin}/${obj}.o
+    COMMAND ${QUADTWIST_ARM_CXX} ${fw_flags} -c ${fw_src}/${obj}.cpp -o ${fw_bin}/${obj}.o
+    DEPENDS ${fw_src}/${obj}.cpp ${fw_headers}
+    COMMENT "arm-none-eabi-g++ ${obj}.cpp")
+endforeach()
+add_custom_command(
+  OUTPUT ${fw_bin}/main-mutant.o
+  COMMAND ${QUADTWIST_ARM_CXX} ${fw_flags} -DQUADTWIST_FW_MUTANT -c ${fw_src}/main.cpp
+          -o ${fw_bin}/main-mutant.o
+  DEPENDS ${fw_src}/main.cpp ${fw_headers}
+  COMMENT "arm-none-eabi-g++ main.cpp (mutant)")
+foreach(elf fw fw-mutant)
+  set(main_obj ${fw_bin}/main.o)
+  if(elf STREQUAL "fw-mutant")
+    set(main_obj ${fw_bin}/main-mutant.o)
+  endif()
+  add_custom_command(
+    OUTPUT ${fw_bin}/${elf}.elf
+    COMMAND ${QUADTWIST_ARM_CC} ${fw_link} -Wl,-Map=${fw_bin}/${elf}.map ${fw_bin}/startup.o
+            ${fw_bin}/law_step.o ${main_obj} -lm -o ${fw_bin}/${elf}.elf
+    DEPENDS ${fw_bin}/startup.o ${fw_bin}/law_step.o ${main_obj} ${fw_src}/mps2_an386.ld
+    COMMENT "Linking ${elf}.elf")
+endforeach()
+add_custom_command(
+  OUTPUT ${fw_bin}/firmware-report.txt
+  COMMAND ${CMAKE_COMMAND} -DSIZE=${QUADTWIST_ARM_SIZE} -DDIR=${fw_bin}
+          -DOUT=${fw_bin}/firmware-report.txt -P ${fw_src}/report.cmake
+  DEPENDS ${fw_bin}/fw.elf ${fw_src}/report.cmake
+  COMMENT "Code size and stack use of the float law")
+add_custom_target(quadtwist_firmware ALL
+  DEPENDS ${fw_bin}/fw.elf ${fw_bin}/fw-mutant.elf ${fw_bin}/firmware-report.txt)
+
+add_executable(quadtwist_fw_compare host_compare.cpp ${fw_data})
+target_include_directories(quadtwist_fw_compare PRIVATE ${PROJECT_SOURCE_DIR}/include ${fw_src}
+                                                        ${fw_bin})
+target_compile_definitions(quadtwist_fw_compare PRIVATE QUADTWIST_FW_HOST)
+target_compile_options(quadtwist_fw_compare PRIVATE -ffp-contract=off -fno-math-errno)
+target_link_libraries(quadtwist_fw_compare PRIVATE quadtwist_warnings)
+
+foreach(variant fw fw-mutant)
+  set(expect pass)
+  set(name embedded.qemu_float_law)
+  if(variant STREQUAL "fw-mutant")
+    set(expect fail)
+    set(name embedded.qemu_detects_wrong_law)
+  endif()
+  add_test(NAME ${name}
+           COMMAND ${CMAKE_COMMAND} -DQEMU=${QUADTWIST_QEMU_ARM} -DELF=${fw_bin}/${variant}.elf
+                   -DOUT=${fw_bin}/${variant}-qemu.txt
+                   -DCOMPARE=$<TARGET_FILE:quadtwist_fw_compare> -DEXPECT=${expect}
+                   -P ${fw_src}/run_qemu.cmake)
+  set_tests_properties(${name} PROPERTIES TIMEOUT 180)
+endforeach()

@@ -1,0 +1,130 @@
+// quadtwist test firmware (SPEC §19): the float law on an emulated Cortex-M4F (QEMU
+// mps2-an386) over a recorded closed-loop trajectory of paper-deadband. For each sample it
+// prints "k u1 u2 u3 u4" as the hexadecimal bit patterns of the floats, then the event
+// counts, the final λ1, the stack high-water mark below fw_main, an FNV-1a checksum of every output
+// bit and "done". The host (host_compare.cpp) runs the same law in float and double and compares.
+#include <stdint.h>
+
+#include "law_step.hpp"
+#include "semihost.hpp"
+#include "trajectory_data.hpp"
+
+namespace {
+
+using namespace quadtwist;
+
+/// Output buffered into SYS_WRITE0 calls of up to ~4 KB.
+class Console {
+ public:
+  void put(char c) noexcept {
+    buf_[n_++] = c;
+    if (n_ == sizeof(buf_) - 1) flush();
+  }
+  void str(const char* s) noexcept {
+    while (*s != '\0') put(*s++);
+  }
+  void hex(uint32_t v) noexcept {
+    for (int sh = 28; sh >= 0; sh -= 4) put("0123456789abcdef"[(v >> sh) & 0xFu]);
+  }
+  void dec(int64_t v) noexcept {
+    char d[24];
+    int n = 0;
+    uint64_t u = v < 0 ? static_cast<uint64_t>(-v) : static_cast<uint64_t>(v);
+    do {
+      d[n++] = static_cast<char>('0' + u % 10);
+      u /= 10;
+    } while (u != 0);
+    if (v < 0) put('-');
+    while (n > 0) put(d[--n]);
+  }
+  void flush() noexcept {
+    buf_[n_] = '\0';
+    if (n_ > 0) fw::write0(buf_);
+    n_ = 0;
+  }
+
+ private:
+  char buf_[4096];
+  unsigned n_ = 0;
+};
+
+uint32_t bits(float f) noexcept {
+  uint32_t u;
+  __builtin_memcpy(&u, &f, sizeof u);
+  return u;
+}
+
+Console console;
+
+// Stack high-water mark: paint the free stack below the caller, later find the deepest
+// word written. Measures what -fstack-usage cannot see (newlib's libm is prebuilt).
+extern "C" uint32_t __stack_bottom;
+constexpr uint32_t kPaint = 0xA5A5A5A5u;
+uintptr_t stack_pointer() noexcept {
+  uintptr_t sp;
+  asm volatile("mov %0, sp" : "=r"(sp));
+  return sp;
+}
+__attribute__((noinline)) void paint_stack() noexcept {
+  const uintptr_t sp = stack_pointer() - 16;
+  for (uint32_t* w = &__stack_bottom; reinterpret_cast<uintptr_t>(w) < sp; ++w) *w = kPaint;
+}
+uintptr_t stack_watermark() noexcept {
+  const uint32_t* w = &__stack_bottom;
+  while (*w == kPaint) ++w;
+  return reinterpret_cast<uintptr_t>(w);
+}
+
+}  // namespace
+
+extern "C" int fw_main() {
+  embedded::Params<float> p = embedded::convert<float>(fw::params());
+#ifdef QUADTWIST_FW_MUTANT
+  p.beta3[0] *= 1.01f;  // a deliberately wrong law: the comparison test must fail
+#endif
+  fw::Law law(p);
+  const float ts = static_cast<float>(fw::kSampleTime);
+  uint32_t fnv = 2166136261u;
+  paint_stack();
+  const uintptr_t sp = stack_pointer();
+  console.str("quadtwist embedded law, float, samples ");
+  console.dec(fw::kSamples);
+  console.put('\n');
+  for (int k = 0; k < fw::kSamples; ++k) {
+    float x[embedded::kStateSize];
+    embedded::Reference<float> r;
+    fw::to_law_inputs(fw::kTrajectory[k], x, r);
+    embedded::Output<float> out;
+    fw::law_step(law, x, r, out, ts);
+    const uint32_t u[4] = {bits(out.u1), bits(out.torque[0]), bits(out.torque[1]),
+                           bits(out.torque[2])};
+    console.dec(k);
+    for (uint32_t w : u) {
+      console.put(' ');
+      console.hex(w);
+      for (int b = 0; b < 4; ++b) fnv = (fnv ^ ((w >> (8 * b)) & 0xFFu)) * 16777619u;
+    }
+    console.put('\n');
+  }
+  const embedded::EventCounts& ev = law.events();
+  console.str("events ");
+  console.dec(ev.thrust_floor);
+  console.put(' ');
+  console.dec(ev.asin_clamp);
+  console.put(' ');
+  console.dec(ev.max_tilt_phi);
+  console.put(' ');
+  console.dec(ev.max_tilt_theta);
+  console.str("\nlambda1");
+  for (int i = 0; i < embedded::kNumAxes; ++i) {
+    console.put(' ');
+    console.hex(bits(law.law().lambda1()[i]));
+  }
+  console.str("\nstack ");  // deepest use below fw_main: law_step (with libm) or the console
+  console.dec(static_cast<int64_t>(sp - stack_watermark()));
+  console.str("\nchecksum ");
+  console.hex(fnv);
+  console.str("\ndone\n");
+  console.flush();
+  return 0;
+}
