@@ -52,10 +52,15 @@ add_library(quadtwist
   src/actuators/rotors.cpp
   src/sensors/sensors.cpp
 )
-target_include_directories(quadtwist PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+add_library(quadtwist::quadtwist ALIAS quadtwist)
+target_include_directories(quadtwist PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                            $<INSTALL_INTERFACE:include>)
+target_compile_features(quadtwist PUBLIC cxx_std_20)
+# Header-only or build-only dependencies stay out of the installed package's interface.
 target_link_libraries(quadtwist
   PUBLIC Eigen3::Eigen fmt::fmt
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json quadtwist_warnings)
+  PRIVATE yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+          $<BUILD_INTERFACE:quadtwist_warnings>)
 target_compile_definitions(quadtwist PUBLIC QUADTWIST_VERSION="${PROJECT_VERSION}")
 # errno is never read: let sqrt inline (results are unchanged, IEEE sqrt is exact).
 target_compile_options(quadtwist PRIVATE -fno-math-errno)
@@ -91,4 +96,39 @@ option(QUADTWIST_BUILD_FIRMWARE "Cross-compile the float law for a Cortex-M4F, t
        ${quadtwist_firmware_default})
 if(QUADTWIST_BUILD_FIRMWARE AND QUADTWIST_BUILD_TESTS)
   add_subdirectory(firmware)
+endif()
+
+# `cmake --install`: the library, its headers, the CLI and the CMake package
+# quadtwist::quadtwist (find_package(quadtwist); examples/cmake-consumer uses it).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS quadtwist EXPORT quadtwistTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS quadtwist_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/quadtwist DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(quadtwist_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/quadtwist)
+install(EXPORT quadtwistTargets NAMESPACE quadtwist:: DESTINATION ${quadtwist_cmake_dir})
+# Eigen3 and fmt are PUBLIC; yaml-cpp is the static library's private link dependency.
+file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/quadtwistConfig.cmake @ONLY CONTENT [=[
+include(CMakeFindDependencyMacro)
+find_dependency(Eigen3 3.4 NO_MODULE)
+find_dependency(fmt)
+find_dependency(yaml-cpp)
+include("${CMAKE_CURRENT_LIST_DIR}/quadtwistTargets.cmake")
+]=])
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/quadtwistConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/quadtwistConfig.cmake
+              ${PROJECT_BINARY_DIR}/quadtwistConfigVersion.cmake
+        DESTINATION ${quadtwist_cmake_dir})
+if(QUADTWIST_BUILD_TESTS)
+  # Install into a temporary prefix, build and run examples/cmake-consumer against it.
+  set(quadtwist_consumer_args -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})
+  if(QUADTWIST_SANITIZE)
+    list(APPEND quadtwist_consumer_args "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined")
+  endif()
+  add_test(NAME install.cmake_consumer
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/test-install.sh ${PROJECT_BINARY_DIR}
+                   ${quadtwist_consumer_args})
+  set_tests_properties(install.cmake_consumer PROPERTIES TIMEOUT 300)
 endif()
