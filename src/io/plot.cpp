@@ -6,9 +6,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <initializer_list>
 #include <limits>
 #include <sstream>
 
@@ -42,26 +44,36 @@ struct Figure {
   std::string name;
   bool tall = false;  ///< multi-panel
   std::string body;
+  bool extra_tall = false;  ///< a grid of many panels (measured)
 };
 
 // Sizes suit a paper column (SVG, in points) and a README at 100 % (PNG, in pixels).
-std::string terminal(bool png, bool tall, const fs::path& out) {
+std::string terminal(bool png, const Figure& f, const fs::path& out) {
   if (png) {
     return fmt::format(
         "set terminal pngcairo size {} font 'DejaVu Sans,11' enhanced\nset output {}\n",
-        tall ? "900,820" : "900,560", gq(out.string()));
+        f.extra_tall ? "900,1150"
+        : f.tall     ? "900,820"
+                     : "900,560",
+        gq(out.string()));
   }
   return fmt::format(
       "set terminal svg size {} font 'DejaVu Sans,10' enhanced dynamic background rgb 'white'\n"
       "set output {}\n",
-      tall ? "560,520" : "560,360", gq(out.string()));
+      f.extra_tall ? "560,740"
+      : f.tall     ? "560,520"
+                   : "560,360",
+      gq(out.string()));
 }
 
-std::string numeric_columns(std::string body);
+std::string numeric_columns(std::string body, const std::vector<std::string>* columns);
 
-/// Writes the script, runs gnuplot on it, moves the figures into `figures_dir`.
+/// Writes the script, runs gnuplot on it, moves the figures into `figures_dir`. Column names
+/// in the bodies become numbers of `columns` (the header of the CSV the figures read); with
+/// no header they stay names, which gnuplot looks up in each file's own header.
 std::vector<fs::path> render(const fs::path& figures_dir, const std::string& tag,
-                             const std::string& preamble, const std::vector<Figure>& figures) {
+                             const std::string& preamble, const std::vector<Figure>& figures,
+                             const std::vector<std::string>* columns) {
   const auto gnuplot = find_gnuplot();
   if (!gnuplot) throw PlotError(fmt::format("gnuplot not found: {}", kInstallHint));
   std::error_code ec;
@@ -76,8 +88,8 @@ std::vector<fs::path> render(const fs::path& figures_dir, const std::string& tag
   for (const Figure& f : figures) {
     for (const bool png : {true, false}) {
       const std::string file = f.name + (png ? ".png" : ".svg");
-      script += terminal(png, f.tall, tmp / file);
-      script += numeric_columns(f.body);
+      script += terminal(png, f, tmp / file);
+      script += numeric_columns(f.body, columns);
       script += "unset multiplot\nset output\nreset session\n" + preamble;
       moves.emplace_back(tmp / file, figures_dir / file);
     }
@@ -145,6 +157,7 @@ std::vector<fs::path> render(const fs::path& figures_dir, const std::string& tag
 }
 
 const char* kAxisColour[3] = {"#1f77b4", "#d62728", "#2ca02c"};  // per-axis curves within a run
+const char* kRotorColour[4] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd"};  // rotors 1..4
 
 std::string common_preamble() {
   return "set datafile separator ','\n"
@@ -168,23 +181,25 @@ std::string esc(const std::string& s) {
   return out;
 }
 
-/// gnuplot column number of a timeseries column (numbers parse faster than names).
-int col(std::string_view name) {
-  const auto& cols = timeseries_columns();
-  for (std::size_t i = 0; i < cols.size(); ++i) {
-    if (cols[i] == name) return static_cast<int>(i) + 1;
+/// gnuplot column number of a column of the CSV's header (numbers parse faster than names),
+/// or the quoted name itself when there is no header to look it up in.
+std::string col(const std::string& name, const std::vector<std::string>* columns) {
+  if (columns == nullptr) return gq(name);
+  for (std::size_t i = 0; i < columns->size(); ++i) {
+    if ((*columns)[i] == name) return std::to_string(i + 1);
   }
-  return 0;  // not reached for the names used below
+  throw PlotError(fmt::format(
+      "timeseries.csv has no column '{}': write it again with this version (quadtwist run)", name));
 }
 
 /// Rewrites every 'name' inside a `using` clause and every column('name') into numbers.
-std::string numeric_columns(std::string body) {
+std::string numeric_columns(std::string body, const std::vector<std::string>* columns) {
   std::string out;
   std::size_t i = 0;
   while (i < body.size()) {
     if (body.compare(i, 8, "column('") == 0) {
       const std::size_t end = body.find("')", i + 8);
-      out += fmt::format("column({})", col(body.substr(i + 8, end - i - 8)));
+      out += fmt::format("column({})", col(body.substr(i + 8, end - i - 8), columns));
       i = end + 2;
       continue;
     }
@@ -194,7 +209,7 @@ std::string numeric_columns(std::string body) {
       i += 6;
       while (i < body.size() && body[i] == '\'') {
         const std::size_t end = body.find('\'', i + 1);
-        out += std::to_string(col(body.substr(i + 1, end - i - 1)));
+        out += col(body.substr(i + 1, end - i - 1), columns);
         i = end + 1;
         if (i < body.size() && body[i] == ':') {
           out += ':';
@@ -212,12 +227,25 @@ std::string numeric_columns(std::string body) {
 }
 
 /// The rows gnuplot reads: a copy of the run's CSV lines (header, every `stride`-th row and
-/// the last row) and, for the zoomed input figures, every row with t in [z0, z1].
+/// the last row) and, for the zoomed figures, every row with t in [z0, z1]. Whole lines are
+/// copied, so the layer columns at the end of a row (wind, rotors, measured state) come along.
 struct PlotData {
   fs::path thin, zoom;
   std::int64_t rows = 0, thin_rows = 0;
-  double t_last = 0.0, z0 = 0.0, z1 = 0.0;
+  double t_first = 0.0, t_last = 0.0, z0 = 0.0, z1 = 0.0;
+  /// End of the short zoom [z0, z_short] (~0.1 s, at least 10 rows; z1 when the rows are
+  /// too sparse): sensor hold and delay are a few samples wide.
+  double z_short = 0.0;
+  std::vector<std::string> columns;  ///< the CSV's header
 };
+
+bool has_columns(const std::vector<std::string>& header,
+                 std::initializer_list<std::string_view> names) {
+  for (std::string_view n : names) {
+    if (std::find(header.begin(), header.end(), n) == header.end()) return false;
+  }
+  return true;
+}
 
 /// t of the last row of a CSV (reads only its tail); NaN when there is none.
 double last_time(const fs::path& csv) {
@@ -250,7 +278,15 @@ PlotData prepare_data(const fs::path& csv, const fs::path& figures_dir, const st
   d.rows = static_cast<std::int64_t>(lines.size()) - 1;
   if (d.rows < 2)
     throw PlotError(fmt::format("{} has fewer than 2 rows: nothing to plot", csv.string()));
+  d.t_first = std::atof(lines[1].c_str());
   d.t_last = std::atof(lines.back().c_str());
+  {
+    std::string h = lines[0];
+    if (!h.empty() && h.back() == '\r') h.pop_back();
+    std::stringstream ss(h);
+    std::string name;
+    while (std::getline(ss, name, ',')) d.columns.push_back(name);
+  }
   if (zoom) {
     d.z0 = zoom->first;
     d.z1 = zoom->second;
@@ -276,6 +312,8 @@ PlotData prepare_data(const fs::path& csv, const fs::path& figures_dir, const st
     }
   }
   std::string thin = lines[0] + "\n", zoomed = lines[0] + "\n";
+  std::int64_t in_short = 0;
+  const double short_end = std::min(d.z1, d.z0 + 0.1);
   for (std::int64_t k = 0; k < d.rows; ++k) {
     const std::string& l = lines[static_cast<std::size_t>(k + 1)];
     if (k % stride == 0 || k == d.rows - 1) {
@@ -284,7 +322,9 @@ PlotData prepare_data(const fs::path& csv, const fs::path& figures_dir, const st
     }
     const double t = std::atof(l.c_str());
     if (t >= d.z0 && t <= d.z1) zoomed += l + "\n";
+    if (t >= d.z0 && t <= short_end) ++in_short;
   }
+  d.z_short = in_short >= 10 ? short_end : d.z1;
   std::error_code ec;
   fs::create_directories(figures_dir, ec);
   d.thin = figures_dir / (stem + ".csv");
@@ -292,6 +332,181 @@ PlotData prepare_data(const fs::path& csv, const fs::path& figures_dir, const st
   write_file_atomic(d.thin, thin);
   write_file_atomic(d.zoom, zoomed);
   return d;
+}
+
+/// A 1-2-5 tick step that puts at most about `ticks` labels on a span (narrow panels).
+double tick_step(double span, int ticks) {
+  if (!(span > 0.0) || !std::isfinite(span)) return 1.0;
+  const double raw = span / ticks, mag = std::pow(10.0, std::floor(std::log10(raw)));
+  const double r = raw / mag;
+  constexpr double tol = 1e-9;  // r is 2 or 5 give or take the rounding of raw / mag
+  return (r <= 1.0 + tol ? 1.0 : r <= 2.0 + tol ? 2.0 : r <= 5.0 + tol ? 5.0 : 10.0) * mag;
+}
+
+/// gnuplot lines that space the y tics of the next panel for about `ticks` labels over the
+/// range of `column` in `file` within the x range (narrow panels; gnuplot's own choice
+/// crowds them). Also resets the y range to automatic.
+std::string ytics_for(const std::string& file, const std::string& column, int ticks) {
+  return fmt::format(
+      "set autoscale y\nset ytics autofreq\n"
+      "stats {} using 't':'{}' nooutput\n"
+      "if (STATS_max_y > STATS_min_y) {{ raw = (STATS_max_y - STATS_min_y) / {}; "
+      "mag = 10**floor(log10(raw)); r = raw / mag; "
+      "step = (r <= 1 + 1e-9 ? 1 : r <= 2 + 1e-9 ? 2 : r <= 5 + 1e-9 ? 5 : 10) * mag; "
+      "set ytics step }}\n",
+      file, column, ticks);
+}
+
+/// The figures of the realistic-world layers, each drawn when the CSV has its columns:
+/// wind, rotors (thrusts and their limits), wrench (commanded, allocated, actual) and
+/// measured (true against measured state, whole run and a ~0.1 s zoom).
+void add_layer_figures(std::vector<Figure>& figs, const Scenario& sc, const PlotData& pd,
+                       const std::string& title, const std::string& run_colour) {
+  const std::vector<std::string>& h = pd.columns;
+  const std::string data = csv_ref(pd.thin), zoom_data = csv_ref(pd.zoom);
+  // Multi-panel figures share one left and right edge, the legend to the right of the data.
+  const std::string aligned =
+      "set key outside right top samplen 2\nset lmargin at screen 0.12\n"
+      "set rmargin at screen 0.78\n";
+
+  if (has_columns(h, {"wind_x", "wind_y", "wind_z"})) {
+    std::string b = fmt::format(
+        "set title '{}: wind (world frame)' noenhanced\nset key outside right top\n"
+        "set xlabel 't [s]'\nset ylabel 'wind [m/s]'\nplot ",
+        title);
+    const char* ax[3] = {"x", "y", "z"};
+    for (int i = 0; i < 3; ++i) {
+      b += fmt::format("{}{} using 't':'wind_{}' with lines lw 1.5 lc rgb '{}' title 'w_{}'",
+                       i ? ", \\\n  " : "", data, ax[i], kAxisColour[i], ax[i]);
+    }
+    figs.push_back({"wind", false, b + "\n"});
+  }
+
+  if (has_columns(h, {"f1", "f2", "f3", "f4"})) {
+    const bool limits = sc.actuators.model == ActuatorModel::kRotors;
+    const double f_min = sc.actuators.thrust_min(), f_max = sc.actuators.thrust_max();
+    std::string b = fmt::format("set multiplot layout 2,1 title '{}: rotor thrusts' noenhanced\n{}",
+                                title, aligned);
+    if (limits) {
+      const double pad = 0.06 * (f_max - f_min);
+      b += fmt::format("set yrange [{}:{}]\n", f_min - pad, f_max + pad);
+    }
+    for (const bool zoom : {false, true}) {
+      b += fmt::format("set title '{}'\nset ylabel 'rotor thrust [N]'\n{}",
+                       zoom ? fmt::format("zoom {:.2f}–{:.2f} s", pd.z0, pd.z1) : "whole run",
+                       zoom ? "set xlabel 't [s]'\n" : "unset xlabel\n");
+      if (zoom) b += fmt::format("set xrange [{}:{}]\nunset key\n", pd.z0, pd.z1);
+      b += "plot ";
+      for (int i = 0; i < 4; ++i) {
+        b += fmt::format("{}{} using 't':'f{}' with lines lw 1.2 lc rgb '{}' title 'f_{}'",
+                         i ? ", \\\n  " : "", zoom ? zoom_data : data, i + 1, kRotorColour[i],
+                         i + 1);
+      }
+      if (limits) {
+        b += fmt::format(
+            ", \\\n  {} with lines dt 2 lw 1.5 lc rgb 'black' title 'f_{{min}} = {:.3g} N', \\\n"
+            "  {} with lines dt 4 lw 1.5 lc rgb 'black' title 'f_{{max}} = {:.3g} N'",
+            f_min, f_min, f_max, f_max);
+      }
+      b += "\n";
+    }
+    figs.push_back({"rotors", true, b});
+  }
+
+  if (has_columns(h, {"u1_alloc", "u2_alloc", "u3_alloc", "u4_alloc", "u1_act", "u2_act", "u3_act",
+                      "u4_act"})) {
+    // The y range follows what the rotors deliver; a command beyond it runs off the panel.
+    std::string b = fmt::format(
+        "set multiplot layout 4,1 title '{}: commanded, allocated and actual wrench' "
+        "noenhanced\n{}",
+        title, aligned);
+    const char* units[4] = {"u_1 thrust [N]", "u_2 [N·m]", "u_3 [N·m]", "u_4 [N·m]"};
+    for (int i = 0; i < 4; ++i) {
+      const int u = i + 1;
+      b += fmt::format(
+          "set autoscale y\nstats {} using 'u{}_alloc' nooutput\nlo = STATS_min\nhi = STATS_max\n"
+          "stats {} using 'u{}_act' nooutput\nlo = (STATS_min < lo) ? STATS_min : lo\n"
+          "hi = (STATS_max > hi) ? STATS_max : hi\n"
+          "pad = (hi - lo > 1e-9) ? 0.08 * (hi - lo) : 1e-3 + 0.05 * abs(hi)\n"
+          "set yrange [lo - pad:hi + pad]\n"
+          "raw = (hi - lo + 2 * pad) / 5\nmag = 10**floor(log10(raw))\n"
+          "r = raw / mag * (1 - 1e-9)\nstep = (r <= 1 ? 1 : r <= 2 ? 2 : r <= 5 ? 5 : 10) * mag\n"
+          "set ytics step\n",
+          data, u, data, u);
+      b += fmt::format(
+          "set ylabel '{}'\n{}{}plot {} using 't':'u{}' with lines lw 1.2 lc rgb '{}' title "
+          "'commanded', \\\n"
+          "  {} using 't':'u{}_alloc' with lines lw 1.5 lc rgb '#999999' title 'allocated', "
+          "\\\n"
+          "  {} using 't':'u{}_act' with lines lw 1.0 lc rgb 'black' title 'actual'\n",
+          units[i], i == 3 ? "set xlabel 't [s]'\n" : "unset xlabel\n", i == 0 ? "" : "unset key\n",
+          data, u, run_colour, data, u, data, u);
+    }
+    figs.push_back({"wrench", true, b});
+  }
+
+  if (has_columns(h, {"y_x", "y_y", "y_z", "y_phi", "y_theta", "y_psi"})) {
+    // Rows 1-3: the whole run, position left and attitude right. Row 4: a ~0.1 s zoom of x
+    // and φ, where the sample-and-hold and the delay of each channel show. Panels are placed
+    // by hand so that the legend can span the figure under the title.
+    const char* name[6] = {"x", "y", "z", "phi", "theta", "psi"};
+    const char* label[6] = {
+        "x [m]", "y [m]", "z [m]", "{/Symbol f} [rad]", "{/Symbol q} [rad]", "{/Symbol y} [rad]"};
+    const double left[2] = {0.12, 0.615}, right[2] = {0.475, 0.97};
+    const double top = 0.855, bottom = 0.40, gap = 0.02, row = (top - bottom - 2 * gap) / 3;
+    auto cell = [&](int c, double y0, double y1) {
+      return fmt::format(
+          "set lmargin at screen {:.4f}\nset rmargin at screen {:.4f}\n"
+          "set bmargin at screen {:.4f}\nset tmargin at screen {:.4f}\n",
+          left[c], right[c], y0, y1);
+    };
+    std::string b = fmt::format(
+        "set multiplot title '{}: true and measured state' noenhanced\nunset key\n"
+        "set format y '%.3g'\n",
+        title);
+    const std::string whole_tics =
+        fmt::format("set xtics {}\n", tick_step(pd.t_last - pd.t_first, 5));
+    for (int c = 0; c < 2; ++c) {
+      for (int r = 0; r < 3; ++r) {
+        const int i = 3 * c + r;
+        const double y1 = top - r * (row + gap);
+        b += cell(c, y1 - row, y1) + whole_tics + ytics_for(data, name[i], 4);
+        b += fmt::format("set ylabel '{}'\n", label[i]);
+        b += r == 0 ? fmt::format("set title '{}, whole run'\n", c == 0 ? "position" : "attitude")
+                    : "unset title\n";
+        b += r == 2 ? "set xlabel 't [s]'\nset format x '%g'\n" : "unset xlabel\nset format x ''\n";
+        b += fmt::format(
+            "plot {} using 't':'y_{}' with points pt 7 ps 0.12 lc rgb '#60000000' notitle, \\\n"
+            "  {} using 't':'{}' with lines lw 1.5 lc rgb '{}' notitle\n",
+            data, name[i], data, name[i], run_colour);
+      }
+    }
+    const double z_top = 0.29, z_bottom = 0.065;
+    b += fmt::format("set xrange [{}:{}]\nset xtics {}\nset format x '%g'\nset xlabel 't [s]'\n",
+                     pd.z0, pd.z_short, tick_step(pd.z_short - pd.z0, 5));
+    for (int c = 0; c < 2; ++c) {
+      const int i = 3 * c;
+      b += cell(c, z_bottom, z_top) + ytics_for(zoom_data, name[i], 6);
+      b += fmt::format("set ylabel '{}'\nset title '{}, zoom {:.3f}–{:.3f} s'\n", label[i],
+                       c == 0 ? "x" : "{/Symbol f}", pd.z0, pd.z_short);
+      b += fmt::format(
+          "plot {} using 't':'y_{}' with steps lw 1 lc rgb 'black' notitle, \\\n"
+          "  {} using 't':'{}' with lines lw 1.5 lc rgb '{}' notitle\n",
+          zoom_data, name[i], zoom_data, name[i], run_colour);
+    }
+    // The legend: a data-free panel across the figure, under the title.
+    b += fmt::format(
+        "set lmargin at screen 0.02\nset rmargin at screen 0.98\n"
+        "set bmargin at screen 0.895\nset tmargin at screen 0.945\n"
+        "unset border\nunset tics\nunset grid\nunset title\nunset xlabel\nunset ylabel\n"
+        "set xrange [0:1]\nset yrange [0:1]\nset key horizontal center center samplen 3 reverse "
+        "Left\n"
+        "plot -1 with lines lw 1.5 lc rgb '{}' title 'true', \\\n"
+        "  -1 with points pt 7 ps 0.5 lc rgb 'black' title 'measured', \\\n"
+        "  -1 with steps lw 1 lc rgb 'black' title 'measured (held)'\n",
+        run_colour);
+    figs.push_back({"measured", true, b, true});
+  }
 }
 
 }  // namespace
@@ -491,7 +706,8 @@ std::vector<fs::path> plot_run(const fs::path& run_dir) {
     }
     figs.push_back({"gains", true, b});
   }
-  return render(run_dir / "figures", "plot", common_preamble(), figs);
+  add_layer_figures(figs, sc, pd, title, col);
+  return render(run_dir / "figures", "plot", common_preamble(), figs, &pd.columns);
 }
 
 std::vector<fs::path> plot_comparison(const fs::path& out_dir, const std::string& prefix,
@@ -522,6 +738,9 @@ std::vector<fs::path> plot_comparison(const fs::path& out_dir, const std::string
   const double zoom0 = 0.5 * t_min, zoom1 = zoom0 + std::min(0.2, std::max(0.5 * t_min, 1e-3));
   std::vector<std::string> data, zoom_data;
   double zoom_from = zoom0, zoom_to = zoom1;
+  // Column numbers when every run has the same header; otherwise gnuplot reads the names.
+  std::vector<std::string> header;
+  bool same_header = true;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const PlotData pd =
         prepare_data(runs[i].run_dir / "timeseries.csv", out_dir / "figures",
@@ -529,7 +748,9 @@ std::vector<fs::path> plot_comparison(const fs::path& out_dir, const std::string
     if (i == 0) {
       zoom_from = pd.z0;
       zoom_to = pd.z1;
+      header = pd.columns;
     }
+    same_header = same_header && pd.columns == header;
     data.push_back(csv_ref(pd.thin));
     zoom_data.push_back(csv_ref(pd.zoom));
   }
@@ -645,7 +866,8 @@ std::vector<fs::path> plot_comparison(const fs::path& out_dir, const std::string
     }
     figs.push_back({prefix + "_metrics", true, b});
   }
-  return render(out_dir / "figures", prefix, common_preamble(), figs);
+  return render(out_dir / "figures", prefix, common_preamble(), figs,
+                same_header ? &header : nullptr);
 }
 
 }  // namespace quadtwist

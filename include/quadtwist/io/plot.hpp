@@ -26,8 +26,14 @@ class PlotError : public std::runtime_error {
 [[nodiscard]] std::string_view controller_colour(std::string_view controller);
 
 /// Per-run figures: trajectory3d, position, attitude, errors, errors_log, inputs,
-/// inputs_zoom, sliding (sliding-mode family), gains (astsmc, stsmc). Reads
-/// run_dir/scenario.yaml and run_dir/timeseries.csv. Returns the figure files (PNG, SVG).
+/// inputs_zoom, sliding (sliding-mode family), gains (astsmc, stsmc), and those of the
+/// realistic-world layers, each when timeseries.csv has its columns: wind (wind_x..wind_z),
+/// rotors (f1..f4 with the thrust limits k_η ω_min², k_η ω_max² of scenario.yaml's
+/// `actuators`), wrench (u1..u4 against u*_alloc and u*_act) and measured (x..ψ against
+/// y_x..y_psi, whole run and a ~0.1 s zoom). Reads run_dir/scenario.yaml and
+/// run_dir/timeseries.csv; columns are found by the CSV's own header. Writes the decimated
+/// data gnuplot reads (figures/plot_data.csv, plot_data_zoom.csv) and the script
+/// (figures/plot.gp). Returns the figure files (PNG, SVG). `quadtwist plot DIR` calls it.
 std::vector<std::filesystem::path> plot_run(const std::filesystem::path& run_dir);
 
 struct ComparedRun {
