@@ -65,7 +65,7 @@ target_compile_definitions(quadtwist PUBLIC QUADTWIST_VERSION="${PROJECT_VERSION
 # errno is never read: let sqrt inline (results are unchanged, IEEE sqrt is exact).
 target_compile_options(quadtwist PRIVATE -fno-math-errno)
 
-add_executable(quadtwist_cli app/main.cpp app/compare.cpp app/reproduce.cpp)
+add_executable(quadtwist_cli app/main.cpp app/compare.cpp app/reproduce.cpp app/reproduce_realistic.cpp)
 set_target_properties(quadtwist_cli PROPERTIES OUTPUT_NAME quadtwist)
 target_link_libraries(quadtwist_cli PRIVATE quadtwist CLI11::CLI11 TBB::tbb nlohmann_json::nlohmann_json quadtwist_warnings)
 

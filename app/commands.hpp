@@ -1,6 +1,7 @@
 // quadtwist CLI — the commands beyond `run`, and what they share.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -74,7 +75,19 @@ struct ReproduceArgs {
   std::string out;
   bool no_plots = false;
   int jobs = 0;
+  /// Once the figures are drawn, each run's timeseries.csv keeps every n-th row (1 = all).
+  int timeseries_every = 50;
+  /// Keep full-rate series, SVG figures and the figures' data files.
+  bool full = false;
 };
+
+/// Keeps the header and every `every`-th data row of each `dir/timeseries.csv` (atomic
+/// rewrite); `every` ≤ 1 leaves them as they are. Returns the bytes saved.
+std::uintmax_t thin_timeseries(const std::vector<std::filesystem::path>& dirs, int every);
+
+/// Removes the SVG figures and the figures' data files (`*_data*.csv`, `plot_data*.csv`)
+/// under each `dir/figures`. Returns the bytes saved.
+std::uintmax_t drop_figure_extras(const std::vector<std::filesystem::path>& dirs);
 int cmd_reproduce(const ReproduceArgs& a);
 
 }  // namespace quadtwist::app

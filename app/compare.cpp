@@ -54,6 +54,52 @@ void run_all(std::vector<RunRecord>& runs, bool timeseries, int jobs) {
   });
 }
 
+std::uintmax_t thin_timeseries(const std::vector<fs::path>& dirs, int every) {
+  if (every <= 1) return 0;
+  std::uintmax_t saved = 0;
+  for (const fs::path& d : dirs) {
+    const fs::path csv = d / "timeseries.csv";
+    std::error_code ec;
+    const std::uintmax_t before = fs::file_size(csv, ec);
+    if (ec) continue;  // a run without a series
+    std::ifstream in(csv, std::ios::binary);
+    std::string out, line;
+    out.reserve(before / static_cast<std::uintmax_t>(every) + 4096);
+    long long row = -1;  // the header is row -1
+    while (std::getline(in, line)) {
+      if (row < 0 || row % every == 0) {
+        out += line;
+        out += '\n';
+      }
+      ++row;
+    }
+    write_file_atomic(csv, out);
+    saved += before - out.size();
+  }
+  return saved;
+}
+
+std::uintmax_t drop_figure_extras(const std::vector<fs::path>& dirs) {
+  std::uintmax_t saved = 0;
+  for (const fs::path& d : dirs) {
+    std::error_code ec;
+    if (!fs::is_directory(d / "figures", ec)) continue;
+    std::vector<fs::path> doomed;
+    for (const auto& e : fs::directory_iterator(d / "figures", ec)) {
+      const std::string name = e.path().filename().string();
+      const bool svg = e.path().extension() == ".svg";
+      const bool data = e.path().extension() == ".csv" &&
+                        (name.find("_data") != std::string::npos || name.starts_with("plot_data"));
+      if (svg || data) doomed.push_back(e.path());
+    }
+    for (const fs::path& p : doomed) {
+      saved += fs::file_size(p, ec);
+      fs::remove(p, ec);
+    }
+  }
+  return saved;
+}
+
 double steady_rmse_norm(const RunRecord& r) {
   const RunMetrics& m = r.result.metrics;
   if (r.result.status != RunStatus::kOk || m.steady_samples == 0) {

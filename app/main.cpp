@@ -288,6 +288,15 @@ int main(int argc, char** argv) {
       ->type_name("KEY=VALUE");
   reproduce->add_flag("--no-plots", rep.no_plots, "do not draw figures");
   reproduce
+      ->add_option("--timeseries-every", rep.timeseries_every,
+                   "keep every N-th row of each run's timeseries.csv once its figures are "
+                   "drawn (metrics, report and figures always use every sample)")
+      ->check(CLI::PositiveNumber)
+      ->default_val(50);
+  reproduce->add_flag("--full", rep.full,
+                      "keep everything: full-rate time series, SVG figures and the figures' "
+                      "data files (about 450 MB instead of about 15 MB)");
+  reproduce
       ->add_option("--jobs,-j", rep.jobs,
                    "threads (default: all cores); results do not depend on it")
       ->check(CLI::Range(0, 4096));

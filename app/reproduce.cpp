@@ -12,6 +12,7 @@
 #include "quadtwist/control/theory.hpp"
 #include "quadtwist/io/presets.hpp"
 #include "quadtwist/io/results.hpp"
+#include "reproduce_realistic.hpp"
 
 namespace quadtwist::app {
 
@@ -530,6 +531,31 @@ int cmd_reproduce(const ReproduceArgs& a) {
       ++ci;
     }
   }
+  // 7. The realistic world.
+  const RealisticSection realistic = realistic_section(a, out);
+  add(realistic.markdown);
+  // Thin the time series once every figure is drawn: the report, the metrics and the figures
+  // saw every sample; the files keep every n-th row unless --full.
+  std::vector<fs::path> series = realistic.series;
+  for (const RunRecord& r : runs) series.push_back(r.dir);
+  const int every = a.full ? 1 : a.timeseries_every;
+  std::uintmax_t saved = thin_timeseries(series, every);
+  if (!a.full) {
+    series.push_back(out);
+    saved += drop_figure_extras(series);
+  }
+  add("## Data\n\n");
+  add(a.full
+          ? std::string("Everything is kept (`--full`): full-rate time series, PNG and SVG "
+                        "figures, and the data files that `figures/plot.gp` reads.\n")
+          : fmt::format(
+                "To keep the output small ({:.0f} MB saved), each run's `timeseries.csv` keeps "
+                "every {}th sample ({:g} ms apart), and only the PNG figures are kept. The "
+                "metrics, the window tables and the figures were computed from every sample "
+                "before. `quadtwist reproduce --full` keeps the full-rate series, the SVG "
+                "figures and their data; `quadtwist run runs/<preset>/<controller>/scenario.yaml` "
+                "re-runs one flight at full rate.\n",
+                static_cast<double>(saved) / 1e6, every, 1e3 * every * sc.sample_time));
   write_file_atomic(out / "report.md", md);
   fmt::print("reproduce: {} runs; report {}\n", runs.size(), (out / "report.md").string());
   fmt::print("  claim 1 finite-time convergence of s:  {}\n",
@@ -538,6 +564,7 @@ int cmd_reproduce(const ReproduceArgs& a) {
   fmt::print("  claim 3 more accurate than smc:        {}\n", plain(verdict(c3_att, c3_none)));
   fmt::print("  claim 4 significantly less chattering: {}\n", plain(verdict(c4_att, c4_none)));
   fmt::print("  claim 5 self-adjusting gains:          {}\n", plain(verdict(c5_att, c5_none)));
+  for (const std::string& line : realistic.console) fmt::print("{}\n", line);
   return kExitOk;
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "test_util.hpp"
 
@@ -50,6 +51,71 @@ TEST(Reproduce, ReportStatesAVerdictForEachClaimWithTheRunsNumbers) {
   EXPECT_NE(r.report.find("Why the paper's law diverges"), std::string::npos);
   EXPECT_NE(r.report.find("Errata"), std::string::npos);
   EXPECT_TRUE(fs::exists(r.dir / "comparison.md"));
+  // Section 7: every controller on paper-wind and paper-realistic, with the runs' numbers.
+  EXPECT_NE(r.report.find("## 7. The realistic world"), std::string::npos);
+  for (const char* preset : {"paper-wind", "paper-realistic"}) {
+    for (const char* c : {"astsmc-paper", "astsmc-deadband", "stsmc", "smc", "pid"}) {
+      const fs::path f = r.dir / "runs" / preset / c / "summary.json";
+      ASSERT_TRUE(fs::exists(f)) << f;
+      const json s = json::parse(read_text(f));
+      const double tilt = s["metrics"]["max_tilt_deg"];
+      EXPECT_NE(r.report.find(fmt::format("| {:.1f} |", tilt)), std::string::npos) << f;
+      if (s["status"] == "diverged") {
+        EXPECT_NE(r.report.find(
+                      fmt::format("diverged at {:.3f} s", s["divergence"]["time"].get<double>())),
+                  std::string::npos)
+            << f;
+      }
+    }
+  }
+  const json rd =
+      json::parse(read_text(r.dir / "runs/paper-realistic/astsmc-deadband/summary.json"));
+  EXPECT_EQ(rd["scenario"]["actuators"]["model"], "rotors");
+  EXPECT_EQ(rd["scenario"]["sensors"]["model"], "noisy");
+  EXPECT_FALSE(rd["metrics"]["saturation_share"].is_null());
+  // The ablation tables exist, one run per cell.
+  EXPECT_NE(r.report.find("**Removed from paper-realistic:**"), std::string::npos);
+  EXPECT_TRUE(fs::exists(r.dir / "runs/realistic-without/lag/astsmc-deadband/summary.json"));
+  EXPECT_TRUE(fs::exists(r.dir / "runs/ideal-plus/sensors/stsmc/summary.json"));
+}
+
+// The time series are thinned after the figures (every 50th row by default, or as
+// --timeseries-every says); the metrics are those of the full-rate run; --full keeps all.
+TEST(Reproduce, TimeSeriesAreThinnedButMetricsAreNot) {
+  const Reproduction a = reproduce("reproduce_thin", "--set duration=2 --timeseries-every 20");
+  const Reproduction b = reproduce("reproduce_full_rate", "--set duration=2 --full");
+  const Reproduction c = reproduce("reproduce_default_thin", "--set duration=2");
+  ASSERT_EQ(c.cli.exit_code, 0) << c.cli.err;
+  ASSERT_EQ(a.cli.exit_code, 0) << a.cli.err;
+  ASSERT_EQ(b.cli.exit_code, 0) << b.cli.err;
+  auto rows = [](const fs::path& p) {
+    const std::string t = read_text(p);
+    return std::count(t.begin(), t.end(), '\n') - 1;
+  };
+  const fs::path run = "runs/paper-deadband/astsmc";
+  EXPECT_EQ(rows(b.dir / run / "timeseries.csv"), 2000);
+  EXPECT_EQ(rows(a.dir / run / "timeseries.csv"), 100);
+  EXPECT_EQ(rows(a.dir / "runs/paper-realistic/pid/timeseries.csv"), 100);
+  EXPECT_EQ(rows(c.dir / run / "timeseries.csv"), 40);
+  // Every 20th row of the full series, byte for byte.
+  const std::string full = read_text(b.dir / run / "timeseries.csv");
+  const std::string thin = read_text(a.dir / run / "timeseries.csv");
+  std::istringstream fs_(full), ts_(thin);
+  std::string fl, tl;
+  std::getline(fs_, fl);
+  std::getline(ts_, tl);
+  EXPECT_EQ(fl, tl);
+  for (int i = 0; std::getline(fs_, fl); ++i) {
+    if (i % 20 == 0) {
+      ASSERT_TRUE(std::getline(ts_, tl));
+      ASSERT_EQ(fl, tl) << i;
+    }
+  }
+  const json sa = json::parse(read_text(a.dir / run / "summary.json"));
+  const json sb = json::parse(read_text(b.dir / run / "summary.json"));
+  EXPECT_EQ(sa["metrics"], sb["metrics"]);
+  EXPECT_NE(a.report.find("keeps every 20th sample"), std::string::npos);
+  EXPECT_NE(b.report.find("Everything is kept"), std::string::npos);
 }
 
 TEST(Reproduce, ChangingAScenarioValueChangesTheReport) {

@@ -341,14 +341,51 @@ TEST(ScenarioMerge, NameComesFromKeyThenFileStemThenPreset) {
   EXPECT_EQ(load_scenario((dir / "fig8.yaml").string()).source, (dir / "fig8.yaml").string());
 }
 
-TEST(ScenarioMerge, PresetListIsTheSpecsThree) {
-  ASSERT_EQ(presets().size(), 3u);
+TEST(ScenarioMerge, PresetListIsTheSpecsFive) {
+  ASSERT_EQ(presets().size(), 5u);
   EXPECT_EQ(presets()[0].name, "paper");
   EXPECT_EQ(presets()[1].name, "paper-eq1");
   EXPECT_EQ(presets()[2].name, "paper-deadband");
+  EXPECT_EQ(presets()[3].name, "paper-wind");
+  EXPECT_EQ(presets()[4].name, "paper-realistic");
   EXPECT_TRUE(find_preset("paper-eq1").has_value());
   EXPECT_FALSE(find_preset("paper-eq2").has_value());
   for (const Preset& p : presets()) EXPECT_FALSE(p.description.empty()) << p.name;
+}
+
+// SPEC §17: paper-wind is paper-deadband plus wind, drag the controller does not know and a
+// seed; paper-realistic adds the rotors and the noisy sensors with the defaults of §12–§13.
+TEST(ScenarioMerge, RealisticPresetsAreTheSpecs) {
+  const Scenario w = load_scenario("paper-wind").scenario;
+  EXPECT_EQ(w.controller.adaptation, Adaptation::kShtessel);
+  EXPECT_EQ(w.controller.mu, Vec6::Constant(0.05));
+  EXPECT_EQ(w.vehicle.drag, 0.4);
+  EXPECT_EQ(w.vehicle.rot_drag, 0.02);
+  EXPECT_EQ(w.controller.model.drag, 0.02);
+  EXPECT_EQ(w.controller.model.rot_drag, 0.02);
+  EXPECT_EQ(w.wind.mean, Vec3(2, 0, 0));
+  ASSERT_EQ(w.wind.gusts.size(), 1u);
+  EXPECT_EQ(w.wind.gusts[0].t_start, 8.0);
+  EXPECT_EQ(w.wind.gusts[0].rise, 1.0);
+  EXPECT_EQ(w.wind.gusts[0].hold, 2.0);
+  EXPECT_EQ(w.wind.gusts[0].fall, 1.0);
+  EXPECT_EQ(w.wind.gusts[0].amplitude, Vec3(0, 3, 0));
+  EXPECT_EQ(w.wind.turbulence.model, TurbulenceModel::kDryden);
+  EXPECT_EQ(w.wind.turbulence.w20, 15.43);
+  EXPECT_EQ(w.wind.turbulence.altitude, 3.0);
+  EXPECT_EQ(w.seed, 1u);
+  EXPECT_EQ(w.actuators.model, ActuatorModel::kIdeal);
+  EXPECT_EQ(w.sensors.model, SensorModel::kIdeal);
+  const Scenario r = load_scenario("paper-realistic").scenario;
+  EXPECT_EQ(r.actuators.model, ActuatorModel::kRotors);
+  EXPECT_EQ(r.actuators.layout, RotorLayout::kX);
+  EXPECT_EQ(r.actuators.allocation, AllocationMethod::kPx4);
+  EXPECT_EQ(r.actuators.time_constant, 0.05);
+  EXPECT_EQ(r.sensors.model, SensorModel::kNoisy);
+  EXPECT_EQ(r.sensors.position.delay, 0.005);
+  EXPECT_EQ(r.sensors.rates.rate, 1000.0);
+  EXPECT_EQ(r.vehicle.drag, w.vehicle.drag);
+  EXPECT_EQ(r.wind.turbulence.w20, w.wind.turbulence.w20);
 }
 
 }  // namespace

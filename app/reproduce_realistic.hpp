@@ -1,0 +1,23 @@
+// quadtwist CLI — `reproduce`, the realistic-world section (report.md section 7).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+
+namespace quadtwist::app {
+
+struct RealisticSection {
+  std::string markdown;                       ///< the report section
+  std::vector<std::string> console;           ///< one plain line per controller for the console
+  std::vector<std::filesystem::path> series;  ///< run folders that hold a timeseries.csv
+};
+
+/// Runs every controller on paper-wind and paper-realistic, plus the one-layer ablations,
+/// and writes the section (figures under out/figures and the runs' own folders).
+[[nodiscard]] RealisticSection realistic_section(const ReproduceArgs& a,
+                                                 const std::filesystem::path& out);
+
+}  // namespace quadtwist::app
