@@ -175,7 +175,8 @@ int cmd_check(const std::string& spec, const std::vector<std::string>& sets,
   const LoadedScenario ls = load(spec, sets, controller);
   const Scenario& sc = ls.scenario;
   const TheoryReport rep = check_theory(sc, delta);
-  fmt::print("{} — theory checks for {} (SPEC §8)\n", ls.name, to_string(sc.controller.type));
+  fmt::print("{} — theory checks for {} (docs/controller.md#theory-checks-check)\n", ls.name,
+             to_string(sc.controller.type));
   for (const Condition& c : rep.conditions) {
     fmt::print("  [{}] {}: {}\n", c.holds ? " ok " : "FAIL", c.name, c.value);
   }
@@ -231,7 +232,7 @@ int cmd_check(const std::string& spec, const std::vector<std::string>& sets,
 int main(int argc, char** argv) {
   CLI::App app{
       "quadtwist — adaptive super-twisting sliding-mode control of a quadrotor "
-      "(reference implementation of SPEC.md)"};
+      "(reference implementation; documentation in docs/, start at README.md)"};
   app.set_version_flag("--version", std::string("quadtwist ") + QUADTWIST_VERSION);
   app.require_subcommand(1);
 
@@ -248,7 +249,8 @@ int main(int argc, char** argv) {
         ->type_name("KEY=VALUE");
   };
 
-  CLI::App* run = app.add_subcommand("run", "simulate a scenario and write its outputs (SPEC §7)");
+  CLI::App* run =
+      app.add_subcommand("run", "simulate a scenario and write its outputs (docs/metrics.md)");
   add_scenario(run);
   run->add_option("--out", out_dir, "output directory (default results/<scenario name>)");
   run->add_flag("--no-timeseries", no_timeseries, "write only summary.json and scenario.yaml");
@@ -304,8 +306,8 @@ int main(int argc, char** argv) {
   CLI::App* list = app.add_subcommand("presets", "list the built-in presets");
   CLI::App* show = app.add_subcommand("show", "print the fully resolved scenario as YAML");
   add_scenario(show);
-  CLI::App* check =
-      app.add_subcommand("check", "check a scenario against the paper's conditions (SPEC §8)");
+  CLI::App* check = app.add_subcommand(
+      "check", "check a scenario against the paper's conditions (docs/controller.md)");
   add_scenario(check);
   check->add_option("--delta", delta,
                     "bound on |d'| per axis: one value or 6 comma-separated (default: implied by "

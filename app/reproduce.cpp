@@ -207,49 +207,54 @@ int cmd_reproduce(const ReproduceArgs& a) {
   const double lambda2_0 = lambda2_of(c.lambda1_init[0], c.chi[0], c.epsilon[0]);
   const Vec6 delta = DisturbanceModel(sc.disturbance).derivative_bound();
   add("## 1. Setup: what the paper gives and what we chose\n\n");
-  add("| item | the paper | this run (spec) |\n|---|---|---|\n");
+  add("| item | the paper | this run (quadtwist's choice) |\n|---|---|---|\n");
   add(fmt::format(
       "| model | eq. (1), m = 1 kg, k_f = 0.02, I = (0.005445, 0.005445, 0.010890) kg·m², g = 9.81 "
       "| "
-      "m = {:g}, k_f = {:g}, k_r = {:g}, I = ({:g}, {:g}, {:g}), g = {:g} (SPEC §2) |\n",
+      "m = {:g}, k_f = {:g}, k_r = {:g}, I = ({:g}, {:g}, {:g}), g = {:g} (docs/model.md) |\n",
       sc.vehicle.mass, sc.vehicle.drag, sc.vehicle.rot_drag, sc.vehicle.inertia[0],
       sc.vehicle.inertia[1], sc.vehicle.inertia[2], sc.vehicle.gravity));
   add("| how thrust reaches translation | eq. (1) with u_x, u_y, u_z (ambiguous) | both: "
       "`coupling: attitude` (physical, "
-      "default) and `coupling: none` (as printed) (SPEC §2) |\n");
-  add(fmt::format(
-      "| step | 1 ms (Simulink) | Ts = {:g} s, RK4 with {} substep(s), ZOH (SPEC §5) |\n",
-      sc.sample_time, sc.substeps));
+      "default) and `coupling: none` (as printed) (docs/model.md) |\n");
+  add(
+      fmt::format("| step | 1 ms (Simulink) | Ts = {:g} s, RK4 with {} substep(s), ZOH "
+                  "(docs/model.md, discrete-time execution) |\n",
+                  sc.sample_time, sc.substeps));
   add(fmt::format(
       "| adaptive law | ω1 = [5 5 5 10 10 5], γ1 = 2, χ = 1, ε = 5, λ(0) = 0 | ω1 = {}, γ1 = {}, χ "
       "= {}, "
-      "ε = {}, λ1(0) = {} (SPEC §4.3) |\n",
+      "ε = {}, λ1(0) = {} (docs/controller.md) |\n",
       vec6(c.omega1), vec6(c.gamma1), vec6(c.chi), vec6(c.epsilon), vec6(c.lambda1_init)));
-  add(fmt::format(
-      "| λ2(0) | \"all λ are 0\" (contradicts eq. 13) | χ + ε²/4 + λ1(0)ε/4 = {:g} (SPEC §10) |\n",
-      lambda2_0));
   add(
-      fmt::format("| surface gains | not given | α1 = {:g}, β1 = {}, β2 = {}, β3 = {} (SPEC §9, "
+      fmt::format("| λ2(0) | \"all λ are 0\" (contradicts eq. 13) | χ + ε²/4 + λ1(0)ε/4 = {:g} "
+                  "(docs/errata.md) |\n",
+                  lambda2_0));
+  add(
+      fmt::format("| surface gains | not given | α1 = {:g}, β1 = {}, β2 = {}, β3 = {} "
+                  "(docs/scenario-reference.md, "
                   "chosen by a sweep) |\n",
                   c.alpha1, vec6(c.beta1), vec6(c.beta2), vec6(c.beta3)));
-  add(fmt::format("| trajectory | not given (a helix in Fig. 3) | {}; {} (SPEC §3, §9) |\n",
-                  reference_text(sc.reference), yaw_text(sc.reference.yaw)));
+  add(fmt::format(
+      "| trajectory | not given (a helix in Fig. 3) | {}; {} (docs/scenario-reference.md) |\n",
+      reference_text(sc.reference), yaw_text(sc.reference.yaw)));
   add(
       fmt::format("| disturbance | \"uncertainties\", not given | {} deterministic term(s); "
-                  "implied bound on |ḋ|: {} (SPEC §6) |\n",
+                  "implied bound on |ḋ|: {} (docs/model.md) |\n",
                   sc.disturbance.size(), vec6(delta)));
   add(
       fmt::format("| attitude-command derivatives | not given | 2nd-order filter ωn = {:g} rad/s, "
-                  "ζ = {:g} (SPEC §4.2) |\n",
+                  "ζ = {:g} (docs/controller.md) |\n",
                   c.command_filter.omega_n, c.command_filter.zeta));
   add(fmt::format(
-      "| eq. (2) guards | none | thrust floor u_z ≥ {:g} N, asin clamp, max_tilt {} (SPEC §4.2) "
+      "| eq. (2) guards | none | thrust floor u_z ≥ {:g} N, asin clamp, max_tilt {} "
+      "(docs/controller.md) "
       "|\n",
       c.thrust_floor, c.max_tilt > 0 ? fmt::format("{:g} rad", c.max_tilt) : std::string("none")));
   add(
       fmt::format("| baselines | \"traditional SMC\", not specified | smc k = {}, Φ = {}; stsmc λ1 "
                   "= {}, λ2 = {}; pid "
-                  "Kp = {}, Ki = {}, Kd = {} (SPEC §4.4–4.6) |\n",
+                  "Kp = {}, Ki = {}, Kd = {} (docs/controller.md) |\n",
                   vec6(c.k), vec6(c.boundary_layer), vec6(c.lambda1), vec6(c.lambda2), vec6(c.kp),
                   vec6(c.ki), vec6(c.kd)));
   add(
@@ -350,7 +355,8 @@ int cmd_reproduce(const ReproduceArgs& a) {
                   verdict(c3_att, c3_none), g3(steady_rmse_norm(fix))));
 
   add("### Claim 4 — significantly less chattering\n\n");
-  add("Chattering index: total variation per second of each input (SPEC §7). \"Significantly "
+  add("Chattering index: total variation per second of each input (docs/metrics.md). "
+      "\"Significantly "
       "less\" is read as at least "
       "a factor of 2 below smc on every input.\n\n");
   add("| run | u1 [N/s] | u2 [N·m/s] | u3 [N·m/s] | u4 [N·m/s] |\n|---|---|---|---|---|\n");
@@ -473,7 +479,7 @@ int cmd_reproduce(const ReproduceArgs& a) {
       g4(fix.result.metrics.chattering[0])));
 
   // 5. Errata.
-  add("## 5. Errata of the paper (SPEC §10)\n\n");
+  add("## 5. Errata of the paper (docs/errata.md)\n\n");
   add(
       fmt::format("- Eq. (24) at ε = {:g}, χ = {:g}: λ1 > {} for δ = 0 and {} for the scenario's "
                   "δ_x = {:g}; it needs ε > 4.\n",

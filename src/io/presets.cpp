@@ -25,15 +25,15 @@ constexpr const char* kPaperRealistic = "name: paper-realistic\n" QUADTWIST_PAPE
 const std::vector<Preset>& presets() {
   static const std::vector<Preset> kPresets = {
       {"paper",
-       "the paper's setup as SPEC §9 resolves it: astsmc, adaptation paper, coupling attitude "
-       "(diverges near t = 15.4 s, SPEC §4.3)",
+       "the paper's setup with every default (docs/scenario-reference.md): astsmc, adaptation "
+       "paper, coupling attitude (diverges near t = 15.4 s, docs/cascade-finding.md)",
        "name: paper\n"},
       {"paper-eq1",
        "paper with vehicle.coupling: none, eq. (1) read literally (what the paper's figures "
        "can show)",
        "name: paper-eq1\nvehicle: {coupling: none}\n"},
       {"paper-deadband",
-       "paper with adaptation: shtessel, mu: 0.05 (the dead-band fix of SPEC §4.3)",
+       "paper with adaptation: shtessel, mu: 0.05 (the dead-band fix, docs/controller.md)",
        "name: paper-deadband\ncontroller: {adaptation: shtessel, mu: 0.05}\n"},
       {"paper-wind",
        "paper-deadband in moderate Dryden turbulence, a 2 m/s mean wind and a 3 m/s gust at "
