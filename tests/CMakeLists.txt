@@ -21,3 +21,10 @@ add_test(NAME crosscheck.independent_spec_reference
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/crosscheck/crosscheck.py
                  --quadtwist $<TARGET_FILE:quadtwist_cli> --quick)
 set_tests_properties(crosscheck.independent_spec_reference PROPERTIES TIMEOUT 900)
+
+# The docs stand on their own: every link in README.md and docs/ resolves inside the
+# repository, and no doc, --help text or generated report.md refers to the spec.
+add_test(NAME docs.links
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_links.py
+                 --root ${PROJECT_SOURCE_DIR} --quadtwist $<TARGET_FILE:quadtwist_cli>)
+set_tests_properties(docs.links PROPERTIES TIMEOUT 300)
