@@ -192,6 +192,9 @@ def run(cmd, **kw):
 
 
 def check_program(binary, skip_reproduce, problems):
+    if not os.access(binary, os.X_OK):
+        problems.append(f"{binary}: not an executable")
+        return
     top = run([binary, "--help"])
     if top.returncode != 0:
         problems.append(f"quadtwist --help: exit {top.returncode}")
