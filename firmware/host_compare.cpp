@@ -38,7 +38,7 @@ std::vector<std::array<T, 4>> run_law(embedded::Params<T> p) {
     embedded::Output<T> out;
     law.compute(x, r, out);
     law.advance(ts);
-    u[k] = {out.u1, out.torque[0], out.torque[1], out.torque[2]};
+    u[k] = {out.input.u1, out.input.torque[0], out.input.torque[1], out.input.torque[2]};
   }
   return u;
 }

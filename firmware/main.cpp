@@ -96,8 +96,8 @@ extern "C" int fw_main() {
     fw::to_law_inputs(fw::kTrajectory[k], x, r);
     embedded::Output<float> out;
     fw::law_step(law, x, r, out, ts);
-    const uint32_t u[4] = {bits(out.u1), bits(out.torque[0]), bits(out.torque[1]),
-                           bits(out.torque[2])};
+    const uint32_t u[4] = {bits(out.input.u1), bits(out.input.torque[0]), bits(out.input.torque[1]),
+                           bits(out.input.torque[2])};
     console.dec(k);
     for (uint32_t w : u) {
       console.put(' ');

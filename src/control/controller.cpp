@@ -45,35 +45,11 @@ class CascadeController final : public Controller {
 
   void reset() noexcept override { core_.reset(); }
 
+  // The Eigen state, reference and output have the members the core reads and writes
+  // (x[i], r.pos[j], …, out.input.u1, out.s[i], …): no copies.
   void compute(double /*t*/, const Vec12& x, const ReferenceSample& r,
                ControlOutput& out) noexcept override {
-    double xs[embedded::kStateSize];
-    for (int i = 0; i < embedded::kStateSize; ++i) xs[i] = x[i];
-    embedded::Reference<double> ref;
-    for (int j = 0; j < 3; ++j) {
-      ref.pos[j] = r.pos[j];
-      ref.vel[j] = r.vel[j];
-      ref.acc[j] = r.acc[j];
-    }
-    ref.psi = r.psi;
-    ref.dpsi = r.dpsi;
-    ref.ddpsi = r.ddpsi;
-    embedded::Output<double> o;
-    core_.compute(xs, ref, o);
-    out.input.u1 = o.u1;
-    for (int j = 0; j < 3; ++j) {
-      out.input.torque[j] = o.torque[j];
-      out.input.force[j] = o.force[j];
-    }
-    out.phi_raw = o.phi_raw;
-    out.theta_raw = o.theta_raw;
-    for (int i = 0; i < kNumAxes; ++i) {
-      out.desired[i] = o.desired[i];
-      out.desired_rate[i] = o.desired_rate[i];
-      out.s[i] = o.s[i];
-      out.lambda1[i] = o.lambda1[i];
-      out.lambda2[i] = o.lambda2[i];
-    }
+    core_.compute(x, r, out);
   }
 
   void advance(double ts) noexcept override { core_.advance(ts); }

@@ -43,8 +43,8 @@ void to_law(const Vec12& x, const ReferenceSample& r, T (&xs)[12], em::Reference
   ref.ddpsi = static_cast<T>(r.ddpsi);
 }
 
-// The Controller of make_controller and em::Cascade<double> agree bit for bit on random
-// inputs, every type, every logged quantity, events and gains.
+// The Controller of make_controller (Eigen types) and em::Cascade<double> on plain arrays
+// agree bit for bit on random inputs: every type, every logged quantity, events and gains.
 TEST(EmbeddedLaw, ControllerIsTheDoubleCascade) {
   std::mt19937_64 rng(19);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -71,10 +71,10 @@ TEST(EmbeddedLaw, ControllerIsTheDoubleCascade) {
       to_law(x, r, xs, ref);
       em::Output<double> o;
       core.compute(xs, ref, o);
-      ASSERT_EQ(out.input.u1, o.u1) << k;
+      ASSERT_EQ(out.input.u1, o.input.u1) << k;
       for (int j = 0; j < 3; ++j) {
-        ASSERT_EQ(out.input.torque[j], o.torque[j]) << k;
-        ASSERT_EQ(out.input.force[j], o.force[j]) << k;
+        ASSERT_EQ(out.input.torque[j], o.input.torque[j]) << k;
+        ASSERT_EQ(out.input.force[j], o.input.force[j]) << k;
       }
       for (int i = 0; i < 6; ++i) {
         ASSERT_EQ(out.s[i], o.s[i]);
@@ -105,8 +105,8 @@ void hover(ControllerType type) {
     em::Output<T> out;
     law.compute(x, r, out);
     law.advance(T(1e-3));
-    ASSERT_EQ(out.u1, T(9.81)) << k;
-    for (T v : out.torque) ASSERT_EQ(v, T(0));
+    ASSERT_EQ(out.input.u1, T(9.81)) << k;
+    for (T v : out.input.torque) ASSERT_EQ(v, T(0));
     for (T v : out.s) ASSERT_EQ(v, T(0));
   }
   EXPECT_EQ(law.events().thrust_floor, 0);
@@ -134,9 +134,9 @@ TEST(EmbeddedLaw, FloatCornerCasesStayFinite) {
       em::Output<float> out;
       law.compute(x, r, out);
       law.advance(1e-3f);
-      ASSERT_TRUE(std::isfinite(out.u1)) << k;
-      for (float v : out.torque) ASSERT_TRUE(std::isfinite(v)) << k;
-      ASSERT_GE(out.force[2], static_cast<float>(p.thrust_floor));
+      ASSERT_TRUE(std::isfinite(out.input.u1)) << k;
+      for (float v : out.input.torque) ASSERT_TRUE(std::isfinite(v)) << k;
+      ASSERT_GE(out.input.force[2], static_cast<float>(p.thrust_floor));
     }
     EXPECT_EQ(law.events().thrust_floor, 100);
   }
@@ -197,9 +197,9 @@ std::vector<Vec12> run_float(const Scenario& sc) {
     law.compute(xs, ref, o);
     law.advance(ts);
     PlantInput u;
-    u.u1 = o.u1;
-    u.torque = Vec3(o.torque[0], o.torque[1], o.torque[2]);
-    u.force = Vec3(o.force[0], o.force[1], o.force[2]);
+    u.u1 = o.input.u1;
+    u.torque = Vec3(o.input.torque[0], o.input.torque[1], o.input.torque[2]);
+    u.force = Vec3(o.input.force[0], o.input.force[1], o.input.force[2]);
     return u;
   });
 }

@@ -23,7 +23,7 @@
 // Use (one sample, SPEC §5 steps 2–4 and 7):
 //   quadtwist::embedded::Cascade<float> law(params);   // once
 //   law.compute(x, ref, out);                          // every Ts: x, setpoint → out
-//   apply(out.u1, out.torque);                         // thrust [N], torques [N·m]
+//   apply(out.input.u1, out.input.torque);             // thrust [N], torques [N·m]
 //   law.advance(ts);                                   // forward-Euler state update
 #pragma once
 
@@ -362,6 +362,10 @@ class AxisLaws {
   /// SPEC §5 step 7: I += Ts·A (pid: ∫e += Ts·e), z += −Ts·λ2·sign(s) (or w += Ts·sign(s)),
   /// λ1 += Ts·λ̇1.
   void advance(T ts) noexcept {
+    if (p_.type == ControllerType::kPid) {
+      for (int i = 0; i < kNumAxes; ++i) integral_[i] += ts * a_[i];
+      return;
+    }
     for (int i = 0; i < kNumAxes; ++i) {
       integral_[i] += ts * a_[i];
       const T sg = sign(s_[i]);
@@ -432,12 +436,18 @@ struct Reference {
   T psi = T(0), dpsi = T(0), ddpsi = T(0);
 };
 
-/// What the law produces at one sample; a flight loop needs only u1 and torque.
+/// The plant input U of one sample (SPEC §1) and the position loop's force.
+template <class T>
+struct Command {
+  T u1 = T(0);       ///< total thrust [N]
+  T torque[3] = {};  ///< (u2, u3, u4) [N·m]
+  T force[3] = {};   ///< floored (u_x, u_y, u_z) of the position loop [N]
+};
+
+/// What the law produces at one sample; a flight loop needs only input.u1 and input.torque.
 template <class T>
 struct Output {
-  T u1 = T(0);                    ///< total thrust [N]
-  T torque[3] = {};               ///< (u2, u3, u4) [N·m]
-  T force[3] = {};                ///< floored (u_x, u_y, u_z) of the position loop [N]
+  Command<T> input;
   T phi_raw = T(0);               ///< raw φ_d of eq. (2) [rad]
   T theta_raw = T(0);             ///< raw θ_d of eq. (2) [rad]
   T desired[kNumAxes] = {};       ///< (x_d, y_d, z_d, filtered φ_d, filtered θ_d, ψ_d)
@@ -461,8 +471,14 @@ class Cascade {
     events_ = {};
   }
 
-  /// SPEC §5 steps 2–4 for the (measured) state x and the reference r.
-  void compute(const T (&x)[kStateSize], const Reference<T>& r, Output<T>& out) noexcept {
+  /// SPEC §5 steps 2–4 for the (measured) state x and the reference r. The types are
+  /// Reference<T> and Output<T>, or any with the same members: `x[i]` (i < 12), `r.pos[j]`,
+  /// `r.vel[j]`, `r.acc[j]`, `r.psi`, `r.dpsi`, `r.ddpsi`, and `out.input.u1`,
+  /// `out.input.torque[j]`, `out.input.force[j]`, `out.phi_raw`, `out.theta_raw`,
+  /// `out.desired[i]`, `out.desired_rate[i]`, `out.s[i]`, `out.lambda1[i]`, `out.lambda2[i]`
+  /// (the host adapter passes the simulator's Eigen-based types this way, without copies).
+  template <class State, class Ref, class Out>
+  void compute(const State& x, const Ref& r, Out& out) noexcept {
     const Params<T>& p = law_.params();
     const Vehicle<T>& m = p.model;
     // Step 2 — position loop: u_p = m (P̈_d + (k_f/m) V − G + v), G = (0, 0, −g) (eqs. 10, 12).
@@ -496,11 +512,11 @@ class Cascade {
       const T de = x[6 + i] - datt_d[j];
       const T v = law_.axis(i, e, de);
       const T h = (gyro[j] + m.rot_drag * w[j]) / jd[j];
-      out.torque[j] = jd[j] * (ddatt_d[j] + h + v);
+      out.input.torque[j] = jd[j] * (ddatt_d[j] + h + v);
     }
-    out.u1 = cmd.u1;
+    out.input.u1 = cmd.u1;
     for (int j = 0; j < 3; ++j) {
-      out.force[j] = cmd.force[j];
+      out.input.force[j] = cmd.force[j];
       out.desired[j] = r.pos[j];
       out.desired_rate[j] = r.vel[j];
     }
