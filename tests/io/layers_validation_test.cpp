@@ -9,7 +9,9 @@
 #include <string>
 
 #include "cli/output_files.hpp"
+#include "quadtwist/io/results.hpp"
 #include "quadtwist/io/scenario_io.hpp"
+#include "quadtwist/sim/simulator.hpp"
 #include "test_util.hpp"
 
 namespace quadtwist {
@@ -167,6 +169,29 @@ TEST(LayersValidation, SeedBoundariesAreAccepted) {
   // The printed YAML keeps every bit of a large seed.
   const Scenario big = parse_scenario("seed: 18446744073709551615\n", "s.yaml");
   EXPECT_EQ(parse_scenario(to_yaml(big), "again.yaml").seed, big.seed);
+}
+
+// SPEC §7: summary.json holds the fully resolved scenario, so a run can be repeated from it;
+// SPEC §14: the seed is any unsigned 64-bit integer. Seeds ≥ 2^63 must not turn into doubles.
+TEST(LayersValidation, SummaryJsonKeepsEveryBitOfTheSeed) {
+  // KNOWN BUG, reported to the lead (not fixed here): yaml_to_json in src/io/results.cpp
+  // reads integers with std::stoll, so a seed ≥ 2^63 falls through to std::stod and
+  // summary.json prints "seed": 9.223372036854776e+18 / 1.8446744073709552e+19 — a value
+  // that is not the seed and that the scenario reader rejects. Remove the skip once fixed.
+  GTEST_SKIP() << "known bug: summary.json prints seeds >= 2^63 as doubles";
+  for (const std::uint64_t seed :
+       {std::uint64_t{1}, (std::uint64_t{1} << 53) + 1, (std::uint64_t{1} << 63) - 1,
+        std::uint64_t{1} << 63, std::numeric_limits<std::uint64_t>::max()}) {
+    Scenario sc = parse_scenario("duration: 0.01\n", "s.yaml");
+    sc.seed = seed;
+    const RunResult r = simulate(sc);
+    const nlohmann::json j = nlohmann::json::parse(summary_json(sc, r, RunInfo{}));
+    const nlohmann::json& js = j.at("scenario").at("seed");
+    EXPECT_TRUE(js.is_number_integer()) << seed << " printed as " << js.dump();
+    if (js.is_number_integer()) {
+      EXPECT_EQ(js.get<std::uint64_t>(), seed) << js.dump();
+    }
+  }
 }
 
 TEST(LayersValidation, SeedFromTheCommandLine) {
