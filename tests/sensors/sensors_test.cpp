@@ -277,6 +277,34 @@ TEST(Sensors, NoisyMeanConvergesToTheBias) {
   }
 }
 
+TEST(Sensors, TurningTheBiasOnDoesNotChangeTheNoiseNumbers) {
+  // Separate streams (SPEC §14): with a bias, Y − X − b is the same noise as without it.
+  SensorParams a;
+  a.model = SensorModel::kNoisy;
+  a.rates.bias = 0.0;  // the default rates channel has a bias
+  SensorParams b = a;
+  for (SensorChannel* c : {&b.position, &b.velocity, &b.attitude, &b.rates}) c->bias = 0.05;
+  const std::uint64_t seed = 77;
+  Sensors sa(a, 0.001, seed), sb(b, 0.001, seed);
+  Vec12 ya, yb, bias;
+  const Vec12 zero = Vec12::Zero();
+  SensorParams only_bias = b;
+  for (SensorChannel* c :
+       {&only_bias.position, &only_bias.velocity, &only_bias.attitude, &only_bias.rates}) {
+    c->std = 0;
+  }
+  Sensors s0(only_bias, 0.001, seed);
+  s0.measure(0, zero, bias);
+  for (std::int64_t k = 0; k < 500; ++k) {
+    const Vec12 x = Vec12::Constant(0.1 * static_cast<double>(k));
+    sa.measure(k, x, ya);
+    sb.measure(k, x, yb);
+    for (int i = 0; i < 12; ++i) {
+      ASSERT_NEAR(yb[i] - bias[i], ya[i], 1e-12) << "k " << k << " axis " << i;
+    }
+  }
+}
+
 TEST(Sensors, SameSeedSameNumbersDifferentSeedDifferentNumbers) {
   SensorParams p;
   p.model = SensorModel::kNoisy;

@@ -226,6 +226,19 @@ TEST(LayersOff, AZeroWindThroughTheWindPathChangesNothing) {
   for (const auto& n : a.names) EXPECT_TRUE(same_bits(a.col(n), b.col(n))) << n;
 }
 
+TEST(LayersOff, ZeroIntensityTurbulenceChangesNothing) {
+  // Dryden with w20 = 0 and no mean: σ = 0, the turbulence is exactly 0 on every sample and
+  // the flight is the paper's bit for bit, whatever the seed.
+  const SimRun a = run(preset("paper", {"duration=2"}));
+  const SimRun b =
+      run(preset("paper", {"duration=2", "seed=99", "wind.turbulence={model: dryden, w20: 0}"}));
+  ASSERT_TRUE(b.has("wind_z"));
+  for (const auto& c : kWindCols) {
+    for (double w : b.col(c)) ASSERT_EQ(w, 0.0) << c;
+  }
+  for (const auto& n : a.names) EXPECT_TRUE(same_bits(a.col(n), b.col(n))) << n;
+}
+
 TEST(LayersRotors, WithoutLimitsOrLagTheyMatchIdealActuators) {
   // Rotors that can deliver anything (speed_max 10^5 rad/s → 5·10^4 N) with no lag:
   // U_act = B k_η (√(f/k_η))² with f = B⁻¹U, equal to U to rounding. The vehicle starts on
