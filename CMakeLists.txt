@@ -132,3 +132,13 @@ if(QUADTWIST_BUILD_TESTS)
                    ${quadtwist_consumer_args})
   set_tests_properties(install.cmake_consumer PROPERTIES TIMEOUT 300)
 endif()
+
+# SPEC §18: the Python module `quadtwist` (src/bindings/python, docs/python.md); on by
+# default when pybind11 and a Python with numpy and its headers are found.
+include(src/bindings/python/detect.cmake)
+option(QUADTWIST_PYTHON "Build the Python module quadtwist (pybind11)" ${quadtwist_python_default})
+if(QUADTWIST_PYTHON)
+  add_subdirectory(src/bindings/python)
+elseif(quadtwist_python_why)
+  message(STATUS "quadtwist: no Python module (${quadtwist_python_why})")
+endif()

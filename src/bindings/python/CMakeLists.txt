@@ -1,0 +1,69 @@
+# quadtwist — the Python module `quadtwist` (SPEC §18; docs/python.md).
+# Built into <build>/python/ (PYTHONPATH=<build>/python), installed into
+# <prefix>/${QUADTWIST_PYTHON_INSTALL_DIR}, tested by pytest under CTest (tests/python).
+if(NOT quadtwist_python_default)
+  message(FATAL_ERROR "QUADTWIST_PYTHON is ON but ${quadtwist_python_why}; "
+                      "set QUADTWIST_PYTHON_EXECUTABLE or QUADTWIST_PYTHON=OFF")
+endif()
+message(STATUS "quadtwist: Python module for ${QUADTWIST_PYTHON_EXECUTABLE} "
+               "(pybind11 ${pybind11_VERSION})")
+
+# A shared object needs position-independent code, and the library is built as a plain
+# static library for the CLI. quadtwist_pic compiles the same sources with -fPIC for the
+# module only, with the library's own include directories, definitions, options and links
+# (copied from the target, so it follows changes made to it above this point).
+get_target_property(quadtwist_lib_sources quadtwist SOURCES)
+get_target_property(quadtwist_lib_dir quadtwist SOURCE_DIR)
+set(quadtwist_pic_sources "")
+foreach(src IN LISTS quadtwist_lib_sources)
+  if(IS_ABSOLUTE "${src}")
+    list(APPEND quadtwist_pic_sources "${src}")
+  else()
+    list(APPEND quadtwist_pic_sources "${quadtwist_lib_dir}/${src}")
+  endif()
+endforeach()
+add_library(quadtwist_pic STATIC EXCLUDE_FROM_ALL ${quadtwist_pic_sources})
+foreach(prop INCLUDE_DIRECTORIES INTERFACE_INCLUDE_DIRECTORIES COMPILE_DEFINITIONS
+             INTERFACE_COMPILE_DEFINITIONS COMPILE_OPTIONS INTERFACE_COMPILE_OPTIONS
+             COMPILE_FEATURES INTERFACE_COMPILE_FEATURES LINK_LIBRARIES INTERFACE_LINK_LIBRARIES)
+  get_target_property(value quadtwist ${prop})
+  if(value)
+    set_property(TARGET quadtwist_pic PROPERTY ${prop} "${value}")
+  endif()
+endforeach()
+# -fno-semantic-interposition: calls inside the library stay direct (as without -fPIC).
+set_target_properties(quadtwist_pic PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(quadtwist_pic PRIVATE -fno-semantic-interposition)
+
+# NO_EXTRAS: no LTO or stripping (the library it links is built without LTO).
+pybind11_add_module(quadtwist_python MODULE NO_EXTRAS module.cpp)
+set_target_properties(quadtwist_python PROPERTIES
+  OUTPUT_NAME quadtwist
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+find_package(Threads REQUIRED)  # compare() runs on std::thread
+target_link_libraries(quadtwist_python PRIVATE quadtwist_pic yaml-cpp Threads::Threads quadtwist_warnings)
+# The static library's symbols stay inside the module.
+target_link_options(quadtwist_python PRIVATE -Wl,--exclude-libs,ALL)
+
+set(QUADTWIST_PYTHON_INSTALL_DIR "lib/python3/dist-packages"
+    CACHE STRING "Where `cmake --install` puts the Python module, relative to the prefix")
+install(TARGETS quadtwist_python LIBRARY DESTINATION ${QUADTWIST_PYTHON_INSTALL_DIR}
+        COMPONENT python)
+
+if(QUADTWIST_BUILD_TESTS)
+  # pytest exits 5 when it collects no test: CTest counts any non-zero exit as a failure.
+  add_test(NAME python.bindings
+           COMMAND ${QUADTWIST_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${PROJECT_SOURCE_DIR}/tests/python)
+  set_tests_properties(python.bindings PROPERTIES
+    TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;QUADTWIST_CLI=$<TARGET_FILE:quadtwist_cli>;QUADTWIST_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+  # The installed module imports and runs (the python component into a temporary prefix).
+  add_test(NAME python.install
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                   -DPREFIX=${PROJECT_BINARY_DIR}/python-install-test
+                   -DPYTHON=${QUADTWIST_PYTHON_EXECUTABLE}
+                   -DMODULE_DIR=${QUADTWIST_PYTHON_INSTALL_DIR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/test_install.cmake)
+  set_tests_properties(python.install PROPERTIES TIMEOUT 120)
+endif()
