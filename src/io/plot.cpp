@@ -464,8 +464,8 @@ void add_layer_figures(std::vector<Figure>& figs, const Scenario& sc, const Plot
         "set multiplot title '{}: true and measured state' noenhanced\nunset key\n"
         "set format y '%.3g'\n",
         title);
-    const std::string whole_tics =
-        fmt::format("set xtics {}\n", tick_step(pd.t_last - pd.t_first, 5));
+    const std::string whole_tics = fmt::format("set xrange [{}:{}]\nset xtics {}\n", pd.t_first,
+                                               pd.t_last, tick_step(pd.t_last - pd.t_first, 5));
     for (int c = 0; c < 2; ++c) {
       for (int r = 0; r < 3; ++r) {
         const int i = 3 * c + r;

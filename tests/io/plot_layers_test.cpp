@@ -206,9 +206,15 @@ TEST_F(LayerFigures, RotorLimitsComeFromTheScenario) {
 
 TEST_F(LayerFigures, MeasuredZoomIsAboutATenthOfASecondAtFullRate) {
   const std::string measured = png_section(read_text(dir_ / "figures" / "plot.gp"), "measured");
+  // The x range set last before the zoom panels' titles.
+  const std::size_t title = measured.find(", zoom ");
+  ASSERT_NE(title, std::string::npos) << measured;
+  const std::size_t at = measured.rfind("set xrange [", title);
+  ASSERT_NE(at, std::string::npos) << measured;
+  const std::string range = measured.substr(at, measured.find('\n', at) - at);
   static const std::regex re(R"(set xrange \[([-0-9.e]+):([-0-9.e]+)\])");
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(measured, m, re)) << measured;
+  ASSERT_TRUE(std::regex_match(range, m, re)) << range;
   const double z0 = std::stod(m[1].str()), z1 = std::stod(m[2].str());
   EXPECT_NEAR(z1 - z0, 0.1, 1e-9);
   EXPECT_NE(measured.find("with steps"), std::string::npos) << "the hold is drawn as steps";
