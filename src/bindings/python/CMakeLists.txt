@@ -1,7 +1,7 @@
 # quadtwist — the Python module `quadtwist` (SPEC §18; docs/python.md).
 # Built into <build>/python/ (PYTHONPATH=<build>/python), installed into
 # <prefix>/${QUADTWIST_PYTHON_INSTALL_DIR}, tested by pytest under CTest (tests/python).
-if(NOT quadtwist_python_default)
+if(NOT quadtwist_python_found)
   message(FATAL_ERROR "QUADTWIST_PYTHON is ON but ${quadtwist_python_why}; "
                       "set QUADTWIST_PYTHON_EXECUTABLE or QUADTWIST_PYTHON=OFF")
 endif()
@@ -55,9 +55,19 @@ if(QUADTWIST_BUILD_TESTS)
   add_test(NAME python.bindings
            COMMAND ${QUADTWIST_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    ${PROJECT_SOURCE_DIR}/tests/python)
+  set(quadtwist_python_env "PYTHONDONTWRITEBYTECODE=1")
+  if(QUADTWIST_SANITIZE)
+    # The interpreter is not sanitized: preload the runtimes; Python itself "leaks" at exit.
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                    OUTPUT_VARIABLE quadtwist_asan OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so
+                    OUTPUT_VARIABLE quadtwist_ubsan OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND quadtwist_python_env "LD_PRELOAD=${quadtwist_asan}:${quadtwist_ubsan}"
+         "ASAN_OPTIONS=detect_leaks=0")
+  endif()
   set_tests_properties(python.bindings PROPERTIES
     TIMEOUT 600
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;QUADTWIST_CLI=$<TARGET_FILE:quadtwist_cli>;QUADTWIST_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+    ENVIRONMENT "${quadtwist_python_env};PYTHONPATH=${PROJECT_BINARY_DIR}/python;QUADTWIST_CLI=$<TARGET_FILE:quadtwist_cli>;QUADTWIST_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   # The installed module imports and runs (the python component into a temporary prefix).
   add_test(NAME python.install
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
@@ -65,5 +75,5 @@ if(QUADTWIST_BUILD_TESTS)
                    -DPYTHON=${QUADTWIST_PYTHON_EXECUTABLE}
                    -DMODULE_DIR=${QUADTWIST_PYTHON_INSTALL_DIR}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/test_install.cmake)
-  set_tests_properties(python.install PROPERTIES TIMEOUT 120)
+  set_tests_properties(python.install PROPERTIES TIMEOUT 120 ENVIRONMENT "${quadtwist_python_env}")
 endif()

@@ -1,7 +1,8 @@
 # quadtwist — finds what the Python module (SPEC §18) needs, without failing the configure:
 # a Python interpreter with numpy and its development headers, and pybind11 (Debian
 # python3-dev, python3-numpy, pybind11-dev). Sets quadtwist_python_default (ON when all
-# are there) and quadtwist_python_why (what is missing, for the configure message).
+# are there), quadtwist_python_found and quadtwist_python_why (what is missing, for the
+# configure message).
 #
 # QUADTWIST_PYTHON_EXECUTABLE picks the interpreter; it defaults to Debian's
 # /usr/bin/python3 when it exists (a `python3` first on PATH, e.g. pyenv's, may lack numpy).
@@ -16,6 +17,7 @@ set(QUADTWIST_PYTHON_EXECUTABLE "${quadtwist_python_exe_default}"
 
 set(quadtwist_python_default OFF)
 set(quadtwist_python_why "")
+set(quadtwist_python_found OFF)
 if(NOT QUADTWIST_PYTHON_EXECUTABLE OR NOT EXISTS "${QUADTWIST_PYTHON_EXECUTABLE}")
   set(quadtwist_python_why "no Python interpreter")
 else()
@@ -41,10 +43,17 @@ else()
           "Python interpreter for pybind11 (set from QUADTWIST_PYTHON_EXECUTABLE)" FORCE)
       find_package(pybind11 2.6 CONFIG QUIET HINTS "${quadtwist_python_pybind11_dir}")
       if(pybind11_FOUND)
+        set(quadtwist_python_found ON)
         set(quadtwist_python_default ON)
       else()
         set(quadtwist_python_why "pybind11 not found (pybind11-dev)")
       endif()
     endif()
   endif()
+endif()
+# A sanitized module loads only into a Python with the sanitizer runtimes preloaded (its
+# tests do that): off by default there.
+if(quadtwist_python_found AND QUADTWIST_SANITIZE)
+  set(quadtwist_python_default OFF)
+  set(quadtwist_python_why "off by default with QUADTWIST_SANITIZE; -DQUADTWIST_PYTHON=ON builds it")
 endif()

@@ -522,16 +522,18 @@ plant, disturbances, wind, rotors and sensors do not apply (x is what the law se
            py::arg("source"), py::arg("set") = py::none(), py::arg("controller") = py::none())
       .def("reset", &PyController::reset,
            "Back to the initial state (integrals, z, lambda1, command filter, events).")
-      .def("compute", &PyController::compute, py::arg("t"), py::arg("x"),
-           py::arg("ref") = py::none(),
-           R"doc(SPEC §5 steps 2-4 at sample time t. x: 12 numbers (x, y, z, phi, theta, psi,
+      .def(
+          "compute", &PyController::compute, py::arg("t"), py::arg("x"),
+          py::arg("ref") = py::none(),
+          R"doc(Steps 2-4 of the sample loop (docs/architecture.md) at sample time t. x: 12 numbers (x, y, z, phi, theta, psi,
 vx, vy, vz, dphi, dtheta, dpsi). ref: a dict {pos, vel, acc, psi, dpsi, ddpsi}, or a time at
 which the scenario's reference is evaluated, or None (= t). Returns a dict of numpy arrays:
 u (u1..u4), force (the floored u_x, u_y, u_z; what coupling: none applies), desired
 (x_d, y_d, z_d, phi_d, theta_d, psi_d), desired_rate, s, lambda1, lambda2 (NaN where the
 controller has none) and the floats phi_raw, theta_raw.)doc")
       .def("advance", &PyController::advance,
-           "SPEC §5 step 7: forward-Euler update of every controller state by sample_time, "
+           "Step 7 of the sample loop: forward-Euler update of every controller state by "
+           "sample_time, "
            "with the values of the last compute().")
       .def(
           "reference",
@@ -574,5 +576,5 @@ controller has none) and the floats phi_raw, theta_raw.)doc")
             d["max_tilt_theta"] = e.max_tilt_theta;
             return d;
           },
-          "event counts since the last reset (SPEC §4.2)");
+          "event counts since the last reset (thrust floor, asin clamp, max tilt)");
 }
