@@ -133,6 +133,7 @@ def scan_forbidden(label, text, patterns, problems):
         for rx, name in patterns:
             if rx.search(line):
                 problems.append(f"{label}:{n}: mentions {name}: {line.strip()[:120]}")
+                break
 
 
 def documents(root):
@@ -172,8 +173,7 @@ def self_test():
         (root / "scenarios" / "s.yaml").write_text("# see SPEC §4\n{}\n", encoding="utf-8")
         got = check_tree(root)
         expect = ["docs/nope.md", "#no-such-heading", "outside the repository",
-                  "README.md:6: mentions SPEC.md",
-                  "README.md:6: mentions ../shared", "docs/a.md:7: mentions SPEC §",
+                  "README.md:6: mentions SPEC.md", "docs/a.md:7: mentions SPEC §",
                   "scenarios/s.yaml:1: mentions SPEC §"]
         missed = [e for e in expect if not any(e in p for p in got)]
         unexpected = [p for p in got if not any(e in p for e in expect)]
