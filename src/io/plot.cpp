@@ -343,18 +343,49 @@ double tick_step(double span, int ticks) {
   return (r <= 1.0 + tol ? 1.0 : r <= 2.0 + tol ? 2.0 : r <= 5.0 + tol ? 5.0 : 10.0) * mag;
 }
 
-/// gnuplot lines that space the y tics of the next panel for about `ticks` labels over the
-/// range of `column` in `file` within the x range (narrow panels; gnuplot's own choice
-/// crowds them). Also resets the y range to automatic.
-std::string ytics_for(const std::string& file, const std::string& column, int ticks) {
-  return fmt::format(
-      "set autoscale y\nset ytics autofreq\n"
-      "stats {} using 't':'{}' nooutput\n"
-      "if (STATS_max_y > STATS_min_y) {{ raw = (STATS_max_y - STATS_min_y) / {}; "
-      "mag = 10**floor(log10(raw)); r = raw / mag; "
-      "step = (r <= 1 + 1e-9 ? 1 : r <= 2 + 1e-9 ? 2 : r <= 5 + 1e-9 ? 5 : 10) * mag; "
-      "set ytics step }}\n",
-      file, column, ticks);
+/// The smallest and largest finite value of the named columns of a CSV written by
+/// prepare_data, over the rows with t in [t0, t1]; NaN, NaN when there is none.
+std::pair<double, double> column_range(const fs::path& csv, const std::vector<std::string>& header,
+                                       std::initializer_list<std::string_view> names,
+                                       double t0 = -std::numeric_limits<double>::infinity(),
+                                       double t1 = std::numeric_limits<double>::infinity()) {
+  std::vector<std::size_t> idx;
+  for (std::string_view n : names) {
+    const auto it = std::find(header.begin(), header.end(), n);
+    if (it != header.end()) idx.push_back(static_cast<std::size_t>(it - header.begin()));
+  }
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  std::ifstream in(csv, std::ios::binary);
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<std::string_view> cells;
+  while (std::getline(in, line)) {
+    cells.clear();
+    std::size_t from = 0;
+    for (std::size_t at; (at = line.find(',', from)) != std::string::npos; from = at + 1)
+      cells.emplace_back(line.data() + from, at - from);
+    cells.emplace_back(line.data() + from, line.size() - from);
+    const double t = std::atof(line.c_str());
+    if (!(t >= t0 && t <= t1)) continue;
+    for (std::size_t k : idx) {
+      if (k >= cells.size() || cells[k].empty()) continue;
+      const double v = std::strtod(std::string(cells[k]).c_str(), nullptr);
+      if (!std::isfinite(v)) continue;
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  }
+  if (!(lo <= hi))
+    return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  return {lo, hi};
+}
+
+/// `set ytics` for about `ticks` labels over [lo, hi] (narrow panels: gnuplot's own choice
+/// crowds them); automatic tics when the range is empty or a point.
+std::string ytics_over(std::pair<double, double> range, int ticks) {
+  const double span = range.second - range.first;
+  if (!(span > 0.0)) return "set ytics autofreq\n";
+  return fmt::format("set ytics {}\n", tick_step(span, ticks));
 }
 
 /// The figures of the realistic-world layers, each drawn when the CSV has its columns:
@@ -423,16 +454,15 @@ void add_layer_figures(std::vector<Figure>& figs, const Scenario& sc, const Plot
     const char* units[4] = {"u_1 thrust [N]", "u_2 [N·m]", "u_3 [N·m]", "u_4 [N·m]"};
     for (int i = 0; i < 4; ++i) {
       const int u = i + 1;
-      b += fmt::format(
-          "set autoscale y\nstats {} using 'u{}_alloc' nooutput\nlo = STATS_min\nhi = STATS_max\n"
-          "stats {} using 'u{}_act' nooutput\nlo = (STATS_min < lo) ? STATS_min : lo\n"
-          "hi = (STATS_max > hi) ? STATS_max : hi\n"
-          "pad = (hi - lo > 1e-9) ? 0.08 * (hi - lo) : 1e-3 + 0.05 * abs(hi)\n"
-          "set yrange [lo - pad:hi + pad]\n"
-          "raw = (hi - lo + 2 * pad) / 5\nmag = 10**floor(log10(raw))\n"
-          "r = raw / mag * (1 - 1e-9)\nstep = (r <= 1 ? 1 : r <= 2 ? 2 : r <= 5 ? 5 : 10) * mag\n"
-          "set ytics step\n",
-          data, u, data, u);
+      const std::string alloc = fmt::format("u{}_alloc", u), act = fmt::format("u{}_act", u);
+      const auto [lo, hi] = column_range(pd.thin, h, {alloc, act});
+      if (std::isfinite(lo)) {
+        const double pad = hi - lo > 1e-9 ? 0.08 * (hi - lo) : 1e-3 + 0.05 * std::abs(hi);
+        b += fmt::format("set yrange [{}:{}]\n", lo - pad, hi + pad) +
+             ytics_over({lo - pad, hi + pad}, 5);
+      } else {
+        b += "set autoscale y\nset ytics autofreq\n";
+      }
       b += fmt::format(
           "set ylabel '{}'\n{}{}plot {} using 't':'u{}' with lines lw 1.2 lc rgb '{}' title "
           "'commanded', \\\n"
@@ -470,7 +500,8 @@ void add_layer_figures(std::vector<Figure>& figs, const Scenario& sc, const Plot
       for (int r = 0; r < 3; ++r) {
         const int i = 3 * c + r;
         const double y1 = top - r * (row + gap);
-        b += cell(c, y1 - row, y1) + whole_tics + ytics_for(data, name[i], 4);
+        b += cell(c, y1 - row, y1) + whole_tics +
+             ytics_over(column_range(pd.thin, h, {name[i], std::string("y_") + name[i]}), 4);
         b += fmt::format("set ylabel '{}'\n", label[i]);
         b += r == 0 ? fmt::format("set title '{}, whole run'\n", c == 0 ? "position" : "attitude")
                     : "unset title\n";
@@ -486,7 +517,10 @@ void add_layer_figures(std::vector<Figure>& figs, const Scenario& sc, const Plot
                      pd.z0, pd.z_short, tick_step(pd.z_short - pd.z0, 5));
     for (int c = 0; c < 2; ++c) {
       const int i = 3 * c;
-      b += cell(c, z_bottom, z_top) + ytics_for(zoom_data, name[i], 6);
+      b += cell(c, z_bottom, z_top) +
+           ytics_over(
+               column_range(pd.zoom, h, {name[i], std::string("y_") + name[i]}, pd.z0, pd.z_short),
+               5);
       b += fmt::format("set ylabel '{}'\nset title '{}, zoom {:.3f}–{:.3f} s'\n", label[i],
                        c == 0 ? "x" : "{/Symbol f}", pd.z0, pd.z_short);
       b += fmt::format(
