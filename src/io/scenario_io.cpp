@@ -1,12 +1,15 @@
 #include "quadtwist/io/scenario_io.hpp"
 
 #include <fmt/format.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <string_view>
 
@@ -403,15 +406,52 @@ void check_duplicates(const YAML::Node& n, const std::string& path, const std::s
   }
 }
 
+/// Counts the YAML documents of `text` without building them. yaml-cpp 0.7 never consumes a
+/// ',' at the document level (", " or "- a\n,"): LoadAll then returns empty documents at that
+/// place forever, allocating until memory runs out (found by fuzzing, docs/fuzzing.md). A
+/// document starting where the previous one did is reported as a parser error instead.
+std::size_t count_documents(const std::string& text) {
+  struct Counter : YAML::EventHandler {
+    std::size_t docs = 0;
+    std::optional<YAML::Mark> stuck, last;
+    void OnDocumentStart(const YAML::Mark& m) override {
+      if (last && last->pos == m.pos) stuck = m;
+      last = m;
+      ++docs;
+    }
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  const std::string&) override {}
+    void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                         YAML::EmitterStyle::value) override {}
+    void OnSequenceEnd() override {}
+    void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                    YAML::EmitterStyle::value) override {}
+    void OnMapEnd() override {}
+  } counter;
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  while (parser.HandleNextDocument(counter)) {
+    if (counter.stuck) {
+      const auto pos = static_cast<std::size_t>(std::max(counter.stuck->pos, 0));
+      throw YAML::ParserException(
+          *counter.stuck,
+          fmt::format("unexpected '{}'", printable(pos < text.size() ? text.substr(pos, 1) : "")));
+    }
+  }
+  return counter.docs;
+}
+
 YAML::Node load_yaml(const std::string& text, const std::string& source) {
   YAML::Node n;
   try {
-    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.size() > 1) {
-      throw InputError(source, "",
-                       fmt::format("holds {} YAML documents; a scenario is one", docs.size()));
+    const std::size_t docs = count_documents(text);
+    if (docs > 1) {
+      throw InputError(source, "", fmt::format("holds {} YAML documents; a scenario is one", docs));
     }
-    n = docs.empty() ? YAML::Node() : docs.front();
+    n = docs == 0 ? YAML::Node() : YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw InputError(source, "",
                      fmt::format("malformed YAML at line {}, column {}: {}", e.mark.line + 1,
@@ -442,6 +482,9 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
     const std::string value = o.substr(eq + 1);
     YAML::Node v;
     try {
+      if (count_documents(value) > 1) {
+        throw InputError("--set " + o, key, "value holds more than one YAML document");
+      }
       v = YAML::Load(value);
     } catch (const YAML::ParserException& e) {
       throw InputError("--set " + o, key, fmt::format("value is not valid YAML: {}", e.msg));

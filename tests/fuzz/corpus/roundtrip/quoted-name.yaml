@@ -1,0 +1,4 @@
+name: "a\"b\\c\n"
+description: |
+  two
+  lines

@@ -1,0 +1,1 @@
+controller: {type: pid, kp: [1, 2, 3]}
