@@ -51,6 +51,8 @@ add_library(quadtwist
   src/wind/wind.cpp
   src/actuators/rotors.cpp
   src/sensors/sensors.cpp
+  src/metrics/named.cpp
+  src/campaign/campaign.cpp
 )
 add_library(quadtwist::quadtwist ALIAS quadtwist)
 target_include_directories(quadtwist PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -65,8 +67,19 @@ target_compile_definitions(quadtwist PUBLIC QUADTWIST_VERSION="${PROJECT_VERSION
 # errno is never read: let sqrt inline (results are unchanged, IEEE sqrt is exact).
 target_compile_options(quadtwist PRIVATE -fno-math-errno)
 
-add_executable(quadtwist_cli app/main.cpp app/compare.cpp app/reproduce.cpp app/reproduce_realistic.cpp)
+add_executable(quadtwist_cli app/main.cpp app/compare.cpp app/reproduce.cpp app/reproduce_realistic.cpp
+  app/campaign.cpp app/campaign_report.cpp)
 set_target_properties(quadtwist_cli PROPERTIES OUTPUT_NAME quadtwist)
+# MPI campaigns (SPEC §15): when OpenMPI is found the one binary shares flights among the
+# ranks of `mpirun -np K quadtwist campaign ...`; without mpirun it runs as before.
+option(QUADTWIST_MPI "Build campaigns with MPI when found" ON)
+if(QUADTWIST_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+  if(MPI_CXX_FOUND)
+    target_link_libraries(quadtwist_cli PRIVATE MPI::MPI_CXX)
+    target_compile_definitions(quadtwist_cli PRIVATE QUADTWIST_HAVE_MPI=1)
+  endif()
+endif()
 target_link_libraries(quadtwist_cli PRIVATE quadtwist CLI11::CLI11 TBB::tbb nlohmann_json::nlohmann_json quadtwist_warnings)
 
 if(QUADTWIST_BUILD_TESTS)

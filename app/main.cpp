@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "campaign.hpp"
 #include "commands.hpp"
 #include "quadtwist/control/theory.hpp"
 #include "quadtwist/io/plot.hpp"
@@ -303,6 +304,24 @@ int main(int argc, char** argv) {
                    "threads (default: all cores); results do not depend on it")
       ->check(CLI::Range(0, 4096));
 
+  CampaignArgs camp;
+  CLI::App* campaign = app.add_subcommand(
+      "campaign",
+      "Monte Carlo campaign: many flights with randomized keys, every controller on the same "
+      "draws (docs/campaigns.md); also under mpirun");
+  campaign->add_option("FILE", camp.file, "campaign file (YAML)")->required();
+  campaign->add_option("--out", camp.out, "output directory (default results/<file stem>)");
+  campaign->add_option("--set", camp.sets, "override a key of the base scenario: KEY=VALUE")
+      ->type_name("KEY=VALUE");
+  campaign
+      ->add_option("--jobs,-j", camp.jobs,
+                   "threads per process (default: all cores); results do not depend on it")
+      ->check(CLI::Range(0, 4096));
+  campaign->add_flag("--resume", camp.resume,
+                     "continue an interrupted campaign in --out (finished flights are kept)");
+  campaign->add_flag("--quiet,-q", camp.quiet, "no progress on stderr");
+  campaign->add_flag("--no-plots", camp.no_plots, "do not draw figures");
+
   CLI::App* list = app.add_subcommand("presets", "list the built-in presets");
   CLI::App* show = app.add_subcommand("show", "print the fully resolved scenario as YAML");
   add_scenario(show);
@@ -344,6 +363,7 @@ int main(int argc, char** argv) {
       return cmd_compare(cmp);
     }
     if (*reproduce) return cmd_reproduce(rep);
+    if (*campaign) return cmd_campaign(camp);
     if (*list) {
       for (const Preset& p : presets()) fmt::print("{:<16} {}\n", p.name, p.description);
       return kExitOk;

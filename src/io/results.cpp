@@ -322,6 +322,7 @@ std::string summary_json(const Scenario& sc, const RunResult& r, const RunInfo& 
   } else {
     metrics["hf_fraction"] = nullptr;
   }
+  metrics["max_ep_steady"] = m.steady_samples > 0 ? json(m.max_ep_steady) : json(nullptr);
   metrics["max_tilt_deg"] = num(m.max_tilt_deg);
   metrics["saturation_share"] = opt(m.saturation_share);
   if (m.rotor_chattering) {

@@ -47,6 +47,7 @@ void MetricsAccumulator::add(double t, const Vec6& e, const Vec4& u, const Vec6&
     settle_norm_ = -1.0;
   }
   const double ep = e.head<3>().norm();
+  if (steady && ep > max_ep_steady_) max_ep_steady_ = ep;
   if (n_ == 0) e0_ = ep;
   if (e0_ > 0.0) {
     if (t90_ < 0.0 && ep <= 0.9 * e0_) t90_ = t;
@@ -118,6 +119,7 @@ RunMetrics MetricsAccumulator::finish(const Vec6& lambda1_final, const Vec6& lam
     for (int i = 0; i < 4; ++i) f[i] = m2_[i] > 0.0 ? hp_energy_[i] / m2_[i] : 0.0;
     m.hf_fraction = f;
   }
+  m.max_ep_steady = max_ep_steady_;
   m.max_tilt_deg = std::acos(std::clamp(min_cos_tilt_, -1.0, 1.0)) * 180.0 / std::numbers::pi;
   if (n_rotor_ > 0) {
     m.saturation_share = static_cast<double>(n_saturated_) / static_cast<double>(n_rotor_);

@@ -19,6 +19,15 @@ Words philox(std::uint64_t seed, std::uint64_t k, Stream stream) noexcept {
   return {r[0], r[1], r[2], r[3]};
 }
 
+Words philox_counter(std::uint64_t seed, const Words& c) noexcept {
+  const r123::Philox4x32::ctr_type ctr = {{c[0], c[1], c[2], c[3]}};
+  const r123::Philox4x32::key_type key = {
+      {static_cast<std::uint32_t>(seed & 0xffffffffu), static_cast<std::uint32_t>(seed >> 32)}};
+  const r123::Philox4x32 gen;
+  const r123::Philox4x32::ctr_type r = gen(ctr, key);
+  return {r[0], r[1], r[2], r[3]};
+}
+
 std::array<double, 2> box_muller(double u0, double u1) noexcept {
   const double radius = std::sqrt(-2.0 * std::log(u0));
   const double angle = 2.0 * std::numbers::pi * u1;

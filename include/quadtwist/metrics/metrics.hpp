@@ -36,6 +36,7 @@ struct RunMetrics {
   double hf_cutoff = 50.0;              ///< [Hz]
   Vec6 lambda1_final = Vec6::Zero(), lambda1_max = Vec6::Zero();
   Vec6 lambda2_final = Vec6::Zero(), lambda2_max = Vec6::Zero();
+  double max_ep_steady = 0.0;              ///< max ‖e_p‖ for t ≥ steady_after [m]
   double max_tilt_deg = 0.0;               ///< max over k of acos(cos φ cos θ) [deg]
   std::optional<double> saturation_share;  ///< rotors only: saturated samples / samples
   std::optional<Vec4> rotor_chattering;    ///< rotors only: Σ|f_{k+1} − f_k| / time [N/s]
@@ -77,6 +78,7 @@ class MetricsAccumulator {
   Vec4 hp_energy_ = Vec4::Zero(), mean_ = Vec4::Zero(), m2_ = Vec4::Zero();
   // Tilt: the smallest cos φ cos θ so far, and a cheap upper bound test (|φ| + |θ|).
   double min_cos_tilt_ = 1.0, max_tilt_bound_ = 0.0;
+  double max_ep_steady_ = 0.0;
   std::int64_t n_rotor_ = 0, n_saturated_ = 0;
   Vec4 f_prev_ = Vec4::Zero(), f_tv_ = Vec4::Zero();
   Vec6 l1_max_ = Vec6::Constant(-std::numeric_limits<double>::infinity());

@@ -35,6 +35,9 @@ enum class Stream : std::uint32_t {
 
 using Words = std::array<std::uint32_t, 4>;
 
+/// Philox4x32-10 of a whole 4-word counter under the 64-bit key `seed`.
+[[nodiscard]] Words philox_counter(std::uint64_t seed, const Words& counter) noexcept;
+
 /// Philox4x32-10 of counter (k, stream) under key `seed`.
 [[nodiscard]] Words philox(std::uint64_t seed, std::uint64_t k, Stream stream) noexcept;
 

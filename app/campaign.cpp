@@ -1,0 +1,469 @@
+// quadtwist CLI — `campaign` runner (SPEC §15): flights on oneTBB threads and, when built with
+// MPI and started by mpirun, on several processes; an append-only record of finished
+// flights (flushed, so a kill loses at most the flights in progress); resume; progress;
+// Ctrl-C. The outputs are written from the records sorted by (flight, controller), so they
+// do not depend on threads, processes or the order of completion.
+#include "campaign.hpp"
+
+#include <fmt/format.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "commands.hpp"
+#include "quadtwist/io/results.hpp"
+#include "quadtwist/metrics/named.hpp"
+
+#ifdef QUADTWIST_HAVE_MPI
+#include <mpi.h>
+#endif
+
+namespace quadtwist::app {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int) { g_stop.store(true); }
+
+json num_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+double from_json(const json& j) {
+  return j.is_null() ? std::numeric_limits<double>::infinity() : j.get<double>();
+}
+
+int thread_count(int jobs) {
+  const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return jobs <= 0 ? hw : std::min(jobs, 4096);
+}
+
+/// The ranks of an MPI run (1 and 0 without MPI or without mpirun).
+struct Ranks {
+  int size = 1, rank = 0;
+  bool mpi = false;
+};
+
+Ranks start_mpi() {
+  Ranks r;
+#ifdef QUADTWIST_HAVE_MPI
+  // Only under a launcher: a plain `quadtwist campaign` never touches MPI.
+  const bool launched = std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr ||
+                        std::getenv("PMIX_RANK") != nullptr || std::getenv("PMI_RANK") != nullptr;
+  if (launched) {
+    int provided = 0;
+    MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+    MPI_Comm_size(MPI_COMM_WORLD, &r.size);
+    MPI_Comm_rank(MPI_COMM_WORLD, &r.rank);
+    r.mpi = true;
+  }
+#endif
+  return r;
+}
+
+void stop_mpi(const Ranks& r) {
+#ifdef QUADTWIST_HAVE_MPI
+  if (r.mpi) MPI_Finalize();
+#else
+  (void)r;
+#endif
+}
+
+/// Every rank's lines reach rank 0 (a no-op without MPI).
+std::vector<std::string> gather_lines(const Ranks& r, const std::vector<std::string>& mine) {
+#ifdef QUADTWIST_HAVE_MPI
+  if (r.mpi && r.size > 1) {
+    std::string blob;
+    for (const std::string& l : mine) blob += l + "\n";
+    int len = static_cast<int>(blob.size());
+    std::vector<int> lens(static_cast<std::size_t>(r.size)), offs(static_cast<std::size_t>(r.size));
+    MPI_Gather(&len, 1, MPI_INT, lens.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+    std::string all;
+    if (r.rank == 0) {
+      int total = 0;
+      for (int i = 0; i < r.size; ++i) {
+        offs[static_cast<std::size_t>(i)] = total;
+        total += lens[static_cast<std::size_t>(i)];
+      }
+      all.resize(static_cast<std::size_t>(total));
+    }
+    MPI_Gatherv(blob.data(), len, MPI_CHAR, all.data(), lens.data(), offs.data(), MPI_CHAR, 0,
+                MPI_COMM_WORLD);
+    std::vector<std::string> out;
+    std::istringstream in(all);
+    for (std::string l; std::getline(in, l);) out.push_back(l);
+    return out;
+  }
+#endif
+  (void)r;
+  return mine;
+}
+
+bool any_rank(const Ranks& r, bool mine) {
+#ifdef QUADTWIST_HAVE_MPI
+  if (r.mpi && r.size > 1) {
+    int in = mine ? 1 : 0, out = 0;
+    MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+    return out != 0;
+  }
+#endif
+  (void)r;
+  return mine;
+}
+
+/// Progress on stderr: done/total, flights per second, ETA; at most every half second.
+class Progress {
+ public:
+  Progress(std::int64_t total, std::int64_t already, bool quiet, int ranks)
+      : total_(total),
+        done_(already),
+        start_done_(already),
+        quiet_(quiet),
+        ranks_(ranks),
+        t0_(std::chrono::steady_clock::now()),
+        tty_(::isatty(2) != 0) {}
+  void tick() {
+    const std::int64_t d = ++done_;
+    if (quiet_) return;
+    std::lock_guard lock(m_);
+    const auto now = std::chrono::steady_clock::now();
+    if (d < total_ && now - last_ < std::chrono::milliseconds(tty_ ? 500 : 5000)) return;
+    last_ = now;
+    const double secs = std::chrono::duration<double>(now - t0_).count();
+    // With MPI each rank counts its own share; the rate and ETA are scaled to the whole.
+    const double rate = secs > 0 ? static_cast<double>(d - start_done_) * ranks_ / secs : 0.0;
+    const double left = static_cast<double>(total_ - d) / static_cast<double>(ranks_);
+    const double eta = rate > 0 ? left * ranks_ / rate : 0.0;
+    std::cerr << fmt::format("{}campaign: {}/{} flights, {:.1f} flights/s, ETA {:.0f} s{}",
+                             tty_ ? "\r" : "", std::min(d * ranks_, total_), total_, rate, eta,
+                             tty_ ? "   " : "\n");
+  }
+  void finish() {
+    if (!quiet_ && tty_) std::cerr << "\n";
+  }
+
+ private:
+  std::int64_t total_;
+  std::atomic<std::int64_t> done_;
+  std::int64_t start_done_;
+  bool quiet_;
+  int ranks_;
+  std::chrono::steady_clock::time_point t0_, last_{};
+  bool tty_;
+  std::mutex m_;
+};
+
+FlightRecord fly(const campaign::Campaign& c, const campaign::FlightDraw& d,
+                 const std::string& controller) {
+  const Scenario sc = campaign::flight_scenario(c, d, controller);
+  const RunResult r = simulate(sc);
+  FlightRecord rec;
+  rec.flight = d.flight;
+  rec.controller = controller;
+  rec.seed = d.seed;
+  rec.values = d.values;
+  rec.ok = r.status == RunStatus::kOk;
+  rec.diverged_at = r.diverged_at;
+  rec.reason = r.reason;
+  for (const std::string& m : metric_names())
+    rec.metrics.push_back(metric_value(r, m, sc.duration));
+  if (r.has_gains) {
+    rec.lambda1_final =
+        std::vector<double>(r.metrics.lambda1_final.data(), r.metrics.lambda1_final.data() + 6);
+    rec.lambda1_max =
+        std::vector<double>(r.metrics.lambda1_max.data(), r.metrics.lambda1_max.data() + 6);
+  }
+  rec.success = rec.ok;
+  for (const auto& [m, bound] : c.success) {
+    if (!(metric_value(r, m, sc.duration) <= bound)) rec.success = false;
+  }
+  // What the files hold is what the outputs use: round-trip through the record's text.
+  FlightRecord back;
+  (void)parse_record(record_json(rec), back);
+  return back;
+}
+
+std::string partial_name(const Ranks& r) {
+  return r.size > 1 ? fmt::format("flights.partial-{}.jsonl", r.rank) : "flights.partial.jsonl";
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// What changed between two manifests, in words.
+std::string manifest_change(const std::string& old_text, const std::string& new_text) {
+  json a, b;
+  try {
+    a = json::parse(old_text);
+  } catch (const json::exception&) {
+    return "the stored manifest is unreadable";
+  }
+  b = json::parse(new_text);
+  std::vector<std::string> changed;
+  for (const auto& [k, v] : b.items()) {
+    if (!a.contains(k) || a[k] != v)
+      changed.push_back(k == "base_scenario" ? "the base scenario" : k);
+  }
+  std::string s;
+  for (std::size_t i = 0; i < changed.size(); ++i) s += (i ? ", " : "") + changed[i];
+  return s.empty() ? "nothing" : s;
+}
+
+}  // namespace
+
+std::string record_json(const FlightRecord& r) {
+  json j;
+  j["flight"] = r.flight;
+  j["controller"] = r.controller;
+  j["seed"] = std::to_string(r.seed);
+  j["values"] = r.values;
+  j["status"] = r.ok ? "ok" : "diverged";
+  j["diverged_at"] = r.ok ? json(nullptr) : json(r.diverged_at);
+  j["reason"] = r.reason;
+  json m = json::array();
+  for (double v : r.metrics) m.push_back(num_or_null(v));
+  j["metrics"] = m;
+  j["lambda1_final"] = r.lambda1_final ? json(*r.lambda1_final) : json(nullptr);
+  j["lambda1_max"] = r.lambda1_max ? json(*r.lambda1_max) : json(nullptr);
+  j["success"] = r.success;
+  return j.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+bool parse_record(const std::string& line, FlightRecord& r) {
+  try {
+    const json j = json::parse(line);
+    r.flight = j.at("flight").get<std::int64_t>();
+    r.controller = j.at("controller").get<std::string>();
+    r.seed = std::stoull(j.at("seed").get<std::string>());
+    r.values = j.at("values").get<std::vector<double>>();
+    r.ok = j.at("status") == "ok";
+    r.diverged_at = r.ok ? 0.0 : j.at("diverged_at").get<double>();
+    r.reason = j.at("reason").get<std::string>();
+    r.metrics.clear();
+    for (const json& v : j.at("metrics")) r.metrics.push_back(from_json(v));
+    if (!j.at("lambda1_final").is_null()) {
+      r.lambda1_final = j["lambda1_final"].get<std::vector<double>>();
+      r.lambda1_max = j["lambda1_max"].get<std::vector<double>>();
+    } else {
+      r.lambda1_final.reset();
+      r.lambda1_max.reset();
+    }
+    r.success = j.at("success").get<bool>();
+    return r.metrics.size() == metric_names().size();
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+std::vector<FlightRecord> run_campaign_in_memory(const campaign::Campaign& c, int jobs,
+                                                 bool quiet) {
+  const std::size_t nc = c.controllers.size();
+  const auto n = static_cast<std::size_t>(c.flights) * nc;
+  std::vector<FlightRecord> out(n);
+  Progress progress(static_cast<std::int64_t>(n), 0, quiet, 1);
+  tbb::task_arena arena(thread_count(jobs));
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, static_cast<std::size_t>(c.flights), [&](std::size_t i) {
+      const campaign::FlightDraw d = campaign::draw_flight(c, static_cast<std::int64_t>(i));
+      for (std::size_t k = 0; k < nc; ++k) {
+        out[i * nc + k] = fly(c, d, c.controllers[k]);
+        progress.tick();
+      }
+    });
+  });
+  progress.finish();
+  return out;
+}
+
+int cmd_campaign(const CampaignArgs& a) {
+  const Ranks ranks = start_mpi();
+  struct Finalize {
+    const Ranks& r;
+    ~Finalize() { stop_mpi(r); }
+  } finalize{ranks};
+  const campaign::Campaign c = campaign::parse_campaign(
+      [&] {
+        std::error_code ec;
+        if (!fs::is_regular_file(a.file, ec)) throw InputError(a.file, "", "no such campaign file");
+        return read_text(a.file);
+      }(),
+      a.file, a.sets, /*validate_flights=*/false);
+  const std::size_t nc = c.controllers.size();
+  const fs::path out =
+      a.out.empty() ? fs::path("results") / fs::path(a.file).stem() : fs::path(a.out);
+  const bool root = ranks.rank == 0;
+
+  // Every flight's scenario must be valid before any flight starts; the first bad flight
+  // (by index) is reported, whatever the thread count.
+  {
+    std::atomic<std::int64_t> first_bad{c.flights};
+    std::mutex m;
+    std::optional<InputError> err;
+    tbb::task_arena arena(thread_count(a.jobs));
+    arena.execute([&] {
+      tbb::parallel_for(std::int64_t{0}, c.flights, [&](std::int64_t i) {
+        if (i > first_bad.load()) return;
+        try {
+          (void)campaign::flight_scenario(c, campaign::draw_flight(c, i), c.controllers[0]);
+        } catch (const InputError& e) {
+          std::lock_guard lock(m);
+          if (i < first_bad.load()) {
+            first_bad = i;
+            err.emplace(e);
+          }
+        }
+      });
+    });
+    if (err) throw *err;
+  }
+
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec || !fs::is_directory(out)) {
+    throw InputError("--out " + out.string(), "", "cannot create the directory");
+  }
+  const fs::path manifest = out / "campaign.manifest.json";
+  std::vector<fs::path> partials;
+  for (const auto& e : fs::directory_iterator(out, ec)) {
+    const std::string n = e.path().filename().string();
+    if (n.starts_with("flights.partial") && n.ends_with(".jsonl")) partials.push_back(e.path());
+  }
+  std::sort(partials.begin(), partials.end());
+  if (a.resume) {
+    if (!fs::exists(manifest)) {
+      throw InputError("--resume", "", fmt::format("{} holds no campaign to resume", out.string()));
+    }
+    const std::string old = read_text(manifest);
+    if (old != c.manifest) {
+      throw InputError("--resume", "",
+                       fmt::format("{} holds a different campaign (changed: {}); run it without "
+                                   "--resume into another --out",
+                                   out.string(), manifest_change(old, c.manifest)));
+    }
+  } else if (!partials.empty()) {
+    throw InputError("--out " + out.string(), "",
+                     "holds an unfinished campaign: add --resume to continue it, or choose "
+                     "another --out");
+  }
+  // Finished flights from earlier sessions (a truncated last line is the kill's mark).
+  std::map<std::pair<std::int64_t, std::string>, FlightRecord> done;
+  for (const fs::path& p : partials) {
+    std::istringstream in(read_text(p));
+    for (std::string line; std::getline(in, line);) {
+      FlightRecord r;
+      if (parse_record(line, r) && r.flight < c.flights) done[{r.flight, r.controller}] = r;
+    }
+  }
+  if (root) write_file_atomic(manifest, c.manifest);
+#ifdef QUADTWIST_HAVE_MPI
+  if (ranks.mpi) MPI_Barrier(MPI_COMM_WORLD);
+#endif
+  // This rank's share of the remaining work: flights i with i mod size == rank.
+  std::vector<std::int64_t> todo;
+  for (std::int64_t i = ranks.rank; i < c.flights; i += ranks.size) {
+    bool all = true;
+    for (const std::string& ctl : c.controllers) all = all && done.count({i, ctl}) > 0;
+    if (!all) todo.push_back(i);
+  }
+  const auto total = static_cast<std::int64_t>(c.flights) * static_cast<std::int64_t>(nc);
+  if (root && !a.quiet) {
+    std::cerr << fmt::format(
+        "campaign: {} flights × {} controllers = {} runs of {} s ({} already done) into {}{}\n",
+        c.flights, nc, total, c.duration, done.size(), out.string(),
+        ranks.size > 1 ? fmt::format(" on {} MPI ranks", ranks.size) : std::string());
+  }
+  std::FILE* part = std::fopen((out / partial_name(ranks)).c_str(), "ab");
+  if (part == nullptr) {
+    throw InputError("--out " + out.string(), "", "cannot write the flight record");
+  }
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  std::mutex m;
+  std::vector<std::string> mine;  // records finished by this rank in this session
+  Progress progress(total, static_cast<std::int64_t>(done.size()) / ranks.size, a.quiet || !root,
+                    ranks.size);
+  tbb::task_arena arena(thread_count(a.jobs));
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, todo.size(), [&](std::size_t t) {
+      const std::int64_t i = todo[t];
+      const campaign::FlightDraw d = campaign::draw_flight(c, i);
+      for (const std::string& ctl : c.controllers) {
+        if (g_stop.load()) return;
+        if (done.count({i, ctl}) > 0) continue;
+        const FlightRecord r = fly(c, d, ctl);
+        const std::string line = record_json(r);
+        std::lock_guard lock(m);
+        std::fputs((line + "\n").c_str(), part);
+        std::fflush(part);
+        mine.push_back(line);
+        progress.tick();
+      }
+    });
+  });
+  progress.finish();
+  std::fclose(part);
+  const bool stopped = any_rank(ranks, g_stop.load());
+  if (stopped) {
+    if (root) {
+      std::cerr << fmt::format(
+          "campaign: interrupted; the finished flights are kept in {}. Resume with:\n"
+          "  quadtwist campaign {} --out {} --resume\n",
+          out.string(), a.file, out.string());
+    }
+    return 130;
+  }
+  const std::vector<std::string> gathered = gather_lines(ranks, mine);
+  if (!root) return kExitOk;
+  for (const std::string& line : gathered) {
+    FlightRecord r;
+    if (parse_record(line, r)) done[{r.flight, r.controller}] = r;
+  }
+  std::vector<FlightRecord> records;
+  records.reserve(static_cast<std::size_t>(total));
+  for (std::int64_t i = 0; i < c.flights; ++i) {
+    for (const std::string& ctl : c.controllers) {
+      const auto it = done.find({i, ctl});
+      if (it == done.end()) {
+        throw std::runtime_error(fmt::format("flight {} ({}) is missing from the records", i, ctl));
+      }
+      records.push_back(it->second);
+    }
+  }
+  write_campaign_outputs(out, c, records, !a.no_plots);
+  // Complete: the record has served; the outputs hold everything it did.
+  for (const auto& e : fs::directory_iterator(out, ec)) {
+    const std::string n = e.path().filename().string();
+    if (n.starts_with("flights.partial") && n.ends_with(".jsonl")) fs::remove(e.path(), ec);
+  }
+  if (!a.quiet) {
+    for (const ControllerStats& s : controller_stats(c, records)) {
+      fmt::print(
+          "  {:<7} success {:>5.1f} % (95 % CI {:.1f}–{:.1f} %), {} diverged, median "
+          "steady RMSE {:.4g} m\n",
+          s.controller, 100.0 * static_cast<double>(s.successes) / static_cast<double>(s.flights),
+          100.0 * s.wilson.low, 100.0 * s.wilson.high, s.divergences, s.rmse_median);
+    }
+    fmt::print("campaign: {} runs; report {}\n", records.size(), (out / "report.md").string());
+  }
+  return kExitOk;
+}
+
+}  // namespace quadtwist::app

@@ -1,0 +1,480 @@
+// quadtwist CLI — the outputs of a campaign (SPEC §15): flights.csv, summary.json, report.md,
+// worst/ (resolved scenario files that `quadtwist run` re-runs to the same numbers) and
+// figures (metric CDFs, success and RMSE against each varied key, box plots), all from the
+// records sorted by (flight, controller).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "campaign.hpp"
+#include "quadtwist/io/plot.hpp"
+#include "quadtwist/io/results.hpp"
+#include "quadtwist/metrics/named.hpp"
+
+namespace quadtwist::app {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+constexpr int kBins = 5;
+constexpr int kWorst = 5;
+
+std::string cell(double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string(); }
+std::string g4(double v) { return std::isfinite(v) ? fmt::format("{:.4g}", v) : "—"; }
+
+std::size_t metric_index(const std::string& name) {
+  const auto& n = metric_names();
+  return static_cast<std::size_t>(std::find(n.begin(), n.end(), name) - n.begin());
+}
+
+/// Worst first: diverged (earliest first), then the largest steady RMSE.
+bool worse(const FlightRecord& a, const FlightRecord& b) {
+  if (a.ok != b.ok) return !a.ok;
+  if (!a.ok)
+    return a.diverged_at != b.diverged_at ? a.diverged_at < b.diverged_at : a.flight < b.flight;
+  const std::size_t k = metric_index("steady_rmse_p");
+  if (a.metrics[k] != b.metrics[k]) return a.metrics[k] > b.metrics[k];
+  return a.flight < b.flight;
+}
+
+struct Column {
+  std::string name;
+  std::size_t index;  // into FlightRecord::values
+};
+
+/// Equal-count bins of a drawn column (edges from the sorted values).
+std::vector<double> bin_edges(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  std::vector<double> e;
+  for (int b = 0; b <= kBins; ++b) e.push_back(campaign::percentile_sorted(v, b / double(kBins)));
+  return e;
+}
+
+int bin_of(double x, const std::vector<double>& e) {
+  for (int b = 0; b < kBins - 1; ++b) {
+    if (x < e[static_cast<std::size_t>(b + 1)]) return b;
+  }
+  return kBins - 1;
+}
+
+std::string gq(const std::string& s) {
+  std::string out = "'";
+  for (char ch : s) {
+    if (static_cast<unsigned char>(ch) < 0x20) continue;
+    out += ch;
+    if (ch == '\'') out += '\'';
+  }
+  return out + "'";
+}
+
+/// Figures with gnuplot; returns the stems drawn (empty when gnuplot is missing or fails).
+std::vector<std::string> draw_figures(const fs::path& dir, const campaign::Campaign& c,
+                                      const std::vector<FlightRecord>& recs,
+                                      const std::vector<Column>& cols) {
+  const auto gp = find_gnuplot();
+  if (!gp) {
+    std::cerr << "warning: gnuplot not found (install gnuplot-nox): campaign figures skipped\n";
+    return {};
+  }
+  const fs::path fig = dir / "figures";
+  std::error_code ec;
+  fs::remove_all(fig, ec);
+  fs::create_directories(fig, ec);
+  const std::size_t k = metric_index("steady_rmse_p");
+  const std::size_t nc = c.controllers.size();
+  // Data: one file per controller (CDF of steady RMSE; drawn values with RMSE and success).
+  for (std::size_t ci = 0; ci < nc; ++ci) {
+    std::vector<double> rmse;
+    std::string pts = "# value columns, steady_rmse_p, success\n";
+    for (const FlightRecord& r : recs) {
+      if (r.controller != c.controllers[ci]) continue;
+      if (std::isfinite(r.metrics[k])) rmse.push_back(r.metrics[k]);
+      for (double v : r.values) pts += fmt::format("{} ", v);
+      pts += fmt::format(
+          "{} {}\n",
+          std::isfinite(r.metrics[k]) ? fmt::format("{}", r.metrics[k]) : std::string("NaN"),
+          r.success ? 1 : 0);
+    }
+    std::sort(rmse.begin(), rmse.end());
+    std::string cdf;
+    const std::size_t n = std::max<std::size_t>(1, static_cast<std::size_t>(c.flights));
+    for (std::size_t i = 0; i < rmse.size(); ++i)
+      cdf += fmt::format("{} {}\n", rmse[i], (i + 1.0) / n);
+    write_file_atomic(fig / fmt::format("cdf_{}.dat", ci), cdf.empty() ? "NaN NaN\n" : cdf);
+    write_file_atomic(fig / fmt::format("points_{}.dat", ci), pts);
+  }
+  std::string s = "set datafile missing 'NaN'\nset key outside right top noenhanced\nset grid\n";
+  std::vector<std::string> stems;
+  auto term = [&](const std::string& stem, bool png) {
+    return png ? fmt::format("set terminal pngcairo size 1000,600 font ',11'\nset output {}\n",
+                             gq((fig / (stem + ".png")).string()))
+               : fmt::format("set terminal svg size 1000,600 dynamic\nset output {}\n",
+                             gq((fig / (stem + ".svg")).string()));
+  };
+  // One script per figure: a figure without data (every flight diverged, say) fails alone.
+  std::vector<std::string> failed;
+  auto both = [&](const std::string& stem, const std::string& body) {
+    std::string one = s;
+    for (bool png : {true, false}) one += term(stem, png) + body + "unset output\n";
+    const fs::path script = fig / (stem + ".gp");
+    write_file_atomic(script, one);
+    const std::string cmd = fmt::format("{} {} >/dev/null 2>&1", *gp, gq(script.string()));
+    if (std::system(cmd.c_str()) == 0) {
+      stems.push_back(stem);
+    } else {
+      failed.push_back(stem);
+      fs::remove(fig / (stem + ".png"), ec);
+      fs::remove(fig / (stem + ".svg"), ec);
+    }
+  };
+  auto colour = [&](std::size_t ci) { return std::string(controller_colour(c.controllers[ci])); };
+  {
+    std::string b =
+        "set title 'Steady RMSE ‖e_p‖: cumulative share of flights (diverged never reach 1)' "
+        "noenhanced\n"
+        "set logscale x\nset xlabel 'steady RMSE [m]'\nset ylabel 'share of flights'\nset yrange "
+        "[0:1]\nplot ";
+    for (std::size_t ci = 0; ci < nc; ++ci) {
+      b += fmt::format("{}{} using 1:2 with steps lw 2 lc rgb '{}' title {}", ci ? ", " : "",
+                       gq((fig / fmt::format("cdf_{}.dat", ci)).string()), colour(ci),
+                       gq(c.controllers[ci]));
+    }
+    both("cdf_steady_rmse", b + "\nunset logscale x\nset yrange [*:*]\n");
+  }
+  {
+    std::string b =
+        "set title 'Steady RMSE ‖e_p‖ per controller (non-diverged flights)' noenhanced\n"
+        "set style data boxplot\nset style boxplot outliers pointtype 7\nset logscale y\n"
+        "set ylabel 'steady RMSE [m]'\nset xtics (";
+    for (std::size_t ci = 0; ci < nc; ++ci)
+      b += fmt::format("{}{} {}", ci ? ", " : "", gq(c.controllers[ci]), ci + 1);
+    b += ")\nunset key\nplot ";
+    const std::size_t col = cols.size() + 1;
+    for (std::size_t ci = 0; ci < nc; ++ci) {
+      b += fmt::format("{}{} using ({}):{} lc rgb '{}'", ci ? ", " : "",
+                       gq((fig / fmt::format("points_{}.dat", ci)).string()), ci + 1, col,
+                       colour(ci));
+    }
+    both("box_steady_rmse",
+         b + "\nunset logscale y\nset key\nset xtics auto\nset style data lines\n");
+  }
+  for (std::size_t j = 0; j < cols.size(); ++j) {
+    std::string safe;
+    for (char ch : cols[j].name) safe += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+    std::string b = fmt::format(
+        "set title {}\nset logscale y\nset xlabel {}\nset ylabel 'steady RMSE [m]'\nplot ",
+        gq(std::string("Steady RMSE against ").append(cols[j].name)), gq(cols[j].name));
+    for (std::size_t ci = 0; ci < nc; ++ci) {
+      b += fmt::format("{}{} using {}:{} with points pt 7 ps 0.5 lc rgb '{}' title {}",
+                       ci ? ", " : "", gq((fig / fmt::format("points_{}.dat", ci)).string()), j + 1,
+                       cols.size() + 1, colour(ci), gq(c.controllers[ci]));
+    }
+    both("scatter_" + safe, b + "\nunset logscale y\n");
+    // Success rate per equal-count bin.
+    std::vector<double> all;
+    for (const FlightRecord& r : recs) all.push_back(r.values[cols[j].index]);
+    const std::vector<double> e = bin_edges(all);
+    std::string dat;
+    for (int bi = 0; bi < kBins; ++bi) {
+      dat += fmt::format(
+          "{}", 0.5 * (e[static_cast<std::size_t>(bi)] + e[static_cast<std::size_t>(bi + 1)]));
+      for (std::size_t ci = 0; ci < nc; ++ci) {
+        int n = 0, ok = 0;
+        for (const FlightRecord& r : recs) {
+          if (r.controller != c.controllers[ci] || bin_of(r.values[cols[j].index], e) != bi)
+            continue;
+          ++n;
+          ok += r.success ? 1 : 0;
+        }
+        dat += fmt::format(" {}", n ? static_cast<double>(ok) / n : std::nan(""));
+      }
+      dat += "\n";
+    }
+    write_file_atomic(fig / fmt::format("success_{}.dat", safe), dat);
+    std::string sb = fmt::format(
+        "set title {}\nset xlabel {}\nset ylabel 'success rate'\nset yrange [-0.02:1.02]\nplot ",
+        gq(std::string("Success rate against ")
+               .append(cols[j].name)
+               .append(" (5 equal-count bins)")),
+        gq(cols[j].name));
+    for (std::size_t ci = 0; ci < nc; ++ci) {
+      sb += fmt::format("{}{} using 1:{} with linespoints lw 2 pt 7 lc rgb '{}' title {}",
+                        ci ? ", " : "", gq((fig / fmt::format("success_{}.dat", safe)).string()),
+                        ci + 2, colour(ci), gq(c.controllers[ci]));
+    }
+    both("success_" + safe, sb + "\nset yrange [*:*]\n");
+  }
+  if (!failed.empty()) {
+    std::cerr << fmt::format("note: no data to draw for {} (e.g. every flight diverged)\n",
+                             fmt::join(failed, ", "));
+  }
+  return stems;
+}
+
+}  // namespace
+
+std::vector<ControllerStats> controller_stats(const campaign::Campaign& c,
+                                              const std::vector<FlightRecord>& recs) {
+  std::vector<ControllerStats> out;
+  const std::size_t k = metric_index("steady_rmse_p");
+  for (const std::string& ctl : c.controllers) {
+    ControllerStats s;
+    s.controller = ctl;
+    std::vector<double> rmse;
+    for (const FlightRecord& r : recs) {
+      if (r.controller != ctl) continue;
+      ++s.flights;
+      s.successes += r.success ? 1 : 0;
+      s.divergences += r.ok ? 0 : 1;
+      if (std::isfinite(r.metrics[k])) rmse.push_back(r.metrics[k]);
+    }
+    std::sort(rmse.begin(), rmse.end());
+    s.wilson = campaign::wilson_interval(s.successes, s.flights);
+    s.rmse_median = campaign::percentile_sorted(rmse, 0.5);
+    s.rmse_p95 = campaign::percentile_sorted(rmse, 0.95);
+    s.rmse_max = rmse.empty() ? std::nan("") : rmse.back();
+    double sum = 0;
+    for (double v : rmse) sum += v;
+    s.rmse_mean = rmse.empty() ? std::nan("") : sum / static_cast<double>(rmse.size());
+    out.push_back(s);
+  }
+  return out;
+}
+
+void write_campaign_outputs(const fs::path& dir, const campaign::Campaign& c,
+                            const std::vector<FlightRecord>& recs, bool plots) {
+  const std::vector<std::string> drawn = campaign::drawn_columns(c);
+  const auto& mnames = metric_names();
+  // flights.csv
+  std::string csv = "flight,controller,seed";
+  for (const std::string& d : drawn) csv.append(",").append(d);
+  csv += ",status,diverged_at,success";
+  for (const std::string& m : mnames) csv.append(",").append(m);
+  for (const char* g : {"lambda1_final_", "lambda1_max_"}) {
+    for (const char* ax : {"x", "y", "z", "phi", "theta", "psi"})
+      csv += fmt::format(",{}{}", g, ax);
+  }
+  csv += "\n";
+  for (const FlightRecord& r : recs) {
+    csv += fmt::format("{},{},{}", r.flight, r.controller, r.seed);
+    for (double v : r.values) csv.append(",").append(cell(v));
+    csv += fmt::format(",{},{},{}", r.ok ? "ok" : "diverged",
+                       r.ok ? std::string() : cell(r.diverged_at), r.success ? 1 : 0);
+    for (double v : r.metrics) csv.append(",").append(cell(v));
+    for (const auto* g : {&r.lambda1_final, &r.lambda1_max}) {
+      for (int i = 0; i < 6; ++i)
+        csv.append(",").append(*g ? cell((**g)[static_cast<std::size_t>(i)]) : std::string());
+    }
+    csv += "\n";
+  }
+  write_file_atomic(dir / "flights.csv", csv);
+
+  // Statistics.
+  std::vector<Column> cols;
+  for (std::size_t j = 0; j < drawn.size(); ++j) cols.push_back({drawn[j], j});
+  const std::vector<ControllerStats> stats = controller_stats(c, recs);
+  json summary;
+  summary["campaign"] = json::parse(c.manifest);
+  summary["runs"] = recs.size();
+  json per = json::object();
+  std::map<std::string, std::vector<const FlightRecord*>> worst;
+  for (std::size_t ci = 0; ci < c.controllers.size(); ++ci) {
+    const std::string& ctl = c.controllers[ci];
+    const ControllerStats& s = stats[ci];
+    json j;
+    j["flights"] = s.flights;
+    j["successes"] = s.successes;
+    j["success_rate"] =
+        s.flights ? static_cast<double>(s.successes) / static_cast<double>(s.flights) : 0.0;
+    j["wilson_95"] = {s.wilson.low, s.wilson.high};
+    j["divergences"] = s.divergences;
+    json mj = json::object();
+    for (std::size_t m = 0; m < mnames.size(); ++m) {
+      std::vector<double> v;
+      for (const FlightRecord& r : recs) {
+        if (r.controller == ctl && std::isfinite(r.metrics[m])) v.push_back(r.metrics[m]);
+      }
+      std::sort(v.begin(), v.end());
+      double sum = 0;
+      for (double x : v) sum += x;
+      auto nn = [](double x) { return std::isfinite(x) ? json(x) : json(nullptr); };
+      mj[mnames[m]] = {
+          {"n", v.size()},
+          {"mean", v.empty() ? json(nullptr) : json(sum / static_cast<double>(v.size()))},
+          {"median", nn(campaign::percentile_sorted(v, 0.5))},
+          {"p95", nn(campaign::percentile_sorted(v, 0.95))},
+          {"max", v.empty() ? json(nullptr) : json(v.back())}};
+    }
+    j["metrics"] = mj;
+    std::vector<const FlightRecord*> mine;
+    for (const FlightRecord& r : recs) {
+      if (r.controller == ctl) mine.push_back(&r);
+    }
+    std::sort(mine.begin(), mine.end(),
+              [](const FlightRecord* a, const FlightRecord* b) { return worse(*a, *b); });
+    if (mine.size() > kWorst) mine.resize(kWorst);
+    json wj = json::array();
+    for (const FlightRecord* r : mine) wj.push_back(r->flight);
+    j["worst_flights"] = wj;
+    worst[ctl] = mine;
+    // Dependence on each varied column: equal-count bins.
+    json dep = json::object();
+    for (const Column& col : cols) {
+      std::vector<double> all;
+      for (const FlightRecord& r : recs) all.push_back(r.values[col.index]);
+      const std::vector<double> e = bin_edges(all);
+      json bins = json::array();
+      for (int b = 0; b < kBins; ++b) {
+        int n = 0, ok = 0;
+        std::vector<double> rm;
+        for (const FlightRecord* r : [&] {
+               std::vector<const FlightRecord*> v;
+               for (const FlightRecord& x : recs)
+                 if (x.controller == ctl) v.push_back(&x);
+               return v;
+             }()) {
+          if (bin_of(r->values[col.index], e) != b) continue;
+          ++n;
+          ok += r->success ? 1 : 0;
+          if (std::isfinite(r->metrics[metric_index("steady_rmse_p")]))
+            rm.push_back(r->metrics[metric_index("steady_rmse_p")]);
+        }
+        std::sort(rm.begin(), rm.end());
+        const double med = campaign::percentile_sorted(rm, 0.5);
+        bins.push_back({{"from", e[static_cast<std::size_t>(b)]},
+                        {"to", e[static_cast<std::size_t>(b + 1)]},
+                        {"flights", n},
+                        {"success_rate", n ? json(static_cast<double>(ok) / n) : json(nullptr)},
+                        {"median_steady_rmse_p", std::isfinite(med) ? json(med) : json(nullptr)}});
+      }
+      dep[col.name] = bins;
+    }
+    j["by_key"] = dep;
+    per[ctl] = j;
+  }
+  summary["controllers"] = per;
+  write_file_atomic(dir / "summary.json", summary.dump(2) + "\n");
+
+  // worst/<controller>/flight-<i>.yaml
+  std::error_code ec;
+  fs::remove_all(dir / "worst", ec);
+  for (const auto& [ctl, list] : worst) {
+    fs::create_directories(dir / "worst" / ctl, ec);
+    for (const FlightRecord* r : list) {
+      campaign::FlightDraw d;
+      d.flight = r->flight;
+      d.seed = r->seed;
+      d.values = r->values;
+      write_file_atomic(dir / "worst" / ctl / fmt::format("flight-{}.yaml", r->flight),
+                        to_yaml(campaign::flight_scenario(c, d, ctl)));
+    }
+  }
+
+  // report.md
+  std::string md = fmt::format("# Campaign `{}`\n\n", c.file);
+  md += fmt::format(
+      "Base scenario `{}`{}; {} flights × {} controllers ({}), campaign seed {}, {} s each. "
+      "Every controller flies the same draws. Success: status ok",
+      c.base, c.sets.empty() ? "" : " with --set", c.flights, c.controllers.size(),
+      fmt::join(c.controllers, ", "), c.seed, c.duration);
+  for (const auto& [m, b] : c.success) md += fmt::format(", {} ≤ {}", m, b);
+  md +=
+      ". Definitions of the metrics: docs/metrics.md; the file format and the draws: "
+      "docs/campaigns.md.\n\n";
+  if (!c.vary.empty()) {
+    md += "Varied:\n\n";
+    for (const campaign::VaryKey& v : c.vary) {
+      const auto& d = v.dist;
+      std::string what;
+      switch (d.kind) {
+        case campaign::DistKind::kUniform:
+          what = fmt::format("uniform [{}, {}]", d.a, d.b);
+          break;
+        case campaign::DistKind::kNormal:
+          what = fmt::format("normal (mean {}, std {})", d.a, d.b);
+          break;
+        case campaign::DistKind::kLognormal:
+          what = fmt::format("lognormal (μ {}, σ {})", d.a, d.b);
+          break;
+        case campaign::DistKind::kChoice:
+          what = fmt::format("choice of {}", fmt::join(d.choices, ", "));
+          break;
+      }
+      if (d.scale) what.insert(0, "× base value, ");
+      if (d.min) what += fmt::format(", ≥ {}", *d.min);
+      if (d.max) what += fmt::format(", ≤ {}", *d.max);
+      md += fmt::format("- `{}`: {}\n", v.path, what);
+    }
+    md += "\n";
+  }
+  md +=
+      "## Per controller\n\n| controller | success | 95 % Wilson interval | diverged | steady RMSE "
+      "median [m] | p95 | max | mean |\n|---|---|---|---|---|---|---|---|\n";
+  for (const ControllerStats& s : stats) {
+    md += fmt::format(
+        "| {} | {}/{} ({:.1f} %) | {:.1f}–{:.1f} % | {} | {} | {} | {} | {} |\n", s.controller,
+        s.successes, s.flights,
+        s.flights ? 100.0 * static_cast<double>(s.successes) / static_cast<double>(s.flights) : 0.0,
+        100.0 * s.wilson.low, 100.0 * s.wilson.high, s.divergences, g4(s.rmse_median),
+        g4(s.rmse_p95), g4(s.rmse_max), g4(s.rmse_mean));
+  }
+  md +=
+      "\nThe RMSE statistics are over the flights that did not diverge. Every metric's mean, "
+      "median, p95 and max are in `summary.json`; every run is a row of `flights.csv`.\n\n";
+  md +=
+      "## Worst flights\n\nDiverged flights first (earliest first), then the largest steady "
+      "RMSE. Each file re-runs with `quadtwist run FILE`.\n\n";
+  for (const auto& [ctl, list] : worst) {
+    md += fmt::format("- {}:", ctl);
+    for (const FlightRecord* r : list) {
+      md += fmt::format(" [flight {}](worst/{}/flight-{}.yaml) ({})", r->flight, ctl, r->flight,
+                        r->ok ? fmt::format("{:.3g} m", r->metrics[metric_index("steady_rmse_p")])
+                              : fmt::format("diverged at {:.2f} s", r->diverged_at));
+    }
+    md += "\n";
+  }
+  md += "\n";
+  if (!cols.empty()) {
+    md +=
+        "## How success depends on each varied key\n\nSuccess rate per controller in 5 "
+        "equal-count bins of the drawn value:\n\n";
+    for (const Column& col : cols) {
+      md += fmt::format("**`{}`**\n\n| bin |", col.name);
+      for (const std::string& ctl : c.controllers) md += fmt::format(" {} |", ctl);
+      md += "\n|---|";
+      for (std::size_t i = 0; i < c.controllers.size(); ++i) md += "---|";
+      md += "\n";
+      const json& any = per[c.controllers[0]]["by_key"][col.name];
+      for (int b = 0; b < kBins; ++b) {
+        md += fmt::format("| {:.4g} – {:.4g} |",
+                          any[static_cast<std::size_t>(b)]["from"].get<double>(),
+                          any[static_cast<std::size_t>(b)]["to"].get<double>());
+        for (const std::string& ctl : c.controllers) {
+          const json& bj = per[ctl]["by_key"][col.name][static_cast<std::size_t>(b)];
+          md += bj["success_rate"].is_null()
+                    ? std::string(" — |")
+                    : fmt::format(" {:.0f} % |", 100.0 * bj["success_rate"].get<double>());
+        }
+        md += "\n";
+      }
+      md += "\n";
+    }
+  }
+  if (plots) {
+    const std::vector<std::string> figs = draw_figures(dir, c, recs, cols);
+    if (!figs.empty()) {
+      md += "## Figures\n\n";
+      for (const std::string& f : figs) md += fmt::format("![{}](figures/{}.png)\n", f, f);
+      md += "\n";
+    }
+  }
+  write_file_atomic(dir / "report.md", md);
+}
+
+}  // namespace quadtwist::app

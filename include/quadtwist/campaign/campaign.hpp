@@ -1,0 +1,111 @@
+// quadtwist — Monte Carlo campaigns (SPEC §15): the campaign file, the draws of each flight,
+// the flight's scenario, and the statistics of the outcome. The runner (threads, MPI,
+// resume, outputs) is in app/campaign.cpp; everything here is deterministic and pure.
+//
+// Draws. Flight i's value of a varied key (element j of a vector key, j = 0 for a scalar)
+// comes from Philox4x32-10 under the campaign seed with counter
+//   (i mod 2³², ⌊i/2³²⌋, FNV-1a-32(path), j)
+// — never from the thread, the process, the order of completion or the other keys.
+// u = (r0 + 0.5)·2⁻³², n = Box–Muller of (r0, r1):
+//   uniform [a, b]:      a + (b − a)·u
+//   normal [μ, σ]:       μ + σ·n          (optional min/max clamp, for any distribution)
+//   lognormal [μ, σ]:    exp(μ + σ·n)
+//   choice [v0, …]:      v_⌊u·count⌋
+//   scale: {dist}        the base scenario's value × the draw (per element)
+// The flight's scenario `seed` is r0 + 2³²·r1 of counter (i lo, i hi, FNV-1a-32("seed"), 0).
+// Every controller flies flight i with the same draws (common random numbers).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "quadtwist/io/scenario_io.hpp"
+
+namespace quadtwist::campaign {
+
+enum class DistKind { kUniform, kNormal, kLognormal, kChoice };
+
+struct Distribution {
+  DistKind kind = DistKind::kUniform;
+  double a = 0.0, b = 0.0;      ///< uniform [a, b]; normal/lognormal [μ, σ]
+  std::vector<double> choices;  ///< choice
+  std::optional<double> min, max;
+  bool scale = false;  ///< multiplies the base value
+};
+
+/// One varied scenario key (or one element of a vector key: `path[j]`).
+struct VaryKey {
+  std::string path;               ///< as written, e.g. `vehicle.inertia` or `controller.beta1[2]`
+  std::string base_path;          ///< the scenario key, e.g. `controller.beta1`
+  int element = -1;               ///< j for `key[j]`, −1 for the whole key
+  int size = 1;                   ///< values drawn: 1 for a scalar or one element, else the length
+  std::vector<double> base;       ///< the base scenario's value(s); NaN for a null scalar
+  std::vector<double> full_base;  ///< the whole base vector (for `key[j]`)
+  bool is_vector = false;         ///< the scenario key holds a list
+  Distribution dist;
+};
+
+struct Campaign {
+  std::string file;               ///< the campaign file as given
+  std::string base;               ///< preset name or scenario file
+  std::string base_source;        ///< as error messages name it
+  std::string base_text;          ///< the base scenario's own YAML text (sparse)
+  std::vector<std::string> sets;  ///< --set, applied to the base
+  std::string base_resolved;      ///< to_yaml of the base with the sets
+  double duration = 0.0;          ///< of the base scenario [s]
+  std::int64_t flights = 0;
+  std::uint64_t seed = 1;
+  std::vector<std::string> controllers;
+  std::vector<VaryKey> vary;                            ///< in file order
+  std::vector<std::pair<std::string, double>> success;  ///< metric ≤ bound, and status ok
+  /// A canonical JSON text of everything that decides the results (resume compares it).
+  std::string manifest;
+};
+
+/// Reads and validates a campaign file (SPEC §15). `sets` apply to the base scenario.
+/// Every flight's scenario is validated too, before any flight starts. Throws InputError.
+[[nodiscard]] Campaign load_campaign(const std::string& path, const std::vector<std::string>& sets);
+
+/// The same from YAML text (`source` names it in errors).
+[[nodiscard]] Campaign parse_campaign(const std::string& text, const std::string& source,
+                                      const std::vector<std::string>& sets,
+                                      bool validate_flights = true);
+
+/// The drawn values of flight i: one per column of `drawn_columns`, and the flight's seed.
+struct FlightDraw {
+  std::int64_t flight = 0;
+  std::uint64_t seed = 0;
+  std::vector<double> values;
+};
+[[nodiscard]] FlightDraw draw_flight(const Campaign& c, std::int64_t i);
+
+/// `key` for scalars and single elements, `key[0]`, `key[1]`, … for vectors.
+[[nodiscard]] std::vector<std::string> drawn_columns(const Campaign& c);
+
+/// Flight i's scenario flown by `controller` (a controller type name). Throws InputError
+/// naming the flight and the key when a drawn value fails validation.
+[[nodiscard]] Scenario flight_scenario(const Campaign& c, const FlightDraw& d,
+                                       const std::string& controller);
+
+/// FNV-1a, 32 bits: the stream of a key path.
+[[nodiscard]] std::uint32_t path_stream(const std::string& path) noexcept;
+
+// Statistics --------------------------------------------------------------------------
+
+/// 95 % Wilson score interval of `successes` out of `n` (z = 1.959963984540054).
+struct Interval {
+  double low = 0.0, high = 0.0;
+};
+[[nodiscard]] Interval wilson_interval(std::int64_t successes, std::int64_t n) noexcept;
+
+/// Percentile p ∈ [0, 1] of sorted values, linear interpolation between order statistics
+/// (h = (n − 1)·p). NaN when empty.
+[[nodiscard]] double percentile_sorted(const std::vector<double>& sorted, double p) noexcept;
+
+/// The closest of `candidates` to `word` by edit distance ("" when none is close).
+[[nodiscard]] std::string nearest(const std::string& word,
+                                  const std::vector<std::string>& candidates);
+
+}  // namespace quadtwist::campaign

@@ -1,0 +1,485 @@
+#include "quadtwist/campaign/campaign.hpp"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <sstream>
+
+#include "../io/reader.hpp"
+#include "quadtwist/io/presets.hpp"
+#include "quadtwist/metrics/named.hpp"
+#include "quadtwist/random/streams.hpp"
+
+namespace quadtwist::campaign {
+
+namespace fs = std::filesystem;
+using detail::describe_node;
+using detail::Reader;
+using nlohmann::json;
+
+std::uint32_t path_stream(const std::string& path) noexcept {
+  std::uint32_t h = 2166136261u;
+  for (unsigned char ch : path) {
+    h ^= ch;
+    h *= 16777619u;
+  }
+  return h;
+}
+
+Interval wilson_interval(std::int64_t successes, std::int64_t n) noexcept {
+  if (n <= 0) return {0.0, 1.0};
+  constexpr double z = 1.959963984540054;
+  const double nn = static_cast<double>(n);
+  const double p = static_cast<double>(successes) / nn;
+  const double denom = 1.0 + z * z / nn;
+  const double center = (p + z * z / (2.0 * nn)) / denom;
+  const double half = z * std::sqrt(p * (1.0 - p) / nn + z * z / (4.0 * nn * nn)) / denom;
+  return {std::max(0.0, center - half), std::min(1.0, center + half)};
+}
+
+double percentile_sorted(const std::vector<double>& v, double p) noexcept {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const double h = static_cast<double>(v.size() - 1) * p;
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (h - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+std::string nearest(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_d = std::numeric_limits<std::size_t>::max();
+  for (const std::string& c : candidates) {
+    std::vector<std::size_t> prev(c.size() + 1), cur(c.size() + 1);
+    std::iota(prev.begin(), prev.end(), 0);
+    for (std::size_t i = 1; i <= word.size(); ++i) {
+      cur[0] = i;
+      for (std::size_t j = 1; j <= c.size(); ++j) {
+        cur[j] = std::min(
+            {prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (word[i - 1] == c[j - 1] ? 0u : 1u)});
+      }
+      std::swap(prev, cur);
+    }
+    if (prev[c.size()] < best_d) {
+      best_d = prev[c.size()];
+      best = c;
+    }
+  }
+  return best_d <= std::max<std::size_t>(3, word.size() / 3) ? best : std::string();
+}
+
+namespace {
+
+/// Numeric leaves of the resolved base scenario: path → node (scalars, null, or lists of
+/// numbers). Lists of maps (disturbance terms, gusts) are not variable.
+void flatten(const YAML::Node& n, const std::string& path, std::map<std::string, YAML::Node>& out) {
+  if (n.IsMap()) {
+    for (const auto& kv : n) {
+      const std::string key = kv.first.Scalar();
+      flatten(kv.second, path.empty() ? key : path + "." + key, out);
+    }
+    return;
+  }
+  if (n.IsSequence()) {
+    for (const auto& e : n) {
+      if (!e.IsScalar()) return;
+    }
+  }
+  out[path] = n;
+}
+
+bool numeric(const YAML::Node& n, double& v) {
+  if (!n.IsScalar()) return false;
+  try {
+    v = n.as<double>();
+    return std::isfinite(v);
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+}
+
+Distribution read_distribution(const Reader& r, const YAML::Node& n, const std::string& key,
+                               bool inner = false) {
+  r.require_map(n, key);
+  Distribution d;
+  int kinds = 0;
+  for (const auto& kv : n) {
+    const std::string k = kv.first.Scalar();
+    if (k == "min" || k == "max") continue;
+    if (k == "scale" && !inner) {
+      d = read_distribution(r, kv.second, key + ".scale", true);
+      d.scale = true;
+      ++kinds;
+      continue;
+    }
+    const std::string sub = key + "." + k;
+    const YAML::Node v = kv.second;
+    if (k == "uniform" || k == "normal" || k == "lognormal") {
+      if (!v.IsSequence() || v.size() != 2) {
+        r.fail(sub, fmt::format("expected two numbers [{}], got {}",
+                                k == "uniform" ? "a, b" : "mean, std", describe_node(v)));
+      }
+      d.a = r.number(v[0], sub + "[0]");
+      d.b = r.number(v[1], sub + "[1]");
+      if (k == "uniform") {
+        d.kind = DistKind::kUniform;
+        if (!(d.b > d.a)) {
+          r.fail(sub, fmt::format("empty or reversed range [{}, {}]: the upper bound must be "
+                                  "greater than the lower",
+                                  d.a, d.b));
+        }
+      } else {
+        d.kind = k == "normal" ? DistKind::kNormal : DistKind::kLognormal;
+        if (d.b < 0.0) r.fail(sub + "[1]", fmt::format("std must be >= 0, got {}", d.b));
+      }
+      ++kinds;
+    } else if (k == "choice") {
+      d.kind = DistKind::kChoice;
+      if (!v.IsSequence() || v.size() == 0) {
+        r.fail(sub, fmt::format("expected a non-empty list of numbers, got {}", describe_node(v)));
+      }
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        d.choices.push_back(r.number(v[i], fmt::format("{}[{}]", sub, i)));
+      }
+      ++kinds;
+    } else {
+      r.fail(sub, fmt::format("unknown distribution '{}' (allowed: uniform, normal, lognormal, "
+                              "choice{})",
+                              k, inner ? "" : ", scale"));
+    }
+  }
+  if (kinds != 1) {
+    r.fail(key, kinds == 0 ? "no distribution (give one of uniform, normal, lognormal, choice, "
+                             "scale)"
+                           : "more than one distribution");
+  }
+  if (auto v = n["min"]) d.min = r.number(v, key + ".min");
+  if (auto v = n["max"]) d.max = r.number(v, key + ".max");
+  if (d.min && d.max && *d.max < *d.min) {
+    r.fail(key + ".max", fmt::format("must be >= min ({} < {})", *d.max, *d.min));
+  }
+  return d;
+}
+
+double draw_value(const Distribution& d, const random::Words& w) noexcept {
+  const double u = random::uniform(w[0]);
+  double v = 0.0;
+  switch (d.kind) {
+    case DistKind::kUniform:
+      v = d.a + (d.b - d.a) * u;
+      break;
+    case DistKind::kNormal:
+      v = d.a + d.b * random::box_muller(u, random::uniform(w[1]))[0];
+      break;
+    case DistKind::kLognormal:
+      v = std::exp(d.a + d.b * random::box_muller(u, random::uniform(w[1]))[0]);
+      break;
+    case DistKind::kChoice: {
+      const auto n = d.choices.size();
+      const auto idx = std::min(n - 1, static_cast<std::size_t>(u * static_cast<double>(n)));
+      v = d.choices[idx];
+      break;
+    }
+  }
+  if (d.min && v < *d.min) v = *d.min;
+  if (d.max && v > *d.max) v = *d.max;
+  return v;
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+json to_json(const YAML::Node& n) {
+  if (n.IsMap()) {
+    json j = json::object();
+    for (const auto& kv : n) j[kv.first.Scalar()] = to_json(kv.second);
+    return j;
+  }
+  if (n.IsSequence()) {
+    json j = json::array();
+    for (const auto& e : n) j.push_back(to_json(e));
+    return j;
+  }
+  if (!n.IsDefined() || n.IsNull()) return nullptr;
+  return n.Scalar();
+}
+
+}  // namespace
+
+Campaign parse_campaign(const std::string& text, const std::string& source,
+                        const std::vector<std::string>& sets, bool validate_flights) {
+  Campaign c;
+  c.file = source;
+  c.sets = sets;
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(source, "",
+                     fmt::format("malformed YAML at line {}, column {}: {}", e.mark.line + 1,
+                                 e.mark.column + 1, e.msg));
+  }
+  const Reader r(source, {});
+  r.check_keys(root, "", {"campaign"});
+  const YAML::Node cn = root["campaign"];
+  if (!cn) r.fail("campaign", "missing (a campaign file is `campaign: {base: …, flights: …}`)");
+  r.check_keys(cn, "campaign", {"base", "flights", "seed", "controllers", "vary", "success"});
+  // The base scenario.
+  c.base = cn["base"] ? r.string(cn["base"], "campaign.base") : std::string("paper");
+  if (auto p = find_preset(c.base)) {
+    c.base_text = std::string(p->yaml);
+    c.base_source = fmt::format("preset {}", c.base);
+  } else {
+    fs::path bp(c.base);
+    const fs::path beside = fs::path(source).parent_path() / bp;
+    std::error_code ec;
+    if (bp.is_relative() && !fs::exists(bp, ec) && fs::exists(beside, ec)) bp = beside;
+    if (!fs::is_regular_file(bp, ec)) {
+      r.fail("campaign.base", fmt::format("'{}' is neither a preset nor a scenario file", c.base));
+    }
+    c.base_text = read_text(bp);
+    c.base_source = bp.string();
+  }
+  const Scenario base = parse_scenario(c.base_text, c.base_source, sets);
+  c.base_resolved = to_yaml(base);
+  c.duration = base.duration;
+  // Flights, seed, controllers.
+  if (!cn["flights"]) r.fail("campaign.flights", "missing (the number of flights)");
+  c.flights = r.positive_int(cn["flights"], "campaign.flights");
+  if (c.flights > 1'000'000'000) r.fail("campaign.flights", "more than 1e9 flights");
+  if (auto v = cn["seed"]) {
+    // The same rule as a scenario's seed: digits only, up to 2^64 − 1.
+    const std::string s = v.IsScalar() ? v.Scalar() : std::string();
+    if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos || s.size() > 20) {
+      r.fail("campaign.seed",
+             fmt::format("must be a non-negative integer, got {}", describe_node(v)));
+    }
+    try {
+      c.seed = std::stoull(s);
+    } catch (const std::exception&) {
+      r.fail("campaign.seed", fmt::format("must be at most 2^64 - 1, got {}", s));
+    }
+  }
+  if (auto v = cn["controllers"]) {
+    if (!v.IsSequence() || v.size() == 0) {
+      r.fail("campaign.controllers",
+             fmt::format("expected a non-empty list of controllers, got {}", describe_node(v)));
+    }
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const std::string key = fmt::format("campaign.controllers[{}]", i);
+      const std::string name = r.string(v[i], key);
+      if (name != "astsmc" && name != "stsmc" && name != "smc" && name != "pid") {
+        r.fail(key,
+               fmt::format("unknown controller '{}' (allowed: astsmc, stsmc, smc, pid)", name));
+      }
+      if (std::find(c.controllers.begin(), c.controllers.end(), name) != c.controllers.end()) {
+        r.fail(key, fmt::format("'{}' is listed twice", name));
+      }
+      c.controllers.push_back(name);
+    }
+  } else {
+    c.controllers = {std::string(to_string(base.controller.type))};
+  }
+  // Varied keys.
+  std::map<std::string, YAML::Node> leaves;
+  flatten(YAML::Load(c.base_resolved), "", leaves);
+  std::vector<std::string> leaf_names;
+  for (const auto& [k, v] : leaves) leaf_names.push_back(k);
+  if (auto v = cn["vary"]; v && !v.IsNull()) {
+    r.require_map(v, "campaign.vary");
+    std::map<std::string, std::vector<int>> used;  // base path → elements (−1 = all)
+    for (const auto& kv : v) {
+      const std::string path = kv.first.Scalar();
+      const std::string key = "campaign.vary." + path;
+      VaryKey vk;
+      vk.path = path;
+      vk.base_path = path;
+      if (const auto br = path.find('['); br != std::string::npos) {
+        vk.base_path = path.substr(0, br);
+        const std::string idx = path.substr(br + 1);
+        if (idx.empty() || idx.back() != ']' ||
+            idx.find_first_not_of("0123456789]") != std::string::npos || idx.size() < 2 ||
+            idx.size() > 4) {
+          r.fail(key, "an element is addressed as KEY[i] with i a small non-negative integer");
+        }
+        vk.element = std::stoi(idx.substr(0, idx.size() - 1));
+      }
+      const auto it = leaves.find(vk.base_path);
+      if (it == leaves.end()) {
+        const std::string near = nearest(vk.base_path, leaf_names);
+        r.fail(key, fmt::format(
+                        "'{}' is not a numeric scenario key{}", vk.base_path,
+                        near.empty() ? std::string() : fmt::format(" (did you mean '{}'?)", near)));
+      }
+      const YAML::Node leaf = it->second;
+      double x = 0.0;
+      if (leaf.IsSequence()) {
+        vk.is_vector = true;
+        std::vector<double> all;
+        for (std::size_t i = 0; i < leaf.size(); ++i) {
+          if (!numeric(leaf[i], x)) r.fail(key, fmt::format("'{}' is not numeric", vk.base_path));
+          all.push_back(x);
+        }
+        if (vk.element >= 0) {
+          if (vk.element >= static_cast<int>(all.size())) {
+            r.fail(key, fmt::format("element {} is out of range: '{}' has {} elements", vk.element,
+                                    vk.base_path, all.size()));
+          }
+          vk.base = {all[static_cast<std::size_t>(vk.element)]};
+          vk.full_base = all;
+        } else {
+          vk.base = all;
+        }
+      } else {
+        if (vk.element >= 0) r.fail(key, fmt::format("'{}' is not a vector", vk.base_path));
+        if (leaf.IsNull()) {
+          vk.base = {std::numeric_limits<double>::quiet_NaN()};
+        } else if (numeric(leaf, x)) {
+          vk.base = {x};
+        } else {
+          r.fail(key,
+                 fmt::format("'{}' is not numeric (it is {})", vk.base_path, describe_node(leaf)));
+        }
+      }
+      vk.size = static_cast<int>(vk.base.size());
+      vk.dist = read_distribution(r, kv.second, key);
+      if (vk.dist.scale && std::isnan(vk.base[0])) {
+        r.fail(key, fmt::format("scale needs a base value, and '{}' is null", vk.base_path));
+      }
+      auto& el = used[vk.base_path];
+      for (int e : el) {
+        if (e == -1 || vk.element == -1 || e == vk.element) {
+          r.fail(key, fmt::format("'{}' is varied twice", vk.base_path));
+        }
+      }
+      el.push_back(vk.element);
+      c.vary.push_back(vk);
+    }
+  }
+  if (auto v = cn["success"]; v && !v.IsNull()) {
+    r.require_map(v, "campaign.success");
+    for (const auto& kv : v) {
+      const std::string m = kv.first.Scalar();
+      const std::string key = "campaign.success." + m;
+      if (!is_metric_name(m)) {
+        const std::string near = nearest(m, metric_names());
+        r.fail(key, fmt::format(
+                        "unknown metric '{}'{}", m,
+                        near.empty() ? std::string() : fmt::format(" (did you mean '{}'?)", near)));
+      }
+      c.success.emplace_back(m, r.number(kv.second, key));
+    }
+  }
+  // The manifest: what decides the results.
+  json man;
+  man["base"] = c.base;
+  man["base_scenario"] = c.base_resolved;
+  man["sets"] = sets;
+  man["flights"] = c.flights;
+  man["seed"] = std::to_string(c.seed);
+  man["controllers"] = c.controllers;
+  man["vary"] = cn["vary"] ? to_json(cn["vary"]) : json::object();
+  man["success"] = cn["success"] ? to_json(cn["success"]) : json::object();
+  c.manifest = man.dump();
+  if (validate_flights) {
+    for (std::int64_t i = 0; i < c.flights; ++i)
+      (void)flight_scenario(c, draw_flight(c, i), c.controllers[0]);
+  }
+  return c;
+}
+
+Campaign load_campaign(const std::string& path, const std::vector<std::string>& sets) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw InputError(path, "", "no such campaign file");
+  return parse_campaign(read_text(path), path, sets);
+}
+
+std::vector<std::string> drawn_columns(const Campaign& c) {
+  std::vector<std::string> out;
+  for (const VaryKey& v : c.vary) {
+    if (v.is_vector && v.element < 0) {
+      for (int j = 0; j < v.size; ++j) out.push_back(fmt::format("{}[{}]", v.path, j));
+    } else {
+      out.push_back(v.path);
+    }
+  }
+  return out;
+}
+
+FlightDraw draw_flight(const Campaign& c, std::int64_t i) {
+  FlightDraw d;
+  d.flight = i;
+  const auto lo = static_cast<std::uint32_t>(static_cast<std::uint64_t>(i) & 0xffffffffu);
+  const auto hi = static_cast<std::uint32_t>(static_cast<std::uint64_t>(i) >> 32);
+  const random::Words sw = random::philox_counter(c.seed, {lo, hi, path_stream("seed"), 0u});
+  d.seed = static_cast<std::uint64_t>(sw[0]) | (static_cast<std::uint64_t>(sw[1]) << 32);
+  for (const VaryKey& v : c.vary) {
+    const std::uint32_t stream = path_stream(v.path);
+    for (int j = 0; j < v.size; ++j) {
+      const random::Words w =
+          random::philox_counter(c.seed, {lo, hi, stream, static_cast<std::uint32_t>(j)});
+      double x = draw_value(v.dist, w);
+      if (v.dist.scale) x *= v.base[static_cast<std::size_t>(j)];
+      d.values.push_back(x);
+    }
+  }
+  return d;
+}
+
+Scenario flight_scenario(const Campaign& c, const FlightDraw& d, const std::string& controller) {
+  // Group the drawn values by scenario key; element draws replace one element of the base.
+  std::map<std::string, std::vector<double>> full;
+  std::map<std::string, bool> vector_key;
+  std::size_t at = 0;
+  for (const VaryKey& v : c.vary) {
+    auto [it, fresh] = full.try_emplace(v.base_path);
+    if (fresh) {
+      if (v.element >= 0) {
+        it->second = v.full_base;
+      } else {
+        it->second.assign(static_cast<std::size_t>(v.size), 0.0);
+      }
+    }
+    vector_key[v.base_path] = v.is_vector;
+    for (int j = 0; j < v.size; ++j) {
+      const std::size_t slot =
+          v.element >= 0 ? static_cast<std::size_t>(v.element) : static_cast<std::size_t>(j);
+      it->second[slot] = d.values[at++];
+    }
+  }
+  std::vector<std::string> sets = c.sets;
+  for (const auto& [key, vals] : full) {
+    if (vector_key[key]) {
+      std::string s = key + "=[";
+      for (std::size_t j = 0; j < vals.size(); ++j)
+        s += fmt::format("{}{}", j ? ", " : "", vals[j]);
+      sets.push_back(s + "]");
+    } else {
+      sets.push_back(fmt::format("{}={}", key, vals[0]));
+    }
+  }
+  sets.push_back(fmt::format("seed={}", d.seed));
+  sets.push_back("controller.type=" + controller);
+  try {
+    Scenario sc = parse_scenario(c.base_text, c.base_source, sets);
+    sc.name = fmt::format("{}-flight{}-{}", fs::path(c.base).stem().string(), d.flight, controller);
+    return sc;
+  } catch (const InputError& e) {
+    throw InputError(
+        c.file, e.key(),
+        fmt::format("flight {}: a drawn value fails validation: {}", d.flight, e.reason()));
+  }
+}
+
+}  // namespace quadtwist::campaign
