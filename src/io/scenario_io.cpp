@@ -378,11 +378,16 @@ YAML::Node merged(const YAML::Node& base, const YAML::Node& over) {
 /// YAML 1.2 forbids a repeated key; yaml-cpp keeps both and reads the first, so a silently
 /// ignored value would result. It is an error instead.
 void check_duplicates(const YAML::Node& n, const std::string& path, const std::string& source,
-                      std::size_t& budget) {
+                      std::size_t& budget, int depth = 0) {
   // A scenario has a few hundred nodes; YAML aliases can expand a small file exponentially
-  // ("billion laughs"), so the walk is capped.
+  // ("billion laughs"), so the walk is capped. An anchor may even hold an alias of itself
+  // (`a: &a [*a]`, a cycle) and yaml-cpp nests up to 2000 levels: the depth is capped too,
+  // before the recursion overflows the stack (found by fuzzing, docs/fuzzing.md).
   if (budget == 0) {
     throw InputError(source, path, "too many YAML nodes (more than 100000; nested aliases?)");
+  }
+  if (depth > 64) {
+    throw InputError(source, path, "nested more than 64 levels deep (a recursive alias?)");
   }
   --budget;
   if (n.IsMap()) {
@@ -397,11 +402,11 @@ void check_duplicates(const YAML::Node& n, const std::string& path, const std::s
         }
       }
       seen.push_back(key);
-      check_duplicates(kv.second, full, source, budget);
+      check_duplicates(kv.second, full, source, budget, depth + 1);
     }
   } else if (n.IsSequence()) {
     for (std::size_t i = 0; i < n.size(); ++i) {
-      check_duplicates(n[i], fmt::format("{}[{}]", path, i), source, budget);
+      check_duplicates(n[i], fmt::format("{}[{}]", path, i), source, budget, depth + 1);
     }
   }
 }
@@ -500,6 +505,10 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
       if (dot == std::string_view::npos) break;
       rest = rest.substr(dot + 1);
     }
+    // The same caps as for a file (duplicate keys, node count, depth) before merging.
+    std::size_t budget = 100000;
+    check_duplicates(v, key, "--set " + o, budget,
+                     static_cast<int>(std::min<std::size_t>(parts.size(), 100)));
     for (auto it = parts.rbegin(); it != parts.rend(); ++it) {
       YAML::Node m(YAML::NodeType::Map);
       m[*it] = tree;

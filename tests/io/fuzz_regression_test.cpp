@@ -85,5 +85,26 @@ TEST(FuzzRegression, CommaAtDocumentLevelIsMalformedYaml) {
   }
 }
 
+TEST(FuzzRegression, RecursiveAliasAndDeepNestingAreBadInput) {
+  // A self-referencing anchor is a cycle: the walk over the nodes recursed until the stack
+  // overflowed (or the key paths exhausted memory).
+  const std::string deep = "a: " + std::string(80, '[') + std::string(80, ']');
+  for (const std::string& text :
+       std::vector<std::string>{"b: &b [*b, *b]\n", "controller: &c {model: *c}\n", deep}) {
+    SCOPED_TRACE(text.substr(0, 40));
+    try {
+      (void)parse_scenario(text, "f.yaml");
+      ADD_FAILURE() << "parsed";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("levels deep"), std::string::npos) << e.what();
+    }
+  }
+  for (const std::string& set :
+       std::vector<std::string>{"controller={mu: &a [*a]}", "controller.mu=" + deep.substr(3)}) {
+    SCOPED_TRACE(set.substr(0, 40));
+    EXPECT_THROW((void)parse_scenario("", "f.yaml", {set}), InputError);
+  }
+}
+
 }  // namespace
 }  // namespace quadtwist
