@@ -68,7 +68,7 @@ target_compile_definitions(quadtwist PUBLIC QUADTWIST_VERSION="${PROJECT_VERSION
 target_compile_options(quadtwist PRIVATE -fno-math-errno)
 
 add_executable(quadtwist_cli app/main.cpp app/compare.cpp app/reproduce.cpp app/reproduce_realistic.cpp
-  app/campaign.cpp app/campaign_report.cpp)
+  app/campaign.cpp app/campaign_report.cpp app/reproduce_campaign.cpp)
 set_target_properties(quadtwist_cli PROPERTIES OUTPUT_NAME quadtwist)
 # MPI campaigns (SPEC §15): when OpenMPI is found the one binary shares flights among the
 # ranks of `mpirun -np K quadtwist campaign ...`; without mpirun it runs as before.

@@ -249,6 +249,8 @@ std::vector<ControllerStats> controller_stats(const campaign::Campaign& c,
 
 void write_campaign_outputs(const fs::path& dir, const campaign::Campaign& c,
                             const std::vector<FlightRecord>& recs, bool plots) {
+  std::error_code dir_ec;
+  fs::create_directories(dir, dir_ec);
   const std::vector<std::string> drawn = campaign::drawn_columns(c);
   const auto& mnames = metric_names();
   // flights.csv

@@ -79,6 +79,8 @@ struct ReproduceArgs {
   int timeseries_every = 50;
   /// Keep full-rate series, SVG figures and the figures' data files.
   bool full = false;
+  /// Flights per controller of the claim-6 campaign.
+  std::int64_t flights = 200;
 };
 
 /// Keeps the header and every `every`-th data row of each `dir/timeseries.csv` (atomic

@@ -296,6 +296,11 @@ int main(int argc, char** argv) {
                    "drawn (metrics, report and figures always use every sample)")
       ->check(CLI::PositiveNumber)
       ->default_val(50);
+  reproduce
+      ->add_option("--flights", rep.flights,
+                   "flights per controller of the robustness campaign (claim 6)")
+      ->check(CLI::Range(1, 1000000))
+      ->default_val(200);
   reproduce->add_flag("--full", rep.full,
                       "keep everything: full-rate time series, SVG figures and the figures' "
                       "data files (about 450 MB instead of about 15 MB)");

@@ -403,6 +403,9 @@ int cmd_reproduce(const ReproduceArgs& a) {
       "and in sampled time s is never exactly 0. The dead-band (Shtessel) law's late growth is "
       "{:.3f}.\n\n",
       verdict(c5_att, c5_none), c.omega1[0] * std::sqrt(c.gamma1[0] / 2.0), late_growth(fix)));
+  // Claim 6, by a campaign in the realistic world.
+  const ClaimSix c6 = claim_six(a, out);
+  add(c6.markdown);
 
   // 4. The finding.
   const bool paper_diverged = paper.result.status != RunStatus::kOk;
@@ -548,6 +551,8 @@ int cmd_reproduce(const ReproduceArgs& a) {
   std::uintmax_t saved = thin_timeseries(series, every);
   if (!a.full) {
     series.push_back(out);
+    series.push_back(out / "campaign" / "paper-law");
+    series.push_back(out / "campaign" / "others");
     saved += drop_figure_extras(series);
   }
   add("## Data\n\n");
@@ -570,6 +575,8 @@ int cmd_reproduce(const ReproduceArgs& a) {
   fmt::print("  claim 3 more accurate than smc:        {}\n", plain(verdict(c3_att, c3_none)));
   fmt::print("  claim 4 significantly less chattering: {}\n", plain(verdict(c4_att, c4_none)));
   fmt::print("  claim 5 self-adjusting gains:          {}\n", plain(verdict(c5_att, c5_none)));
+  fmt::print("  claim 6 robust (campaign):             {} (dead band: {})\n", c6.verdict,
+             c6.dead_band_verdict);
   for (const std::string& line : realistic.console) fmt::print("{}\n", line);
   return kExitOk;
 }

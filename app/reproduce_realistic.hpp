@@ -20,4 +20,12 @@ struct RealisticSection {
 [[nodiscard]] RealisticSection realistic_section(const ReproduceArgs& a,
                                                  const std::filesystem::path& out);
 
+/// Claim 6 of the report: robustness, tested by a campaign of paper-realistic.
+struct ClaimSix {
+  std::string markdown;
+  std::string verdict;            ///< for the paper's law: holds | does not hold | inconclusive
+  std::string dead_band_verdict;  ///< the same criterion for the dead-band fix
+};
+[[nodiscard]] ClaimSix claim_six(const ReproduceArgs& a, const std::filesystem::path& out);
+
 }  // namespace quadtwist::app

@@ -241,6 +241,14 @@ json yaml_to_json(const YAML::Node& n) {
       if (pos == s.size()) return i;
     } catch (...) {
     }
+    try {  // a seed up to 2^64 − 1 stays an exact unsigned integer
+      std::size_t pos = 0;
+      if (!s.empty() && s[0] != '-') {
+        const unsigned long long u = std::stoull(s, &pos);
+        if (pos == s.size()) return u;
+      }
+    } catch (...) {
+    }
     try {
       std::size_t pos = 0;
       const double d = std::stod(s, &pos);

@@ -174,11 +174,8 @@ TEST(LayersValidation, SeedBoundariesAreAccepted) {
 // SPEC §7: summary.json holds the fully resolved scenario, so a run can be repeated from it;
 // SPEC §14: the seed is any unsigned 64-bit integer. Seeds ≥ 2^63 must not turn into doubles.
 TEST(LayersValidation, SummaryJsonKeepsEveryBitOfTheSeed) {
-  // KNOWN BUG, reported to the lead (not fixed here): yaml_to_json in src/io/results.cpp
-  // reads integers with std::stoll, so a seed ≥ 2^63 falls through to std::stod and
-  // summary.json prints "seed": 9.223372036854776e+18 / 1.8446744073709552e+19 — a value
-  // that is not the seed and that the scenario reader rejects. Remove the skip once fixed.
-  GTEST_SKIP() << "known bug: summary.json prints seeds >= 2^63 as doubles";
+  // Regression: yaml_to_json once read integers with std::stoll only, so a seed ≥ 2^63 fell
+  // through to std::stod (summary.json printed 9.223372036854776e+18).
   for (const std::uint64_t seed :
        {std::uint64_t{1}, (std::uint64_t{1} << 53) + 1, (std::uint64_t{1} << 63) - 1,
         std::uint64_t{1} << 63, std::numeric_limits<std::uint64_t>::max()}) {
