@@ -23,7 +23,8 @@ Reproduction reproduce(const std::string& name, const std::string& sets) {
   const fs::path d = fresh_dir(name);
   Reproduction r;
   r.dir = d / "rep";
-  r.cli = run_cli("reproduce --no-plots " + sets + " --out '" + r.dir.string() + "'");
+  // A small robustness campaign (claim 6) keeps the suite fast; the default is 200 flights.
+  r.cli = run_cli("reproduce --no-plots --flights 12 " + sets + " --out '" + r.dir.string() + "'");
   r.report = read_text(r.dir / "report.md");
   return r;
 }
@@ -77,6 +78,15 @@ TEST(Reproduce, ReportStatesAVerdictForEachClaimWithTheRunsNumbers) {
   EXPECT_NE(r.report.find("**Removed from paper-realistic:**"), std::string::npos);
   EXPECT_TRUE(fs::exists(r.dir / "runs/realistic-without/lag/astsmc-deadband/summary.json"));
   EXPECT_TRUE(fs::exists(r.dir / "runs/ideal-plus/sensors/stsmc/summary.json"));
+  // Claim 6: a campaign of every controller, its numbers from its flights.csv.
+  EXPECT_NE(r.report.find("### Claim 6"), std::string::npos);
+  const std::string flights = read_text(r.dir / "campaign/others/flights.csv");
+  EXPECT_EQ(std::count(flights.begin(), flights.end(), '\n'), 1 + 12 * 4);
+  const json cs = json::parse(read_text(r.dir / "campaign/others/summary.json"));
+  const auto& st = cs["controllers"]["stsmc"];
+  EXPECT_NE(r.report.find(fmt::format("| stsmc | {}/12 ", st["successes"].get<int>())),
+            std::string::npos);
+  EXPECT_TRUE(fs::exists(r.dir / "campaign/paper-law/flights.csv"));
 }
 
 // The time series are thinned after the figures (every 50th row by default, or as
