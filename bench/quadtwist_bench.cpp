@@ -23,6 +23,7 @@
 
 #include "alloc_counter.hpp"
 #include "bench_common.hpp"
+#include "quadtwist/io/scenario_io.hpp"
 #include "quadtwist/disturbance/disturbance.hpp"
 #include "quadtwist/io/results.hpp"
 #include "quadtwist/model/quadrotor.hpp"
@@ -191,6 +192,32 @@ BENCHMARK_CAPTURE(BM_RunNoTimeseries, stsmc_20s, qt::ControllerType::kStsmc, 20.
 BENCHMARK_CAPTURE(BM_RunNoTimeseries, smc_20s, qt::ControllerType::kSmc, 20.0)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RunNoTimeseries, pid_20s, qt::ControllerType::kPid, 20.0)
+    ->Unit(benchmark::kMillisecond);
+
+/// A whole preset run without time series: the ideal world against every layer on
+/// (paper-realistic: Dryden, rotors with lag, noisy delayed sensors). A diverged run counts
+/// the samples it ran (the paper's law and the dead band diverge on paper-realistic).
+void BM_RunPreset(benchmark::State& state, const char* preset, const char* controller) {
+  const qt::Scenario sc =
+      qt::load_scenario(preset, {std::string("controller.type=") + controller}).scenario;
+  std::int64_t samples = 0;
+  std::uint64_t allocs = 0;
+  for (auto _ : state) {
+    const std::uint64_t a0 = qb::allocation_count();
+    qt::RunResult r = qt::simulate(sc, nullptr);
+    allocs += qb::allocation_count() - a0;
+    samples = r.samples_run;
+    benchmark::DoNotOptimize(r);
+  }
+  report_run(state, sc, samples, allocs);
+}
+BENCHMARK_CAPTURE(BM_RunPreset, paper_deadband_astsmc, "paper-deadband", "astsmc")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RunPreset, paper_wind_astsmc, "paper-wind", "astsmc")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RunPreset, paper_realistic_stsmc, "paper-realistic", "stsmc")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RunPreset, paper_realistic_pid, "paper-realistic", "pid")
     ->Unit(benchmark::kMillisecond);
 
 /// A fresh directory under the system temp dir, removed on destruction.
