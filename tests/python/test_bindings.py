@@ -117,6 +117,13 @@ def test_dict_source_runs_like_the_preset():
         assert_bitwise_equal(a.timeseries[c], b.timeseries[c], c)
 
 
+def test_dict_text_stays_utf8():
+    name = "vol \u00fc \U0001F681"
+    d = quadtwist.scenario({"name": name, "description": "\u03bb1 \"quoted\" \\ text"})
+    assert d["name"] == name and d["description"] == "\u03bb1 \"quoted\" \\ text"
+    assert quadtwist.run({"name": name, "duration": 0.01}).summary["scenario_name"] == name
+
+
 def test_empty_dict_is_the_paper_preset():
     d = quadtwist.scenario({})
     p = quadtwist.scenario("paper")

@@ -79,7 +79,8 @@ std::vector<std::string> to_strings(const py::object& set,
 }
 
 /// A dict as scenario text: JSON is YAML, and json.dumps prints floats in the shortest form
-/// that round-trips. numpy arrays and scalars become lists and numbers.
+/// that round-trips. numpy arrays and scalars become lists and numbers; text stays UTF-8
+/// (no \u escapes, which YAML would turn into surrogate halves beyond the BMP).
 std::string dict_to_yaml(const py::dict& d) {
   const py::cpp_function to_plain([](py::handle o) -> py::object {
     if (py::hasattr(o, "tolist")) return o.attr("tolist")();
@@ -87,7 +88,7 @@ std::string dict_to_yaml(const py::dict& d) {
                          py::str(py::type::handle_of(o).attr("__name__")).cast<std::string>());
   });
   return py::module_::import("json")
-      .attr("dumps")(d, py::arg("default") = to_plain)
+      .attr("dumps")(d, py::arg("default") = to_plain, py::arg("ensure_ascii") = false)
       .cast<std::string>();
 }
 
