@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -110,13 +111,18 @@ int cmd_run(const std::string& spec, const std::vector<std::string>& sets,
       std::cerr << fmt::format("  running {} %  t = {:.1f} s\n", 10 * last_decile, t);
     }
   };
-  const double csv_bytes = 880.0 * static_cast<double>(ls.scenario.samples()) /
+  // About 19 bytes per value, one value per column (the layers add columns).
+  const double row_bytes =
+      19.0 * static_cast<double>(timeseries_columns(layers_of(ls.scenario)).size());
+  const double csv_bytes = row_bytes * static_cast<double>(ls.scenario.samples()) /
                            static_cast<double>(ls.scenario.decimation);
-  if (!no_timeseries && csv_bytes > 2e9) {
+  if (!no_timeseries && csv_bytes > 2e8) {
+    const double every = std::ceil(csv_bytes / 1e8) * static_cast<double>(ls.scenario.decimation);
     std::cerr << fmt::format(
-        "note: the time series will be about {:.1f} GB; --no-timeseries or "
-        "output.decimation make it smaller\n",
-        csv_bytes / 1e9);
+        "note: the time series will be about {:.1f} GB. To log every {:g}th sample (about "
+        "100 MB; the metrics still use every sample) add --set output.decimation={:g}, "
+        "or --no-timeseries for none\n",
+        csv_bytes / 1e9, every, every);
   }
   const bool long_run =
       static_cast<double>(ls.scenario.samples()) * static_cast<double>(ls.scenario.substeps) > 4e6;
