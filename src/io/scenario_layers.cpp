@@ -25,6 +25,20 @@ double read_nonneg(const Reader& r, const YAML::Node& n, const std::string& key,
   return v;
 }
 
+/// One word of `allowed` (YAML text → enum value), or a failure naming them all.
+template <class E>
+E read_enum(const Reader& r, const YAML::Node& n, const std::string& key, const char* what,
+            std::initializer_list<std::pair<const char*, E>> allowed) {
+  const std::string w = r.string(n, key);
+  std::string names;
+  for (const auto& [name, value] : allowed) {
+    if (w == name) return value;
+    if (!names.empty()) names.append(", ");
+    names.append(name);
+  }
+  r.fail(key, fmt::format("unknown {} '{}' (allowed: {})", what, w, names));
+}
+
 }  // namespace
 
 void read_seed(const Reader& r, const YAML::Node& n, Scenario& sc) {
@@ -76,15 +90,9 @@ void read_wind(const Reader& r, const YAML::Node& n, Scenario& sc) {
     r.check_keys(t, path, {"model", "w20", "altitude", "airspeed", "heading"});
     TurbulenceParams& tp = w.turbulence;
     if (auto v = t["model"]) {
-      const std::string m = r.string(v, path + ".model");
-      if (m == "none") {
-        tp.model = TurbulenceModel::kNone;
-      } else if (m == "dryden") {
-        tp.model = TurbulenceModel::kDryden;
-      } else {
-        r.fail(path + ".model",
-               fmt::format("unknown turbulence model '{}' (allowed: none, dryden)", m));
-      }
+      tp.model = read_enum<TurbulenceModel>(
+          r, v, path + ".model", "turbulence model",
+          {{"none", TurbulenceModel::kNone}, {"dryden", TurbulenceModel::kDryden}});
     }
     if (auto v = t["w20"]) tp.w20 = read_nonneg(r, v, path + ".w20", false);
     if (auto v = t["altitude"]) tp.altitude = read_nonneg(r, v, path + ".altitude", false);
@@ -106,35 +114,18 @@ void read_actuators(const Reader& r, const YAML::Node& n, Scenario& sc) {
                 "speed_max", "time_constant", "allocation"});
   ActuatorParams& a = sc.actuators;
   if (auto v = n["model"]) {
-    const std::string m = r.string(v, path + ".model");
-    if (m == "ideal") {
-      a.model = ActuatorModel::kIdeal;
-    } else if (m == "rotors") {
-      a.model = ActuatorModel::kRotors;
-    } else {
-      r.fail(path + ".model",
-             fmt::format("unknown actuator model '{}' (allowed: ideal, rotors)", m));
-    }
+    a.model = read_enum<ActuatorModel>(
+        r, v, path + ".model", "actuator model",
+        {{"ideal", ActuatorModel::kIdeal}, {"rotors", ActuatorModel::kRotors}});
   }
   if (auto v = n["layout"]) {
-    const std::string l = r.string(v, path + ".layout");
-    if (l == "x") {
-      a.layout = RotorLayout::kX;
-    } else if (l == "plus") {
-      a.layout = RotorLayout::kPlus;
-    } else {
-      r.fail(path + ".layout", fmt::format("unknown rotor layout '{}' (allowed: x, plus)", l));
-    }
+    a.layout = read_enum<RotorLayout>(r, v, path + ".layout", "rotor layout",
+                                      {{"x", RotorLayout::kX}, {"plus", RotorLayout::kPlus}});
   }
   if (auto v = n["allocation"]) {
-    const std::string m = r.string(v, path + ".allocation");
-    if (m == "clip") {
-      a.allocation = AllocationMethod::kClip;
-    } else if (m == "px4") {
-      a.allocation = AllocationMethod::kPx4;
-    } else {
-      r.fail(path + ".allocation", fmt::format("unknown allocation '{}' (allowed: clip, px4)", m));
-    }
+    a.allocation = read_enum<AllocationMethod>(
+        r, v, path + ".allocation", "allocation",
+        {{"clip", AllocationMethod::kClip}, {"px4", AllocationMethod::kPx4}});
   }
   if (auto v = n["arm"]) a.arm = read_nonneg(r, v, path + ".arm", true);
   if (auto v = n["thrust_coefficient"]) {
@@ -160,14 +151,9 @@ void read_sensors(const Reader& r, const YAML::Node& n, Scenario& sc) {
   r.check_keys(n, path, {"model", "position", "velocity", "attitude", "rates"});
   SensorParams& s = sc.sensors;
   if (auto v = n["model"]) {
-    const std::string m = r.string(v, path + ".model");
-    if (m == "ideal") {
-      s.model = SensorModel::kIdeal;
-    } else if (m == "noisy") {
-      s.model = SensorModel::kNoisy;
-    } else {
-      r.fail(path + ".model", fmt::format("unknown sensor model '{}' (allowed: ideal, noisy)", m));
-    }
+    s.model =
+        read_enum<SensorModel>(r, v, path + ".model", "sensor model",
+                               {{"ideal", SensorModel::kIdeal}, {"noisy", SensorModel::kNoisy}});
   }
   struct Ch {
     const char* name;
