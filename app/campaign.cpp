@@ -210,13 +210,14 @@ std::string read_text(const fs::path& p) {
 
 /// What changed between two manifests, in words.
 std::string manifest_change(const std::string& old_text, const std::string& new_text) {
-  json a, b;
+  using ojson = nlohmann::ordered_json;  // the order of `vary` matters
+  ojson a, b;
   try {
-    a = json::parse(old_text);
-  } catch (const json::exception&) {
+    a = ojson::parse(old_text);
+  } catch (const ojson::exception&) {
     return "the stored manifest is unreadable";
   }
-  b = json::parse(new_text);
+  b = ojson::parse(new_text);
   std::vector<std::string> changed;
   for (const auto& [k, v] : b.items()) {
     if (!a.contains(k) || a[k] != v)
@@ -390,10 +391,14 @@ int cmd_campaign(const CampaignArgs& a) {
         c.flights, nc, total, c.duration, done.size(), out.string(),
         ranks.size > 1 ? fmt::format(" on {} MPI ranks", ranks.size) : std::string());
   }
-  std::FILE* part = std::fopen((out / partial_name(ranks)).c_str(), "ab");
+  const fs::path part_path = out / partial_name(ranks);
+  // A torn last line (a kill mid-write) is ended first, so the next record starts clean.
+  const std::string before = read_text(part_path);
+  std::FILE* part = std::fopen(part_path.c_str(), "ab");
   if (part == nullptr) {
     throw InputError("--out " + out.string(), "", "cannot write the flight record");
   }
+  if (!before.empty() && before.back() != '\n') std::fputc('\n', part);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   std::mutex m;

@@ -42,7 +42,9 @@ Interval wilson_interval(std::int64_t successes, std::int64_t n) noexcept {
   const double denom = 1.0 + z * z / nn;
   const double center = (p + z * z / (2.0 * nn)) / denom;
   const double half = z * std::sqrt(p * (1.0 - p) / nn + z * z / (4.0 * nn * nn)) / denom;
-  return {std::max(0.0, center - half), std::min(1.0, center + half)};
+  // Exact ends: no success gives 0, all successes give 1 (no rounding residue).
+  return {successes == 0 ? 0.0 : std::max(0.0, center - half),
+          successes == n ? 1.0 : std::min(1.0, center + half)};
 }
 
 double percentile_sorted(const std::vector<double>& v, double p) noexcept {
@@ -200,7 +202,10 @@ std::string read_text(const fs::path& p) {
   return ss.str();
 }
 
-json to_json(const YAML::Node& n) {
+// Ordered: the order of `vary` decides the columns of the records, so a reordered file is a
+// changed campaign for --resume.
+nlohmann::ordered_json to_json(const YAML::Node& n) {
+  using json = nlohmann::ordered_json;
   if (n.IsMap()) {
     json j = json::object();
     for (const auto& kv : n) j[kv.first.Scalar()] = to_json(kv.second);
@@ -315,6 +320,9 @@ Campaign parse_campaign(const std::string& text, const std::string& source,
         }
         vk.element = std::stoi(idx.substr(0, idx.size() - 1));
       }
+      if (vk.base_path == "seed") {
+        r.fail(key, "each flight's seed is drawn from campaign.seed; it cannot be varied");
+      }
       const auto it = leaves.find(vk.base_path);
       if (it == leaves.end()) {
         const std::string near = nearest(vk.base_path, leaf_names);
@@ -382,15 +390,15 @@ Campaign parse_campaign(const std::string& text, const std::string& source,
     }
   }
   // The manifest: what decides the results.
-  json man;
+  nlohmann::ordered_json man;
   man["base"] = c.base;
   man["base_scenario"] = c.base_resolved;
   man["sets"] = sets;
   man["flights"] = c.flights;
   man["seed"] = std::to_string(c.seed);
   man["controllers"] = c.controllers;
-  man["vary"] = cn["vary"] ? to_json(cn["vary"]) : json::object();
-  man["success"] = cn["success"] ? to_json(cn["success"]) : json::object();
+  man["vary"] = cn["vary"] ? to_json(cn["vary"]) : nlohmann::ordered_json::object();
+  man["success"] = cn["success"] ? to_json(cn["success"]) : nlohmann::ordered_json::object();
   c.manifest = man.dump();
   if (validate_flights) {
     for (std::int64_t i = 0; i < c.flights; ++i)

@@ -10,7 +10,7 @@
 //   n2 = √(−2 ln u2) cos(2π u3),  n3 = √(−2 ln u2) sin(2π u3).
 // Every noise source has its own fixed stream id (`Stream`), so turning one source on or
 // off never changes another's numbers, and a draw depends only on (seed, k, stream):
-// never on threads, processes or the order of evaluation. docs/randomness.md lists them.
+// never on threads, processes or the order of evaluation. docs/realistic-world.md lists them.
 #pragma once
 
 #include <array>
