@@ -787,7 +787,7 @@ std::string to_yaml(const Scenario& sc) {
   line("  beta1: " + list<6>(c.beta1));
   line("  beta2: " + list<6>(c.beta2));
   line("  beta3: " + list<6>(c.beta3));
-  line("  # astsmc (SPEC 4.3)");
+  line("  # astsmc (docs/controller.md)");
   line("  omega1: " + list<6>(c.omega1));
   line("  gamma1: " + list<6>(c.gamma1));
   line("  chi: " + list<6>(c.chi));
@@ -799,17 +799,17 @@ std::string to_yaml(const Scenario& sc) {
   line("  eta: " + list<6>(c.eta));
   line(fmt::format("  switching_form: {}",
                    c.switching_form == SwitchingForm::kIntegral ? "integral" : "literal"));
-  line("  # stsmc (SPEC 4.4)");
+  line("  # stsmc (docs/controller.md)");
   line("  lambda1: " + list<6>(c.lambda1));
   line("  lambda2: " + list<6>(c.lambda2));
-  line("  # smc (SPEC 4.5)");
+  line("  # smc (docs/controller.md)");
   line("  k: " + list<6>(c.k));
   line("  boundary_layer: " + list<6>(c.boundary_layer));
-  line("  # pid (SPEC 4.6)");
+  line("  # pid (docs/controller.md)");
   line("  kp: " + list<6>(c.kp));
   line("  ki: " + list<6>(c.ki));
   line("  kd: " + list<6>(c.kd));
-  line("  # attitude-command path (SPEC 4.2), all controllers");
+  line("  # attitude-command path (docs/controller.md), all controllers");
   line(fmt::format("  command_filter: {{omega_n: {}, zeta: {}}}", num(c.command_filter.omega_n),
                    num(c.command_filter.zeta)));
   line("  thrust_floor: " + num(c.thrust_floor));

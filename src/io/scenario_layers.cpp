@@ -191,7 +191,7 @@ void validate_layers(const Reader& r, const Scenario& sc) {
     const std::string cp = fmt::format("sensors.{}", ch.name);
     const double ns = 1.0 / (ch.c->rate * ts);
     const double ns_round = std::round(ns);
-    if (!(ns_round >= 1.0) || std::abs(ns - ns_round) > 1e-9 * ns_round) {
+    if (!(ns_round >= 1.0) || ns_round > 1e9 || std::abs(ns - ns_round) > 1e-9 * ns_round) {
       r.fail_related(
           cp + ".rate", {cp + ".rate", "sample_time", "sensors.model"},
           fmt::format("{} Hz does not divide the sample rate 1/{} s = {} Hz (1/(rate·Ts) "

@@ -113,6 +113,9 @@ const LayerBadCase kLayerBadCases[] = {
      "sensors.position.rate", "does not divide"},
     {"RateAboveSampleRate", "sensors: {model: noisy, rates: {rate: 2000}}\n",
      "sensors.rates.rate", "does not divide"},
+    // Found by the fuzz helper: a tiny rate made n_s overflow llround (held for 1 sample).
+    {"RateTinyOverflowsHold", "sensors: {model: noisy, rates: {rate: 1e-300}}\n",
+     "sensors.rates.rate", "does not divide"},
     {"DefaultRateWithSampleTime3ms", "sample_time: 0.003\nsensors: {model: noisy}\n",
      "sensors.position.rate", "does not divide"},
     {"DelayNotAMultiple", "sensors: {model: noisy, velocity: {delay: 0.0015}}\n",
