@@ -87,7 +87,8 @@ struct ReproduceArgs {
 /// rewrite); `every` ≤ 1 leaves them as they are. Returns the bytes saved.
 std::uintmax_t thin_timeseries(const std::vector<std::filesystem::path>& dirs, int every);
 
-/// Removes the SVG figures and the figures' data files (`*_data*.csv`, `plot_data*.csv`)
+/// Removes the SVG figures and the figures' data files (`*_data*.csv`, `plot_data*.csv`,
+/// `*.dat`)
 /// under each `dir/figures`. Returns the bytes saved.
 std::uintmax_t drop_figure_extras(const std::vector<std::filesystem::path>& dirs);
 int cmd_reproduce(const ReproduceArgs& a);

@@ -88,8 +88,10 @@ std::uintmax_t drop_figure_extras(const std::vector<fs::path>& dirs) {
     for (const auto& e : fs::directory_iterator(d / "figures", ec)) {
       const std::string name = e.path().filename().string();
       const bool svg = e.path().extension() == ".svg";
-      const bool data = e.path().extension() == ".csv" &&
-                        (name.find("_data") != std::string::npos || name.starts_with("plot_data"));
+      const bool data =
+          (e.path().extension() == ".csv" &&
+           (name.find("_data") != std::string::npos || name.starts_with("plot_data"))) ||
+          e.path().extension() == ".dat";
       if (svg || data) doomed.push_back(e.path());
     }
     for (const fs::path& p : doomed) {

@@ -23,9 +23,9 @@
 
 #include "alloc_counter.hpp"
 #include "bench_common.hpp"
-#include "quadtwist/io/scenario_io.hpp"
 #include "quadtwist/disturbance/disturbance.hpp"
 #include "quadtwist/io/results.hpp"
+#include "quadtwist/io/scenario_io.hpp"
 #include "quadtwist/model/quadrotor.hpp"
 
 namespace qt = quadtwist;
