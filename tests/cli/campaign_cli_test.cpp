@@ -531,6 +531,11 @@ TEST(CampaignCli, ResumeWithoutACampaignIsBadInput) {
 // --- MPI -----------------------------------------------------------------------------------
 
 TEST(CampaignCli, MpiRanksGiveTheSameOutputsAsOneThread) {
+#if defined(__SANITIZE_ADDRESS__)
+  // OpenMPI's own allocations are reported as leaks under ASan; .ci/run checks MPI against
+  // threads with the release build.
+  GTEST_SKIP() << "MPI under the address sanitizer: checked by the release build";
+#endif
   if (std::system("command -v mpirun >/dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
   if (std::system(("ldd '" + std::string(QUADTWIST_BIN) + "' | grep -q libmpi").c_str()) != 0)
     GTEST_SKIP() << "quadtwist is built without MPI";
