@@ -76,6 +76,9 @@ namespace {
 Vec4 clipped(const Vec4& f, double f_min, double f_max) noexcept {
   return f.cwiseMax(f_min).cwiseMin(f_max);
 }
+bool within(const Vec4& f, double f_min, double f_max) noexcept {
+  return (f.array() >= f_min).all() && (f.array() <= f_max).all();
+}
 }  // namespace
 
 Vec4 allocate_clip(const Mixer& b, const Vec4& u, double f_min, double f_max) noexcept {
@@ -84,6 +87,13 @@ Vec4 allocate_clip(const Mixer& b, const Vec4& u, double f_min, double f_max) no
 
 Vec4 allocate_px4(const Mixer& b, const Vec4& u, double f_min, double f_max) noexcept {
   Vec4 f = b.thrusts(Vec4(u[0], u[1], u[2], 0.0));
+  // Fast path, bit-identical: when the thrusts without yaw and with yaw are both within
+  // [f_min, f_max], every desaturation step below has gain 0 and the clip is a no-op, so
+  // the result is f + v_yaw u4 (the same sum, in the same order, as Mixer::thrusts(u)).
+  if (within(f, f_min, f_max)) {
+    const Vec4 with_yaw = f + b.v_yaw() * u[3];
+    if (within(with_yaw, f_min, f_max)) return with_yaw;
+  }
   desaturate(f, b.v_thrust(), f_min, f_max, true);
   desaturate(f, b.v_roll(), f_min, f_max, false);
   desaturate(f, b.v_pitch(), f_min, f_max, false);
