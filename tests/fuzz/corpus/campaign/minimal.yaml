@@ -1,0 +1,3 @@
+campaign:
+  base: paper
+  flights: 1
