@@ -41,6 +41,7 @@ add_library(quadtwist
   src/metrics/metrics.cpp
   src/control/theory.cpp
   src/io/scenario_io.cpp
+  src/io/schema.cpp
   src/io/presets.cpp
   src/io/results.cpp
   src/io/run_output.cpp

@@ -1,7 +1,7 @@
 // quadtwist — the command-line tool: a thin layer over the library.
 //   quadtwist run SCENARIO [--controller TYPE] [--set KEY=VALUE]... [--out DIR]
 //                 [--no-timeseries] [--no-plots]
-//   quadtwist presets | show SCENARIO | check SCENARIO [--delta V]
+//   quadtwist presets | show SCENARIO | show --keys [--format md] | check SCENARIO [--delta V]
 // Exit codes (SPEC §7): 0 ok; 1 a theory condition fails (check); 2 bad input; 3 diverged.
 #include <fmt/format.h>
 #include <unistd.h>
@@ -24,6 +24,7 @@
 #include "quadtwist/io/results.hpp"
 #include "quadtwist/io/run_output.hpp"
 #include "quadtwist/io/scenario_io.hpp"
+#include "quadtwist/io/schema.hpp"
 #include "quadtwist/sim/simulator.hpp"
 
 namespace fs = std::filesystem;
@@ -248,9 +249,10 @@ int main(int argc, char** argv) {
   bool no_timeseries = false, no_plots = false;
 
   const std::string version = std::string("quadtwist ") + QUADTWIST_VERSION;
-  auto add_scenario = [&](CLI::App* sub) {
-    sub->add_option("SCENARIO", scenario, "YAML file, '-' for standard input, or a preset name")
-        ->required();
+  auto add_scenario = [&](CLI::App* sub, bool required = true) {
+    CLI::Option* opt = sub->add_option("SCENARIO", scenario,
+                                       "YAML file, '-' for standard input, or a preset name");
+    if (required) opt->required();
     sub->add_option("--controller", controller, "controller type: astsmc | stsmc | smc | pid");
     sub->add_option("--set", sets, "override a key: KEY=VALUE (dotted path, YAML value)")
         ->type_name("KEY=VALUE");
@@ -334,8 +336,18 @@ int main(int argc, char** argv) {
   campaign->add_flag("--no-plots", camp.no_plots, "do not draw figures");
 
   CLI::App* list = app.add_subcommand("presets", "list the built-in presets");
-  CLI::App* show = app.add_subcommand("show", "print the fully resolved scenario as YAML");
-  add_scenario(show);
+  CLI::App* show = app.add_subcommand(
+      "show", "print the fully resolved scenario as YAML, or with --keys every scenario key");
+  add_scenario(show, false);
+  bool show_keys = false;
+  std::string keys_format = "text";
+  CLI::Option* keys_flag = show->add_flag(
+      "--keys", show_keys,
+      "print every scenario key (path, type, unit, default, range, doc) instead of a scenario");
+  show->add_option("--format", keys_format,
+                   "with --keys: text, or md (the Markdown of docs/scenario-reference.md)")
+      ->check(CLI::IsMember({"text", "md"}))
+      ->needs(keys_flag);
   CLI::App* check = app.add_subcommand(
       "check", "check a scenario against the paper's conditions (docs/controller.md)");
   add_scenario(check);
@@ -380,6 +392,21 @@ int main(int argc, char** argv) {
       return kExitOk;
     }
     if (*show) {
+      if (show_keys) {
+        if (!scenario.empty() || !sets.empty() || !controller.empty()) {
+          throw BadInput{
+              "show --keys: takes no SCENARIO, --set or --controller (every scenario "
+              "has the same keys)"};
+        }
+        const std::string table = keys_table(keys_format);
+        fmt::print("{}{}", table, table.ends_with('\n') ? "" : "\n");
+        return kExitOk;
+      }
+      if (scenario.empty()) {
+        throw BadInput{
+            "show: give a SCENARIO (a file, '-' or a preset), or --keys for the "
+            "table of every scenario key"};
+      }
       fmt::print("{}", to_yaml(load(scenario, sets, controller).scenario));
       return kExitOk;
     }

@@ -15,6 +15,7 @@
 
 #include "../io/reader.hpp"
 #include "quadtwist/io/presets.hpp"
+#include "quadtwist/io/schema.hpp"
 #include "quadtwist/metrics/named.hpp"
 #include "quadtwist/random/streams.hpp"
 
@@ -55,32 +56,10 @@ double percentile_sorted(const std::vector<double>& v, double p) noexcept {
   return v[lo] + (h - static_cast<double>(lo)) * (v[hi] - v[lo]);
 }
 
-std::string nearest(const std::string& word, const std::vector<std::string>& candidates) {
-  std::string best;
-  std::size_t best_d = std::numeric_limits<std::size_t>::max();
-  for (const std::string& c : candidates) {
-    std::vector<std::size_t> prev(c.size() + 1), cur(c.size() + 1);
-    std::iota(prev.begin(), prev.end(), 0);
-    for (std::size_t i = 1; i <= word.size(); ++i) {
-      cur[0] = i;
-      for (std::size_t j = 1; j <= c.size(); ++j) {
-        cur[j] = std::min(
-            {prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (word[i - 1] == c[j - 1] ? 0u : 1u)});
-      }
-      std::swap(prev, cur);
-    }
-    if (prev[c.size()] < best_d) {
-      best_d = prev[c.size()];
-      best = c;
-    }
-  }
-  return best_d <= std::max<std::size_t>(3, word.size() / 3) ? best : std::string();
-}
-
 namespace {
 
-/// Numeric leaves of the resolved base scenario: path → node (scalars, null, or lists of
-/// numbers). Lists of maps (disturbance terms, gusts) are not variable.
+/// Leaves of the resolved base scenario: path → node (scalars, null, or lists of numbers),
+/// where a varied key's base value is read. Which paths may vary is the schema's business.
 void flatten(const YAML::Node& n, const std::string& path, std::map<std::string, YAML::Node>& out) {
   if (n.IsMap()) {
     for (const auto& kv : n) {
@@ -299,8 +278,6 @@ Campaign parse_campaign(const std::string& text, const std::string& source,
   // Varied keys.
   std::map<std::string, YAML::Node> leaves;
   flatten(YAML::Load(c.base_resolved), "", leaves);
-  std::vector<std::string> leaf_names;
-  for (const auto& [k, v] : leaves) leaf_names.push_back(k);
   if (auto v = cn["vary"]; v && !v.IsNull()) {
     r.require_map(v, "campaign.vary");
     std::map<std::string, std::vector<int>> used;  // base path → elements (−1 = all)
@@ -323,16 +300,30 @@ Campaign parse_campaign(const std::string& text, const std::string& source,
       if (vk.base_path == "seed") {
         r.fail(key, "each flight's seed is drawn from campaign.seed; it cannot be varied");
       }
-      const auto it = leaves.find(vk.base_path);
-      if (it == leaves.end()) {
-        const std::string near = nearest(vk.base_path, leaf_names);
+      // SPEC §15: any scalar or vector scenario key; the schema says which paths are keys
+      // and which are numeric, the resolved base scenario gives the base value.
+      const KeyInfo* info = find_key(vk.base_path);
+      if (info == nullptr || vk.base_path.find('[') != std::string::npos) {
+        const std::string near = nearest_key(vk.base_path, is_numeric_key);
         r.fail(key, fmt::format(
                         "'{}' is not a numeric scenario key{}", vk.base_path,
                         near.empty() ? std::string() : fmt::format(" (did you mean '{}'?)", near)));
       }
+      if (!is_numeric_key(*info)) {
+        r.fail(key, fmt::format("'{}' is not numeric (it is {})", vk.base_path,
+                                info->type == KeyType::kEnum
+                                    ? fmt::format("one of {}", info->allowed)
+                                    : fmt::format("a {}", to_string(info->type))));
+      }
+      const auto it = leaves.find(vk.base_path);
+      if (it == leaves.end()) {
+        // A key of another reference or yaw type than the base scenario's.
+        r.fail(key, fmt::format("'{}' does not apply to the base scenario (only with {}: {})",
+                                vk.base_path, info->when, info->when_values));
+      }
       const YAML::Node leaf = it->second;
       double x = 0.0;
-      if (leaf.IsSequence()) {
+      if (info->type == KeyType::kVector) {
         vk.is_vector = true;
         std::vector<double> all;
         for (std::size_t i = 0; i < leaf.size(); ++i) {

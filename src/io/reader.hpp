@@ -1,6 +1,7 @@
 // quadtwist — internal: typed reading of scenario YAML with the key path in every error
 // (SPEC §9). Shared by the scenario sections (scenario_io.cpp, scenario_layers.cpp); not
-// installed, not part of the public API.
+// installed, not part of the public API. The `key_*` readers and `check_section` take the
+// allowed keys, shapes, ranges and enum words from the schema (quadtwist/io/schema.hpp).
 #pragma once
 
 #include <fmt/format.h>
@@ -8,18 +9,21 @@
 
 #include <cmath>
 #include <initializer_list>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
 
 #include "quadtwist/io/scenario_io.hpp"
+#include "quadtwist/io/schema.hpp"
 
 namespace quadtwist::detail {
 
 using Keys = std::initializer_list<std::string_view>;
 
-inline std::string join(Keys keys) {
+template <class Range>
+std::string join(const Range& keys) {
   std::string out;
   for (std::string_view k : keys) {
     if (!out.empty()) out += ", ";
@@ -101,15 +105,67 @@ class Reader {
   /// Every key of map `n` must be in `allowed`.
   void check_keys(const YAML::Node& n, const std::string& path, Keys allowed,
                   const std::string& what = "") const {
-    require_map(n, path.empty() ? "<root>" : path);
-    for (const auto& kv : n) {
-      const std::string key = kv.first.Scalar();
-      bool ok = false;
-      for (std::string_view a : allowed) ok = ok || key == a;
-      if (!ok) {
-        fail(sub(path, key), fmt::format("unknown key{} (allowed: {})", what, join(allowed)));
-      }
+    check_keys_in(n, path, allowed, what);
+  }
+
+  /// Every key of map `n` must be a key of section `path` in the schema; `selector` (the
+  /// section's type, e.g. "helix") admits only the keys of that type, `what` says so.
+  void check_section(const YAML::Node& n, const std::string& path, std::string_view selector = {},
+                     const std::string& what = "") const {
+    check_keys_in(n, path, child_keys(path, selector), what);
+  }
+
+  /// The schema's entry of a concrete key path. Absent is a programming error.
+  static const KeyInfo& info(std::string_view key) {
+    const KeyInfo* k = find_key(key);
+    if (k == nullptr) {
+      throw std::logic_error(fmt::format("scenario key '{}' is not in the schema", key));
     }
+    return *k;
+  }
+
+  /// Fails when `v` (element `element` of a vector key) is outside the key's range.
+  void in_range(const std::string& key, const KeyInfo& k, double v, int element = -1) const {
+    if (auto why = check_range(k, v, element)) {
+      fail(element >= 0 ? fmt::format("{}[{}]", key, element) : key, *why);
+    }
+  }
+
+  /// A number within the schema's range of `key`.
+  double key_number(const YAML::Node& n, const std::string& key) const {
+    const double v = number(n, key);
+    in_range(key, info(key), v);
+    return v;
+  }
+
+  /// A positive integer within the schema's range of `key`.
+  std::int64_t key_int(const YAML::Node& n, const std::string& key) const {
+    const std::int64_t v = positive_int(n, key);
+    in_range(key, info(key), static_cast<double>(v));
+    return v;
+  }
+
+  /// A vector key: its length, scalar rule and element names from the schema, each element
+  /// within the key's range.
+  template <int N>
+  Eigen::Matrix<double, N, 1> key_vec(const YAML::Node& n, const std::string& key) const {
+    const KeyInfo& k = info(key);
+    if (k.type != KeyType::kVector || k.size != N) {
+      throw std::logic_error(fmt::format("scenario key '{}' is not a {}-vector", key, N));
+    }
+    const Eigen::Matrix<double, N, 1> v = vec<N>(n, key, k.scalar_ok, k.components);
+    for (int i = 0; i < N; ++i) in_range(key, k, v[i], i);
+    return v;
+  }
+
+  /// One word of an enum key, or a failure naming every allowed word.
+  std::string key_word(const YAML::Node& n, const std::string& key) const {
+    const KeyInfo& k = info(key);
+    const std::string w = string(n, key);
+    for (std::string_view a : enum_words(k)) {
+      if (w == a) return w;
+    }
+    fail(key, fmt::format("unknown {} '{}' (allowed: {})", k.noun, w, k.allowed));
   }
 
   static std::string sub(const std::string& path, std::string_view key) {
@@ -166,37 +222,23 @@ class Reader {
     return v;
   }
 
-  Vec6 axes(const YAML::Node& n, const std::string& key) const {
-    return vec<6>(n, key, true, "x, y, z, phi, theta, psi");
+ private:
+  template <class Range>
+  void check_keys_in(const YAML::Node& n, const std::string& path, const Range& allowed,
+                     const std::string& what) const {
+    require_map(n, path.empty() ? "<root>" : path);
+    for (const auto& kv : n) {
+      const std::string key = kv.first.Scalar();
+      bool ok = false;
+      for (std::string_view a : allowed) ok = ok || key == a;
+      if (!ok) {
+        fail(sub(path, key), fmt::format("unknown key{} (allowed: {})", what, join(allowed)));
+      }
+    }
   }
 
- private:
   std::string file_;
   std::vector<std::pair<std::string, std::string>> overrides_;
 };
-
-// Range checks --------------------------------------------------------------------------
-
-inline void positive(const Reader& r, const std::string& key, double v) {
-  if (!(v > 0.0)) r.fail(key, fmt::format("must be positive, got {}", v));
-}
-inline void non_negative(const Reader& r, const std::string& key, double v) {
-  if (v < 0.0) r.fail(key, fmt::format("must be non-negative, got {}", v));
-}
-template <int N>
-void positive(const Reader& r, const std::string& key, const Eigen::Matrix<double, N, 1>& v) {
-  for (int i = 0; i < N; ++i) {
-    if (!(v[i] > 0.0))
-      r.fail(fmt::format("{}[{}]", key, i), fmt::format("must be positive, got {}", v[i]));
-  }
-}
-inline void non_negative(const Reader& r, const std::string& key, const Vec6& v) {
-  for (int i = 0; i < 6; ++i) {
-    if (v[i] < 0.0) {
-      r.fail(fmt::format("{}[{}]", key, i),
-             fmt::format("must be non-negative ({} axis), got {}", kAxisNames[i], v[i]));
-    }
-  }
-}
 
 }  // namespace quadtwist::detail

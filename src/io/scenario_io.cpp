@@ -8,12 +8,12 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <numbers>
 #include <optional>
 #include <sstream>
 #include <string_view>
 
 #include "quadtwist/io/presets.hpp"
+#include "quadtwist/io/schema.hpp"
 #include "reader.hpp"
 #include "scenario_layers.hpp"
 
@@ -37,83 +37,59 @@ bool read_vehicle_params(const Reader& r, const YAML::Node& n, const std::string
                          VehicleParams& p, bool& drag_given) {
   bool rot_given = false;
   drag_given = false;
-  if (auto v = n["mass"]) {
-    p.mass = r.number(v, path + ".mass");
-    positive(r, path + ".mass", p.mass);
-  }
+  // Shapes and ranges: the schema's vehicle.* and controller.model.* keys.
+  if (auto v = n["mass"]) p.mass = r.key_number(v, path + ".mass");
   if (auto v = n["drag"]) {
-    p.drag = r.number(v, path + ".drag");
-    non_negative(r, path + ".drag", p.drag);
+    p.drag = r.key_number(v, path + ".drag");
     drag_given = true;
   }
   if (auto v = n["rot_drag"]) {
-    p.rot_drag = r.number(v, path + ".rot_drag");
-    non_negative(r, path + ".rot_drag", p.rot_drag);
+    p.rot_drag = r.key_number(v, path + ".rot_drag");
     rot_given = true;
   }
-  if (auto v = n["inertia"]) {
-    p.inertia = r.vec<3>(v, path + ".inertia", false, "I_x, I_y, I_z in kg·m²");
-    positive<3>(r, path + ".inertia", p.inertia);
-  }
-  if (auto v = n["gravity"]) {
-    p.gravity = r.number(v, path + ".gravity");
-    non_negative(r, path + ".gravity", p.gravity);
-  }
+  if (auto v = n["inertia"]) p.inertia = r.key_vec<3>(v, path + ".inertia");
+  if (auto v = n["gravity"]) p.gravity = r.key_number(v, path + ".gravity");
   return rot_given;
 }
 
 void read_vehicle(const Reader& r, const YAML::Node& n, Scenario& sc) {
-  r.check_keys(n, "vehicle", {"mass", "drag", "rot_drag", "inertia", "gravity", "coupling"});
+  r.check_section(n, "vehicle");
   bool drag_given = false;
   const bool rot_given = read_vehicle_params(r, n, "vehicle", sc.vehicle, drag_given);
   if (!rot_given) sc.vehicle.rot_drag = sc.vehicle.drag;  // SPEC §2: rot_drag follows drag
   if (auto v = n["coupling"]) {
-    const std::string c = r.string(v, "vehicle.coupling");
-    if (c == "attitude") {
-      sc.coupling = Coupling::kAttitude;
-    } else if (c == "none") {
-      sc.coupling = Coupling::kNone;
-    } else {
-      r.fail("vehicle.coupling", fmt::format("unknown coupling '{}' (allowed: attitude, none)", c));
-    }
+    const std::string c = r.key_word(v, "vehicle.coupling");
+    sc.coupling = c == "attitude" ? Coupling::kAttitude : Coupling::kNone;
   }
 }
 
 void read_initial_state(const Reader& r, const YAML::Node& n, Scenario& sc) {
-  r.check_keys(n, "initial_state", {"position", "velocity", "attitude", "rates"});
+  r.check_section(n, "initial_state");
   InitialState& s = sc.initial_state;
-  if (auto v = n["position"])
-    s.position = r.vec<3>(v, "initial_state.position", false, "x, y, z in m");
-  if (auto v = n["velocity"]) s.velocity = r.vec<3>(v, "initial_state.velocity", false, "m/s");
-  if (auto v = n["attitude"]) {
-    s.attitude = r.vec<3>(v, "initial_state.attitude", false, "phi, theta, psi in rad");
-  }
-  if (auto v = n["rates"]) s.rates = r.vec<3>(v, "initial_state.rates", false, "rad/s");
+  if (auto v = n["position"]) s.position = r.key_vec<3>(v, "initial_state.position");
+  if (auto v = n["velocity"]) s.velocity = r.key_vec<3>(v, "initial_state.velocity");
+  if (auto v = n["attitude"]) s.attitude = r.key_vec<3>(v, "initial_state.attitude");
+  if (auto v = n["rates"]) s.rates = r.key_vec<3>(v, "initial_state.rates");
 }
 
 void read_yaw(const Reader& r, const YAML::Node& n, YawParams& y) {
   const std::string path = "reference.yaw";
   r.require_map(n, path);
   if (auto t = n["type"]) {
-    const std::string type = r.string(t, path + ".type");
+    const std::string type = r.key_word(t, path + ".type");
     YawParams fresh;
-    if (type == "constant") {
-      fresh.type = YawType::kConstant;
-    } else if (type == "sine") {
-      fresh.type = YawType::kSine;
-    } else {
-      r.fail(path + ".type", fmt::format("unknown yaw type '{}' (allowed: constant, sine)", type));
-    }
+    fresh.type = type == "constant" ? YawType::kConstant : YawType::kSine;
     if (fresh.type != y.type) y = fresh;  // SPEC §9: a new type starts from its defaults
   }
+  // The keys of each yaw type: the schema's `when: reference.yaw.type`.
   if (y.type == YawType::kConstant) {
-    r.check_keys(n, path, {"type", "value"}, " for yaw type constant");
-    if (auto v = n["value"]) y.value = r.number(v, path + ".value");
+    r.check_section(n, path, "constant", " for yaw type constant");
+    if (auto v = n["value"]) y.value = r.key_number(v, path + ".value");
   } else {
-    r.check_keys(n, path, {"type", "offset", "amplitude", "omega"}, " for yaw type sine");
-    if (auto v = n["offset"]) y.offset = r.number(v, path + ".offset");
-    if (auto v = n["amplitude"]) y.amplitude = r.number(v, path + ".amplitude");
-    if (auto v = n["omega"]) y.omega = r.number(v, path + ".omega");
+    r.check_section(n, path, "sine", " for yaw type sine");
+    if (auto v = n["offset"]) y.offset = r.key_number(v, path + ".offset");
+    if (auto v = n["amplitude"]) y.amplitude = r.key_number(v, path + ".amplitude");
+    if (auto v = n["omega"]) y.omega = r.key_number(v, path + ".omega");
   }
 }
 
@@ -122,49 +98,33 @@ void read_reference(const Reader& r, const YAML::Node& n, Scenario& sc) {
   r.require_map(n, path);
   ReferenceParams& ref = sc.reference;
   if (auto t = n["type"]) {
-    const std::string type = r.string(t, path + ".type");
+    const std::string type = r.key_word(t, path + ".type");
     ReferenceParams fresh;
-    if (type == "helix") {
-      fresh.type = ReferenceType::kHelix;
-    } else if (type == "lemniscate") {
-      fresh.type = ReferenceType::kLemniscate;
-    } else if (type == "setpoint") {
-      fresh.type = ReferenceType::kSetpoint;
-    } else {
-      r.fail(
-          path + ".type",
-          fmt::format("unknown reference type '{}' (allowed: helix, lemniscate, setpoint)", type));
-    }
+    fresh.type = type == "helix"        ? ReferenceType::kHelix
+                 : type == "lemniscate" ? ReferenceType::kLemniscate
+                                        : ReferenceType::kSetpoint;
     if (fresh.type != ref.type) ref = fresh;
   }
+  // The keys of each reference type: the schema's `when: reference.type`.
   switch (ref.type) {
     case ReferenceType::kHelix:
-      r.check_keys(n, path, {"type", "center", "radius", "omega", "z0", "climb_rate", "yaw"},
-                   " for reference type helix");
-      if (auto v = n["radius"]) {
-        ref.radius = r.number(v, path + ".radius");
-        non_negative(r, path + ".radius", ref.radius);
-      }
-      if (auto v = n["climb_rate"]) ref.climb_rate = r.number(v, path + ".climb_rate");
+      r.check_section(n, path, "helix", " for reference type helix");
+      if (auto v = n["radius"]) ref.radius = r.key_number(v, path + ".radius");
+      if (auto v = n["climb_rate"]) ref.climb_rate = r.key_number(v, path + ".climb_rate");
       break;
     case ReferenceType::kLemniscate:
-      r.check_keys(n, path, {"type", "center", "amplitude", "omega", "z0", "yaw"},
-                   " for reference type lemniscate");
-      if (auto v = n["amplitude"]) {
-        ref.amplitude = r.number(v, path + ".amplitude");
-        non_negative(r, path + ".amplitude", ref.amplitude);
-      }
+      r.check_section(n, path, "lemniscate", " for reference type lemniscate");
+      if (auto v = n["amplitude"]) ref.amplitude = r.key_number(v, path + ".amplitude");
       break;
     case ReferenceType::kSetpoint:
-      r.check_keys(n, path, {"type", "position", "yaw"}, " for reference type setpoint");
-      if (auto v = n["position"])
-        ref.position = r.vec<3>(v, path + ".position", false, "x, y, z in m");
+      r.check_section(n, path, "setpoint", " for reference type setpoint");
+      if (auto v = n["position"]) ref.position = r.key_vec<3>(v, path + ".position");
       break;
   }
   if (ref.type != ReferenceType::kSetpoint) {
-    if (auto v = n["center"]) ref.center = r.vec<2>(v, path + ".center", false, "c_x, c_y in m");
-    if (auto v = n["omega"]) ref.omega = r.number(v, path + ".omega");
-    if (auto v = n["z0"]) ref.z0 = r.number(v, path + ".z0");
+    if (auto v = n["center"]) ref.center = r.key_vec<2>(v, path + ".center");
+    if (auto v = n["omega"]) ref.omega = r.key_number(v, path + ".omega");
+    if (auto v = n["z0"]) ref.z0 = r.key_number(v, path + ".z0");
   }
   if (auto v = n["yaw"]) read_yaw(r, v, ref.yaw);
 }
@@ -179,21 +139,25 @@ void read_disturbance(const Reader& r, const YAML::Node& n, Scenario& sc) {
     const YAML::Node t = n[i];
     const std::string path = fmt::format("disturbance[{}]", i);
     r.require_map(t, path);
-    if (!t["type"]) r.fail(path + ".type", "missing (allowed: sine, step)");
-    const std::string type = r.string(t["type"], path + ".type");
+    if (!t["type"]) {
+      r.fail(path + ".type",
+             fmt::format("missing (allowed: {})", Reader::info("disturbance[i].type").allowed));
+    }
+    const std::string type = r.key_word(t["type"], path + ".type");
     DisturbanceTerm term;
+    // The keys of each term type: the schema's `when: disturbance[i].type`.
     if (type == "sine") {
       term.type = DisturbanceType::kSine;
-      r.check_keys(t, path, {"type", "amplitude", "omega", "phase", "offset"}, " for a sine term");
-      if (auto v = t["amplitude"]) term.amplitude = r.axes(v, path + ".amplitude");
-      if (auto v = t["omega"]) term.omega = r.axes(v, path + ".omega");
-      if (auto v = t["phase"]) term.phase = r.axes(v, path + ".phase");
-      if (auto v = t["offset"]) term.offset = r.axes(v, path + ".offset");
-    } else if (type == "step") {
+      r.check_section(t, path, "sine", " for a sine term");
+      if (auto v = t["amplitude"]) term.amplitude = r.key_vec<6>(v, path + ".amplitude");
+      if (auto v = t["omega"]) term.omega = r.key_vec<6>(v, path + ".omega");
+      if (auto v = t["phase"]) term.phase = r.key_vec<6>(v, path + ".phase");
+      if (auto v = t["offset"]) term.offset = r.key_vec<6>(v, path + ".offset");
+    } else {
       term.type = DisturbanceType::kStep;
-      r.check_keys(t, path, {"type", "offset", "t_on", "t_off"}, " for a step term");
-      if (auto v = t["offset"]) term.offset = r.axes(v, path + ".offset");
-      if (auto v = t["t_on"]) term.t_on = r.axes(v, path + ".t_on");
+      r.check_section(t, path, "step", " for a step term");
+      if (auto v = t["offset"]) term.offset = r.key_vec<6>(v, path + ".offset");
+      if (auto v = t["t_on"]) term.t_on = r.key_vec<6>(v, path + ".t_on");
       if (auto v = t["t_off"]; v && !v.IsNull()) {
         if (v.IsSequence() && v.size() == 6) {
           // Per axis: a number, or null for "never off".
@@ -203,7 +167,7 @@ void read_disturbance(const Reader& r, const YAML::Node& n, Scenario& sc) {
                               : r.number(v[a], fmt::format("{}.t_off[{}]", path, a));
           }
         } else {
-          term.t_off = r.axes(v, path + ".t_off");
+          term.t_off = r.key_vec<6>(v, path + ".t_off");
         }
         for (int a = 0; a < 6; ++a) {
           if (!(term.t_off[a] > term.t_on[a])) {
@@ -213,9 +177,6 @@ void read_disturbance(const Reader& r, const YAML::Node& n, Scenario& sc) {
           }
         }
       }
-    } else {
-      r.fail(path + ".type",
-             fmt::format("unknown disturbance type '{}' (allowed: sine, step)", type));
     }
     sc.disturbance.push_back(term);
   }
@@ -223,55 +184,16 @@ void read_disturbance(const Reader& r, const YAML::Node& n, Scenario& sc) {
 
 void read_controller(const Reader& r, const YAML::Node& n, Scenario& sc, bool& floor_given) {
   const std::string path = "controller";
-  r.check_keys(n, path,
-               {"type",
-                "model",
-                "alpha1",
-                "beta1",
-                "beta2",
-                "beta3",
-                "omega1",
-                "gamma1",
-                "chi",
-                "epsilon",
-                "lambda1_init",
-                "mu",
-                "adaptation",
-                "lambda1_min",
-                "eta",
-                "switching_form",
-                "command_filter",
-                "thrust_floor",
-                "max_tilt",
-                "lambda1",
-                "lambda2",
-                "k",
-                "boundary_layer",
-                "kp",
-                "ki",
-                "kd"});
+  r.check_section(n, path);
   ControllerParams& c = sc.controller;
   if (auto v = n["type"]) {
-    const std::string t = r.string(v, path + ".type");
-    if (t == "astsmc") {
-      c.type = ControllerType::kAstsmc;
-    } else if (t == "stsmc") {
-      c.type = ControllerType::kStsmc;
-    } else if (t == "smc") {
-      c.type = ControllerType::kSmc;
-    } else if (t == "pid") {
-      c.type = ControllerType::kPid;
-    } else {
-      r.fail(path + ".type",
-             fmt::format("unknown controller type '{}' (allowed: astsmc, stsmc, smc, pid)", t));
-    }
+    const std::string t = r.key_word(v, path + ".type");
+    c.type = t == "astsmc"  ? ControllerType::kAstsmc
+             : t == "stsmc" ? ControllerType::kStsmc
+             : t == "smc"   ? ControllerType::kSmc
+                            : ControllerType::kPid;
   }
-  if (auto v = n["alpha1"]) {
-    c.alpha1 = r.number(v, path + ".alpha1");
-    if (!(c.alpha1 > 0.0 && c.alpha1 < 1.0)) {
-      r.fail(path + ".alpha1", fmt::format("must lie in (0, 1) (eq. 9), got {}", c.alpha1));
-    }
-  }
+  if (auto v = n["alpha1"]) c.alpha1 = r.key_number(v, path + ".alpha1");
   struct Gain {
     std::string_view key;
     Vec6* value;
@@ -297,56 +219,31 @@ void read_controller(const Reader& r, const YAML::Node& n, Scenario& sc, bool& f
   for (const Gain& g : gains) {
     if (auto v = n[std::string(g.key)]) {
       const std::string key = Reader::sub(path, g.key);
-      *g.value = r.axes(v, key);
-      non_negative(r, key, *g.value);
+      *g.value = r.key_vec<6>(v, key);
     }
   }
   if (auto v = n["adaptation"]) {
-    const std::string a = r.string(v, path + ".adaptation");
-    if (a == "paper") {
-      c.adaptation = Adaptation::kPaper;
-    } else if (a == "shtessel") {
-      c.adaptation = Adaptation::kShtessel;
-    } else {
-      r.fail(path + ".adaptation",
-             fmt::format("unknown adaptation '{}' (allowed: paper, shtessel)", a));
-    }
+    const std::string a = r.key_word(v, path + ".adaptation");
+    c.adaptation = a == "paper" ? Adaptation::kPaper : Adaptation::kShtessel;
   }
   if (auto v = n["switching_form"]) {
-    const std::string f = r.string(v, path + ".switching_form");
-    if (f == "integral") {
-      c.switching_form = SwitchingForm::kIntegral;
-    } else if (f == "literal") {
-      c.switching_form = SwitchingForm::kLiteral;
-    } else {
-      r.fail(path + ".switching_form",
-             fmt::format("unknown switching form '{}' (allowed: integral, literal)", f));
-    }
+    const std::string f = r.key_word(v, path + ".switching_form");
+    c.switching_form = f == "integral" ? SwitchingForm::kIntegral : SwitchingForm::kLiteral;
   }
   if (auto f = n["command_filter"]) {
     const std::string fp = path + ".command_filter";
-    r.check_keys(f, fp, {"omega_n", "zeta"});
-    if (auto v = f["omega_n"]) {
-      c.command_filter.omega_n = r.number(v, fp + ".omega_n");
-      positive(r, fp + ".omega_n", c.command_filter.omega_n);
-    }
-    if (auto v = f["zeta"]) {
-      c.command_filter.zeta = r.number(v, fp + ".zeta");
-      positive(r, fp + ".zeta", c.command_filter.zeta);
-    }
+    r.check_section(f, fp);
+    if (auto v = f["omega_n"]) c.command_filter.omega_n = r.key_number(v, fp + ".omega_n");
+    if (auto v = f["zeta"]) c.command_filter.zeta = r.key_number(v, fp + ".zeta");
   }
   floor_given = false;
   if (auto v = n["thrust_floor"]; v && !v.IsNull()) {
-    c.thrust_floor = r.number(v, path + ".thrust_floor");
-    positive(r, path + ".thrust_floor", c.thrust_floor);
+    c.thrust_floor = r.key_number(v, path + ".thrust_floor");
     floor_given = true;
   }
   c.max_tilt = 0.0;
   if (auto v = n["max_tilt"]; v && !v.IsNull()) {
-    c.max_tilt = r.number(v, path + ".max_tilt");
-    if (!(c.max_tilt > 0.0 && c.max_tilt <= std::numbers::pi / 2)) {
-      r.fail(path + ".max_tilt", fmt::format("must lie in (0, pi/2] rad, got {}", c.max_tilt));
-    }
+    c.max_tilt = r.key_number(v, path + ".max_tilt");
   }
 }
 
@@ -356,7 +253,7 @@ void read_model(const Reader& r, const YAML::Node& n, Scenario& sc) {
   VehicleParams& m = sc.controller.model;
   m = sc.vehicle;
   if (!n) return;
-  r.check_keys(n, "controller.model", {"mass", "drag", "rot_drag", "inertia", "gravity"});
+  r.check_section(n, "controller.model");
   bool drag_given = false;
   const bool rot_given = read_vehicle_params(r, n, "controller.model", m, drag_given);
   if (drag_given && !rot_given) m.rot_drag = m.drag;
@@ -505,6 +402,16 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
       if (dot == std::string_view::npos) break;
       rest = rest.substr(dot + 1);
     }
+    // SPEC §9: unknown keys are an error; a --set path must be a key (or section) of the
+    // schema. List elements cannot be addressed (`disturbance[0]…` is no key here).
+    if (key.find('[') != std::string::npos || find_key(key) == nullptr) {
+      const std::string near = nearest_key(
+          key, [](const KeyInfo& k) { return k.path.find('[') == std::string_view::npos; });
+      throw InputError(fmt::format("{} ({})", source, o.starts_with("--") ? o : "--set " + o), key,
+                       near.empty()
+                           ? std::string("unknown key (quadtwist show --keys lists every key)")
+                           : fmt::format("unknown key (did you mean '{}'?)", near));
+    }
     // The same caps as for a file (duplicate keys, node count, depth) before merging.
     std::size_t budget = 100000;
     check_duplicates(v, key, "--set " + o, budget,
@@ -559,20 +466,11 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
 
   const Reader r(source, set_keys);
   Scenario sc;
-  r.check_keys(root, "",
-               {"name", "description", "duration", "sample_time", "substeps", "vehicle",
-                "initial_state", "reference", "disturbance", "controller", "metrics", "output",
-                "seed", "wind", "actuators", "sensors"});
+  r.check_section(root, "");
   if (auto v = root["name"]) sc.name = r.string(v, "name");
   if (auto v = root["description"]) sc.description = r.string(v, "description");
-  if (auto v = root["duration"]) {
-    sc.duration = r.number(v, "duration");
-    positive(r, "duration", sc.duration);
-  }
-  if (auto v = root["sample_time"]) {
-    sc.sample_time = r.number(v, "sample_time");
-    positive(r, "sample_time", sc.sample_time);
-  }
+  if (auto v = root["duration"]) sc.duration = r.key_number(v, "duration");
+  if (auto v = root["sample_time"]) sc.sample_time = r.key_number(v, "sample_time");
   if (sc.duration / sc.sample_time > 1e10) {
     r.fail_related("duration", {"duration", "sample_time"},
                    fmt::format("{} / {} is more than 1e10 samples", sc.duration, sc.sample_time));
@@ -581,7 +479,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
     r.fail_related("duration", {"duration", "sample_time"},
                    fmt::format("gives no sample: round({} / {}) = 0", sc.duration, sc.sample_time));
   }
-  if (auto v = root["substeps"]) sc.substeps = r.positive_int(v, "substeps");
+  if (auto v = root["substeps"]) sc.substeps = r.key_int(v, "substeps");
   if (static_cast<double>(sc.samples()) * static_cast<double>(sc.substeps) > 1e10) {
     r.fail_related("substeps", {"substeps", "duration", "sample_time"},
                    fmt::format("{} samples × {} substeps is more than 1e10 RK4 steps", sc.samples(),
@@ -609,23 +507,18 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
     }
   }
   if (auto m = root["metrics"]) {
-    r.check_keys(m, "metrics", {"steady_after", "settle_band", "hf_cutoff"});
-    if (auto v = m["hf_cutoff"]) {
-      sc.metrics.hf_cutoff = r.number(v, "metrics.hf_cutoff");
-      positive(r, "metrics.hf_cutoff", sc.metrics.hf_cutoff);
-    }
+    r.check_section(m, "metrics");
+    if (auto v = m["hf_cutoff"]) sc.metrics.hf_cutoff = r.key_number(v, "metrics.hf_cutoff");
     if (auto v = m["steady_after"]) {
-      sc.metrics.steady_after = r.number(v, "metrics.steady_after");
-      non_negative(r, "metrics.steady_after", sc.metrics.steady_after);
+      sc.metrics.steady_after = r.key_number(v, "metrics.steady_after");
     }
     if (auto v = m["settle_band"]) {
-      sc.metrics.settle_band = r.number(v, "metrics.settle_band");
-      positive(r, "metrics.settle_band", sc.metrics.settle_band);
+      sc.metrics.settle_band = r.key_number(v, "metrics.settle_band");
     }
   }
   if (auto o = root["output"]) {
-    r.check_keys(o, "output", {"decimation"});
-    if (auto v = o["decimation"]) sc.decimation = r.positive_int(v, "output.decimation");
+    r.check_section(o, "output");
+    if (auto v = o["decimation"]) sc.decimation = r.key_int(v, "output.decimation");
   }
   // The realistic world (SPEC §6.1, §12, §13, §14).
   if (auto v = root["seed"]) read_seed(r, v, sc);

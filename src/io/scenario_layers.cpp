@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace quadtwist::detail {
 
@@ -14,29 +15,16 @@ std::string list3(const Vec3& v) {
 }
 std::string opt(const std::optional<double>& v) { return v ? num(*v) : std::string("null"); }
 
-/// A number that must be ≥ 0 (`strict`: > 0).
-double read_nonneg(const Reader& r, const YAML::Node& n, const std::string& key, bool strict) {
-  const double v = r.number(n, key);
-  if (strict) {
-    positive(r, key, v);
-  } else {
-    non_negative(r, key, v);
-  }
-  return v;
-}
-
-/// One word of `allowed` (YAML text → enum value), or a failure naming them all.
+/// The enum value of one word of the schema's enum key `key` (YAML text → enum value); an
+/// unknown word fails naming the schema's words.
 template <class E>
-E read_enum(const Reader& r, const YAML::Node& n, const std::string& key, const char* what,
-            std::initializer_list<std::pair<const char*, E>> allowed) {
-  const std::string w = r.string(n, key);
-  std::string names;
-  for (const auto& [name, value] : allowed) {
+E read_enum(const Reader& r, const YAML::Node& n, const std::string& key,
+            std::initializer_list<std::pair<const char*, E>> values) {
+  const std::string w = r.key_word(n, key);
+  for (const auto& [name, value] : values) {
     if (w == name) return value;
-    if (!names.empty()) names.append(", ");
-    names.append(name);
   }
-  r.fail(key, fmt::format("unknown {} '{}' (allowed: {})", what, w, names));
+  throw std::logic_error(fmt::format("{}: the schema's word '{}' has no value", key, w));
 }
 
 }  // namespace
@@ -60,9 +48,9 @@ void read_seed(const Reader& r, const YAML::Node& n, Scenario& sc) {
 }
 
 void read_wind(const Reader& r, const YAML::Node& n, Scenario& sc) {
-  r.check_keys(n, "wind", {"mean", "gusts", "turbulence"});
+  r.check_section(n, "wind");
   WindParams& w = sc.wind;
-  if (auto v = n["mean"]) w.mean = r.vec<3>(v, "wind.mean", false, "x, y, z in m/s");
+  if (auto v = n["mean"]) w.mean = r.key_vec<3>(v, "wind.mean");
   if (auto g = n["gusts"]) {
     w.gusts.clear();  // SPEC §9: lists replace
     if (!g.IsNull()) {
@@ -72,73 +60,65 @@ void read_wind(const Reader& r, const YAML::Node& n, Scenario& sc) {
       for (std::size_t i = 0; i < g.size(); ++i) {
         const std::string path = fmt::format("wind.gusts[{}]", i);
         const YAML::Node e = g[i];
-        r.check_keys(e, path, {"t_start", "rise", "hold", "fall", "amplitude"});
+        r.check_section(e, path);
         GustParams gp;
-        if (auto v = e["t_start"]) gp.t_start = r.number(v, path + ".t_start");
-        if (auto v = e["rise"]) gp.rise = read_nonneg(r, v, path + ".rise", true);
-        if (auto v = e["hold"]) gp.hold = read_nonneg(r, v, path + ".hold", false);
-        if (auto v = e["fall"]) gp.fall = read_nonneg(r, v, path + ".fall", true);
-        if (auto v = e["amplitude"]) {
-          gp.amplitude = r.vec<3>(v, path + ".amplitude", false, "x, y, z in m/s");
-        }
+        if (auto v = e["t_start"]) gp.t_start = r.key_number(v, path + ".t_start");
+        if (auto v = e["rise"]) gp.rise = r.key_number(v, path + ".rise");
+        if (auto v = e["hold"]) gp.hold = r.key_number(v, path + ".hold");
+        if (auto v = e["fall"]) gp.fall = r.key_number(v, path + ".fall");
+        if (auto v = e["amplitude"]) gp.amplitude = r.key_vec<3>(v, path + ".amplitude");
         w.gusts.push_back(gp);
       }
     }
   }
   if (auto t = n["turbulence"]) {
     const std::string path = "wind.turbulence";
-    r.check_keys(t, path, {"model", "w20", "altitude", "airspeed", "heading"});
+    r.check_section(t, path);
     TurbulenceParams& tp = w.turbulence;
     if (auto v = t["model"]) {
       tp.model = read_enum<TurbulenceModel>(
-          r, v, path + ".model", "turbulence model",
+          r, v, path + ".model",
           {{"none", TurbulenceModel::kNone}, {"dryden", TurbulenceModel::kDryden}});
     }
-    if (auto v = t["w20"]) tp.w20 = read_nonneg(r, v, path + ".w20", false);
-    if (auto v = t["altitude"]) tp.altitude = read_nonneg(r, v, path + ".altitude", false);
+    if (auto v = t["w20"]) tp.w20 = r.key_number(v, path + ".w20");
+    if (auto v = t["altitude"]) tp.altitude = r.key_number(v, path + ".altitude");
     if (auto v = t["airspeed"]) {
       tp.airspeed.reset();
-      if (!v.IsNull()) tp.airspeed = read_nonneg(r, v, path + ".airspeed", true);
+      if (!v.IsNull()) tp.airspeed = r.key_number(v, path + ".airspeed");
     }
     if (auto v = t["heading"]) {
       tp.heading.reset();
-      if (!v.IsNull()) tp.heading = r.number(v, path + ".heading");
+      if (!v.IsNull()) tp.heading = r.key_number(v, path + ".heading");
     }
   }
 }
 
 void read_actuators(const Reader& r, const YAML::Node& n, Scenario& sc) {
   const std::string path = "actuators";
-  r.check_keys(n, path,
-               {"model", "layout", "arm", "thrust_coefficient", "yaw_coefficient", "speed_min",
-                "speed_max", "time_constant", "allocation"});
+  r.check_section(n, path);
   ActuatorParams& a = sc.actuators;
   if (auto v = n["model"]) {
     a.model = read_enum<ActuatorModel>(
-        r, v, path + ".model", "actuator model",
+        r, v, path + ".model",
         {{"ideal", ActuatorModel::kIdeal}, {"rotors", ActuatorModel::kRotors}});
   }
   if (auto v = n["layout"]) {
-    a.layout = read_enum<RotorLayout>(r, v, path + ".layout", "rotor layout",
+    a.layout = read_enum<RotorLayout>(r, v, path + ".layout",
                                       {{"x", RotorLayout::kX}, {"plus", RotorLayout::kPlus}});
   }
   if (auto v = n["allocation"]) {
     a.allocation = read_enum<AllocationMethod>(
-        r, v, path + ".allocation", "allocation",
+        r, v, path + ".allocation",
         {{"clip", AllocationMethod::kClip}, {"px4", AllocationMethod::kPx4}});
   }
-  if (auto v = n["arm"]) a.arm = read_nonneg(r, v, path + ".arm", true);
+  if (auto v = n["arm"]) a.arm = r.key_number(v, path + ".arm");
   if (auto v = n["thrust_coefficient"]) {
-    a.thrust_coefficient = read_nonneg(r, v, path + ".thrust_coefficient", true);
+    a.thrust_coefficient = r.key_number(v, path + ".thrust_coefficient");
   }
-  if (auto v = n["yaw_coefficient"]) {
-    a.yaw_coefficient = read_nonneg(r, v, path + ".yaw_coefficient", true);
-  }
-  if (auto v = n["speed_min"]) a.speed_min = read_nonneg(r, v, path + ".speed_min", false);
-  if (auto v = n["speed_max"]) a.speed_max = read_nonneg(r, v, path + ".speed_max", true);
-  if (auto v = n["time_constant"]) {
-    a.time_constant = read_nonneg(r, v, path + ".time_constant", false);
-  }
+  if (auto v = n["yaw_coefficient"]) a.yaw_coefficient = r.key_number(v, path + ".yaw_coefficient");
+  if (auto v = n["speed_min"]) a.speed_min = r.key_number(v, path + ".speed_min");
+  if (auto v = n["speed_max"]) a.speed_max = r.key_number(v, path + ".speed_max");
+  if (auto v = n["time_constant"]) a.time_constant = r.key_number(v, path + ".time_constant");
   if (!(a.speed_max > a.speed_min)) {
     r.fail_related(
         path + ".speed_max", {path + ".speed_max", path + ".speed_min"},
@@ -148,12 +128,11 @@ void read_actuators(const Reader& r, const YAML::Node& n, Scenario& sc) {
 
 void read_sensors(const Reader& r, const YAML::Node& n, Scenario& sc) {
   const std::string path = "sensors";
-  r.check_keys(n, path, {"model", "position", "velocity", "attitude", "rates"});
+  r.check_section(n, path);
   SensorParams& s = sc.sensors;
   if (auto v = n["model"]) {
-    s.model =
-        read_enum<SensorModel>(r, v, path + ".model", "sensor model",
-                               {{"ideal", SensorModel::kIdeal}, {"noisy", SensorModel::kNoisy}});
+    s.model = read_enum<SensorModel>(
+        r, v, path + ".model", {{"ideal", SensorModel::kIdeal}, {"noisy", SensorModel::kNoisy}});
   }
   struct Ch {
     const char* name;
@@ -164,11 +143,11 @@ void read_sensors(const Reader& r, const YAML::Node& n, Scenario& sc) {
     const YAML::Node c = n[ch.name];
     if (!c) continue;
     const std::string cp = Reader::sub(path, ch.name);
-    r.check_keys(c, cp, {"std", "bias", "rate", "delay"});
-    if (auto v = c["std"]) ch.c->std = read_nonneg(r, v, cp + ".std", false);
-    if (auto v = c["bias"]) ch.c->bias = read_nonneg(r, v, cp + ".bias", false);
-    if (auto v = c["rate"]) ch.c->rate = read_nonneg(r, v, cp + ".rate", true);
-    if (auto v = c["delay"]) ch.c->delay = read_nonneg(r, v, cp + ".delay", false);
+    r.check_section(c, cp);
+    if (auto v = c["std"]) ch.c->std = r.key_number(v, cp + ".std");
+    if (auto v = c["bias"]) ch.c->bias = r.key_number(v, cp + ".bias");
+    if (auto v = c["rate"]) ch.c->rate = r.key_number(v, cp + ".rate");
+    if (auto v = c["delay"]) ch.c->delay = r.key_number(v, cp + ".delay");
   }
 }
 

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "quadtwist/io/scenario_io.hpp"
+#include "quadtwist/io/schema.hpp"
 
 namespace quadtwist::campaign {
 
@@ -104,8 +105,8 @@ struct Interval {
 /// (h = (n − 1)·p). NaN when empty.
 [[nodiscard]] double percentile_sorted(const std::vector<double>& sorted, double p) noexcept;
 
-/// The closest of `candidates` to `word` by edit distance ("" when none is close).
-[[nodiscard]] std::string nearest(const std::string& word,
-                                  const std::vector<std::string>& candidates);
+/// The closest of `candidates` to `word` by edit distance ("" when none is close); the
+/// schema's (quadtwist/io/schema.hpp), which also suggests scenario keys (nearest_key).
+using quadtwist::nearest;
 
 }  // namespace quadtwist::campaign
