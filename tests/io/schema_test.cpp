@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "quadtwist/campaign/campaign.hpp"
 #include "quadtwist/io/presets.hpp"
 #include "quadtwist/io/scenario_io.hpp"
 #include "test_util.hpp"
@@ -394,6 +395,47 @@ TEST(Schema, ShowKeysPrintsEveryKey) {
   EXPECT_EQ(md.out, keys_table("md"));
   EXPECT_EQ(test::run_cli("show").exit_code, 2);
   EXPECT_EQ(test::run_cli("show --keys --format html").exit_code, 2);
+}
+
+/// The reason campaign `vary: {PATH: DIST}` over the paper preset fails with ("" = accepted).
+std::string vary_error(const std::string& path, const std::string& dist = "{uniform: [0, 1]}") {
+  try {
+    (void)campaign::parse_campaign(
+        fmt::format("campaign: {{base: paper, flights: 2, vary: {{'{}': {}}}}}\n", path, dist),
+        "c.yaml", {}, false);
+    return "";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "campaign.vary." + path) << e.what();
+    return e.reason();
+  }
+}
+
+TEST(Schema, CampaignVaryResolvesPathsThroughTheSchema) {
+  // Every numeric key that the paper preset uses can vary, with its elements.
+  for (const KeyInfo& k : scenario_keys()) {
+    if (!is_numeric_key(k) || (k.exclusive && !k.when_values.starts_with("helix") &&
+                               !k.when_values.starts_with("constant"))) {
+      continue;
+    }
+    EXPECT_EQ(vary_error(std::string(k.path), "{choice: [1]}"), "") << k.path;
+    if (k.type == KeyType::kVector) {
+      EXPECT_EQ(vary_error(fmt::format("{}[{}]", k.path, k.size - 1), "{choice: [1]}"), "");
+      EXPECT_NE(vary_error(fmt::format("{}[{}]", k.path, k.size)).find("out of range"),
+                std::string::npos);
+    }
+  }
+  EXPECT_EQ(vary_error("vehicle.mas"),
+            "'vehicle.mas' is not a numeric scenario key (did you mean "
+            "'vehicle.mass'?)");
+  EXPECT_EQ(vary_error("controller.adaptation"),
+            "'controller.adaptation' is not numeric (it is one of paper, shtessel)");
+  EXPECT_EQ(vary_error("wind.gusts"), "'wind.gusts' is not numeric (it is a list)");
+  // Keys inside lists of maps (terms, gusts) cannot vary: the list is replaced as a whole.
+  EXPECT_NE(vary_error("wind.gusts[0].rise").find("KEY[i]"), std::string::npos);
+  EXPECT_EQ(vary_error("reference.amplitude"),
+            "'reference.amplitude' does not apply to the base scenario (only with "
+            "reference.type: lemniscate)");
+  EXPECT_NE(vary_error("seed").find("cannot be varied"), std::string::npos);
 }
 
 // The doc-sync check: docs/scenario-reference.md holds the generated key table between its
