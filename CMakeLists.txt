@@ -20,6 +20,8 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(TBB REQUIRED)
+# Tuning (SPEC §16): NLopt (Debian libnlopt-cxx-dev; nlopt.hpp wraps the C library).
+find_package(NLopt REQUIRED CONFIG)
 
 add_library(quadtwist_warnings INTERFACE)
 target_compile_options(quadtwist_warnings INTERFACE -Wall -Wextra -Wpedantic)
@@ -54,6 +56,8 @@ add_library(quadtwist
   src/sensors/sensors.cpp
   src/metrics/named.cpp
   src/campaign/campaign.cpp
+  src/tune/tune.cpp
+  src/tune/optimize.cpp
 )
 add_library(quadtwist::quadtwist ALIAS quadtwist)
 target_include_directories(quadtwist PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -62,14 +66,15 @@ target_compile_features(quadtwist PUBLIC cxx_std_20)
 # Header-only or build-only dependencies stay out of the installed package's interface.
 target_link_libraries(quadtwist
   PUBLIC Eigen3::Eigen fmt::fmt
-  PRIVATE yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+  PRIVATE yaml-cpp NLopt::nlopt $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
           $<BUILD_INTERFACE:quadtwist_warnings>)
 target_compile_definitions(quadtwist PUBLIC QUADTWIST_VERSION="${PROJECT_VERSION}")
 # errno is never read: let sqrt inline (results are unchanged, IEEE sqrt is exact).
 target_compile_options(quadtwist PRIVATE -fno-math-errno)
 
 add_executable(quadtwist_cli app/main.cpp app/compare.cpp app/reproduce.cpp app/reproduce_realistic.cpp
-  app/campaign.cpp app/campaign_report.cpp app/reproduce_campaign.cpp)
+  app/campaign.cpp app/campaign_report.cpp app/reproduce_campaign.cpp
+  app/tune.cpp app/tune_report.cpp app/reproduce_tuned.cpp)
 set_target_properties(quadtwist_cli PROPERTIES OUTPUT_NAME quadtwist)
 # MPI campaigns (SPEC §15): when OpenMPI is found the one binary shares flights among the
 # ranks of `mpirun -np K quadtwist campaign ...`; without mpirun it runs as before.
@@ -128,6 +133,7 @@ include(CMakeFindDependencyMacro)
 find_dependency(Eigen3 3.4 NO_MODULE)
 find_dependency(fmt)
 find_dependency(yaml-cpp)
+find_dependency(NLopt)
 include("${CMAKE_CURRENT_LIST_DIR}/quadtwistTargets.cmake")
 ]=])
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/quadtwistConfigVersion.cmake

@@ -81,6 +81,8 @@ struct ReproduceArgs {
   bool full = false;
   /// Flights per controller of the claim-6 campaign.
   std::int64_t flights = 200;
+  /// Evaluations per controller of the "tuned against tuned" section (0 skips it).
+  std::int64_t tune_budget = 20;
 };
 
 /// Keeps the header and every `every`-th data row of each `dir/timeseries.csv` (atomic

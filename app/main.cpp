@@ -26,6 +26,7 @@
 #include "quadtwist/io/scenario_io.hpp"
 #include "quadtwist/io/schema.hpp"
 #include "quadtwist/sim/simulator.hpp"
+#include "tune.hpp"
 
 namespace fs = std::filesystem;
 using namespace quadtwist;
@@ -309,6 +310,11 @@ int main(int argc, char** argv) {
                    "flights per controller of the robustness campaign (claim 6)")
       ->check(CLI::Range(1, 1000000))
       ->default_val(200);
+  reproduce
+      ->add_option("--tune-budget", rep.tune_budget,
+                   "evaluations per controller of the tuned-against-tuned section (0 skips it)")
+      ->check(CLI::Range(0, 100000))
+      ->default_val(20);
   reproduce->add_flag("--full", rep.full,
                       "keep everything: full-rate time series, SVG figures and the figures' "
                       "data files (about 450 MB instead of about 15 MB)");
@@ -334,6 +340,25 @@ int main(int argc, char** argv) {
                      "continue an interrupted campaign in --out (finished flights are kept)");
   campaign->add_flag("--quiet,-q", camp.quiet, "no progress on stderr");
   campaign->add_flag("--no-plots", camp.no_plots, "do not draw figures");
+
+  TuneArgs tun;
+  std::string tune_controllers;
+  CLI::App* tune = app.add_subcommand(
+      "tune",
+      "tune gains with NLopt on a fixed set of flights; --controllers gives each the "
+      "same budget (docs/tuning.md)");
+  tune->add_option("FILE", tun.file, "tuning file (YAML)")->required();
+  tune->add_option("--out", tun.out, "output directory (default results/<file stem>)");
+  tune->add_option("--set", tun.sets, "override a key of the base scenario: KEY=VALUE")
+      ->type_name("KEY=VALUE");
+  tune->add_option("--controllers", tune_controllers,
+                   "tune each of these (comma-separated: astsmc,stsmc,smc,pid) with the same "
+                   "budget, then compare them");
+  tune->add_option("--jobs,-j", tun.jobs,
+                   "threads (default: all cores); results do not depend on it")
+      ->check(CLI::Range(0, 4096));
+  tune->add_flag("--quiet,-q", tun.quiet, "no progress on stderr");
+  tune->add_flag("--no-plots", tun.no_plots, "do not draw figures");
 
   CLI::App* list = app.add_subcommand("presets", "list the built-in presets");
   CLI::App* show = app.add_subcommand(
@@ -387,6 +412,13 @@ int main(int argc, char** argv) {
     }
     if (*reproduce) return cmd_reproduce(rep);
     if (*campaign) return cmd_campaign(camp);
+    if (*tune) {
+      std::stringstream ss(tune_controllers);
+      for (std::string item; std::getline(ss, item, ',');) {
+        if (!item.empty()) tun.controllers.push_back(item);
+      }
+      return cmd_tune(tun);
+    }
     if (*list) {
       for (const Preset& p : presets()) fmt::print("{:<16} {}\n", p.name, p.description);
       return kExitOk;

@@ -13,6 +13,7 @@
 #include "quadtwist/io/presets.hpp"
 #include "quadtwist/io/results.hpp"
 #include "reproduce_realistic.hpp"
+#include "tune.hpp"
 
 namespace quadtwist::app {
 
@@ -543,6 +544,9 @@ int cmd_reproduce(const ReproduceArgs& a) {
   // 7. The realistic world.
   const RealisticSection realistic = realistic_section(a, out);
   add(realistic.markdown);
+  // 8. Tuned against tuned (reproduce_tuned.cpp).
+  const TunedSection tuned = tuned_section(a, out);
+  add(tuned.markdown);
   // Thin the time series once every figure is drawn: the report, the metrics and the figures
   // saw every sample; the files keep every n-th row unless --full.
   std::vector<fs::path> series = realistic.series;
@@ -553,6 +557,7 @@ int cmd_reproduce(const ReproduceArgs& a) {
     series.push_back(out);
     series.push_back(out / "campaign" / "paper-law");
     series.push_back(out / "campaign" / "others");
+    series.push_back(out / "tuned" / "validation");
     saved += drop_figure_extras(series);
   }
   add("## Data\n\n");
@@ -578,6 +583,7 @@ int cmd_reproduce(const ReproduceArgs& a) {
   fmt::print("  claim 6 robust (campaign):             {} (dead band: {})\n", c6.verdict,
              c6.dead_band_verdict);
   for (const std::string& line : realistic.console) fmt::print("{}\n", line);
+  for (const std::string& line : tuned.console) fmt::print("{}\n", line);
   return kExitOk;
 }
 

@@ -458,6 +458,8 @@ Scenario flight_scenario(const Campaign& c, const FlightDraw& d, const std::stri
     }
   }
   std::vector<std::string> sets = c.sets;
+  if (const auto it = c.controller_sets.find(controller); it != c.controller_sets.end())
+    sets.insert(sets.end(), it->second.begin(), it->second.end());
   for (const auto& [key, vals] : full) {
     if (vector_key[key]) {
       std::string s = key + "=[";

@@ -17,6 +17,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,6 +55,9 @@ struct Campaign {
   std::string base_source;        ///< as error messages name it
   std::string base_text;          ///< the base scenario's own YAML text (sparse)
   std::vector<std::string> sets;  ///< --set, applied to the base
+  /// Further --set per controller, after `sets` and before the draws (set by `tune` to fly
+  /// tuned controllers on one campaign; empty from a campaign file).
+  std::map<std::string, std::vector<std::string>> controller_sets;
   std::string base_resolved;      ///< to_yaml of the base with the sets
   double duration = 0.0;          ///< of the base scenario [s]
   std::int64_t flights = 0;

@@ -1,0 +1,633 @@
+// quadtwist — the tuning file (SPEC §16) and the mapping of parameters to scenario keys.
+#include "quadtwist/tune/tune.hpp"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "../io/reader.hpp"
+#include "quadtwist/io/presets.hpp"
+#include "quadtwist/metrics/named.hpp"
+
+namespace quadtwist::tune {
+
+namespace fs = std::filesystem;
+using detail::describe_node;
+using detail::Reader;
+
+namespace {
+
+constexpr const char* kControllers[] = {"astsmc", "stsmc", "smc", "pid"};
+
+bool is_controller(const std::string& c) {
+  return std::find(std::begin(kControllers), std::end(kControllers), c) != std::end(kControllers);
+}
+
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& names) {
+  const std::string near = campaign::nearest(word, names);
+  return near.empty() ? std::string() : fmt::format(" (did you mean '{}'?)", near);
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// Numeric leaves of the resolved base (as the campaign's `vary` sees them).
+void flatten(const YAML::Node& n, const std::string& path, std::map<std::string, YAML::Node>& out) {
+  if (n.IsMap()) {
+    for (const auto& kv : n) {
+      const std::string key = kv.first.Scalar();
+      flatten(kv.second, path.empty() ? key : path + "." + key, out);
+    }
+    return;
+  }
+  if (n.IsSequence()) {
+    for (const auto& e : n) {
+      if (!e.IsScalar()) return;
+    }
+  }
+  out[path] = n;
+}
+
+bool numeric(const YAML::Node& n, double& v) {
+  if (!n.IsScalar()) return false;
+  try {
+    v = n.as<double>();
+    return std::isfinite(v);
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+}
+
+/// Parses `key`, `key[i]` or `key[a:b]` against the leaves; fills key, begin, end, base.
+Parameter resolve_path(const Reader& r, const std::string& path, const std::string& errkey,
+                       const std::map<std::string, YAML::Node>& leaves,
+                       const std::vector<std::string>& leaf_names) {
+  Parameter p;
+  p.path = path;
+  p.key = path;
+  bool indexed = false;
+  if (const auto br = path.find('['); br != std::string::npos) {
+    indexed = true;
+    p.key = path.substr(0, br);
+    const std::string idx = path.substr(br + 1);
+    auto small_int = [](const std::string& s, int& v) {
+      if (s.empty() || s.size() > 3 || s.find_first_not_of("0123456789") != std::string::npos)
+        return false;
+      v = std::stoi(s);
+      return true;
+    };
+    bool good = !idx.empty() && idx.back() == ']';
+    const std::string inner = good ? idx.substr(0, idx.size() - 1) : std::string();
+    if (good) {
+      if (const auto colon = inner.find(':'); colon != std::string::npos) {
+        good =
+            small_int(inner.substr(0, colon), p.begin) && small_int(inner.substr(colon + 1), p.end);
+      } else {
+        good = small_int(inner, p.begin);
+        p.end = p.begin + 1;
+      }
+    }
+    if (!good) {
+      r.fail(errkey,
+             "an element is addressed as KEY[i] and a slice as KEY[a:b] (end exclusive), with "
+             "small non-negative integers");
+    }
+  }
+  if (p.key == "seed") r.fail(errkey, "the scenario seed is not a tunable parameter");
+  const auto it = leaves.find(p.key);
+  if (it == leaves.end()) {
+    r.fail(errkey, fmt::format("'{}' is not a numeric scenario key{}", p.key,
+                               did_you_mean(p.key, leaf_names)));
+  }
+  const YAML::Node leaf = it->second;
+  double x = 0.0;
+  if (leaf.IsSequence()) {
+    p.is_vector = true;
+    for (std::size_t i = 0; i < leaf.size(); ++i) {
+      if (!numeric(leaf[i], x)) r.fail(errkey, fmt::format("'{}' is not numeric", p.key));
+      p.full_base.push_back(x);
+    }
+    const int n = static_cast<int>(p.full_base.size());
+    if (!indexed) {
+      r.fail(errkey, fmt::format("'{}' is a vector of {}: tune one element ('{}[0]') or a slice "
+                                 "sharing one value ('{}[0:{}]')",
+                                 p.key, n, p.key, p.key, n));
+    }
+    if (p.begin >= p.end) {
+      r.fail(errkey, fmt::format("empty slice [{}:{}] (the end is exclusive)", p.begin, p.end));
+    }
+    if (p.end > n) {
+      r.fail(errkey,
+             fmt::format("{} is out of range: '{}' has {} elements (0 … {})",
+                         p.end - p.begin == 1 ? fmt::format("element {}", p.begin)
+                                              : fmt::format("slice [{}:{}]", p.begin, p.end),
+                         p.key, n, n - 1));
+    }
+    p.base = p.full_base[static_cast<std::size_t>(p.begin)];
+  } else {
+    if (indexed) r.fail(errkey, fmt::format("'{}' is not a vector", p.key));
+    if (leaf.IsNull()) {
+      p.base = std::numeric_limits<double>::quiet_NaN();
+    } else if (numeric(leaf, x)) {
+      p.base = x;
+    } else {
+      r.fail(errkey, fmt::format("'{}' is not numeric (it is {})", p.key, describe_node(leaf)));
+    }
+  }
+  return p;
+}
+
+struct Context {
+  const Reader& r;
+  const Tuning& t;
+  std::map<std::string, YAML::Node> leaves;
+  std::vector<std::string> leaf_names;
+};
+
+/// Reads `path: [lo, hi]` or `path: {bounds: [lo, hi], log: true}`.
+void read_bounds(const Reader& r, const YAML::Node& v, const std::string& key, Parameter& p) {
+  // reset(), not operator=: assigning a yaml-cpp node that shares v's data would rewrite v.
+  YAML::Node b;
+  b.reset(v);
+  if (v.IsMap()) {
+    r.check_keys(v, key, {"bounds", "log"});
+    if (!v["bounds"]) r.fail(key + ".bounds", "missing (the range [lower, upper])");
+    b.reset(v["bounds"]);
+    if (auto l = v["log"]) {
+      if (!l.IsScalar() || (l.Scalar() != "true" && l.Scalar() != "false")) {
+        r.fail(key + ".log", fmt::format("expected true or false, got {}", describe_node(l)));
+      }
+      p.log = l.Scalar() == "true";
+    }
+  }
+  const std::string bkey = v.IsMap() ? key + ".bounds" : key;
+  if (!b.IsSequence() || b.size() != 2) {
+    r.fail(bkey, fmt::format("expected the bounds [lower, upper] (or {{bounds: [lower, upper], "
+                             "log: true}}), got {}",
+                             describe_node(b)));
+  }
+  p.lower = r.number(b[0], bkey + "[0]");
+  p.upper = r.number(b[1], bkey + "[1]");
+}
+
+/// Checks a parameter's bounds: lower < upper, positive in log scale, and each bound passes
+/// the scenario's own validation when substituted into the base (other parameters at base).
+void check_parameter(const Context& cx, const Parameter& p, const std::string& key,
+                     const std::string& controller) {
+  const Reader& r = cx.r;
+  if (!(p.lower < p.upper)) {
+    r.fail(key, fmt::format("the lower bound must be less than the upper, got [{}, {}]", p.lower,
+                            p.upper));
+  }
+  if (p.log && !(p.lower > 0.0)) {
+    r.fail(key, fmt::format("log scale needs positive bounds, got lower bound {}", p.lower));
+  }
+  ControllerTuning one{controller, {p}, ""};
+  for (const auto& [which, value] : {std::pair{"lower", p.lower}, std::pair{"upper", p.upper}}) {
+    std::vector<std::string> sets = cx.t.sets;
+    for (const std::string& s : parameter_sets(cx.t, one, {value})) sets.push_back(s);
+    sets.push_back("controller.type=" + controller);
+    try {
+      (void)parse_scenario(cx.t.base_text, cx.t.base_source, sets);
+    } catch (const InputError& e) {
+      r.fail(key, fmt::format("the {} bound {} is outside the valid range: {}: {}", which, value,
+                              e.key(), e.reason()));
+    }
+  }
+}
+
+void check_overlaps(const Reader& r, const std::vector<Parameter>& ps, const std::string& prefix,
+                    const std::vector<const FlightSet*>& sets) {
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const Parameter& a = ps[i];
+    const std::string key = prefix + "." + a.path;
+    for (std::size_t j = 0; j < i; ++j) {
+      const Parameter& b = ps[j];
+      if (a.key == b.key && (!a.is_vector || (a.begin < b.end && b.begin < a.end))) {
+        r.fail(key, fmt::format("overlaps '{}': each element is tuned at most once", b.path));
+      }
+    }
+    for (const FlightSet* s : sets) {
+      if (s->nominal) continue;
+      for (const campaign::VaryKey& v : s->campaign.vary) {
+        if (v.base_path != a.key) continue;
+        if (v.element < 0 || !a.is_vector || (v.element >= a.begin && v.element < a.end)) {
+          r.fail(key, fmt::format("'{}' is also drawn by the flight set's vary ('{}'): a tuned "
+                                  "key cannot be drawn",
+                                  a.path, v.path));
+        }
+      }
+    }
+  }
+}
+
+std::vector<Parameter> read_parameters(const Context& cx, const YAML::Node& n,
+                                       const std::string& prefix, const std::string& controller) {
+  const Reader& r = cx.r;
+  r.require_map(n, prefix);
+  if (n.size() == 0) r.fail(prefix, "no parameters (give at least one `KEY: [lower, upper]`)");
+  std::vector<Parameter> out;
+  for (const auto& kv : n) {
+    const std::string path = kv.first.Scalar();
+    const std::string key = prefix + "." + path;
+    Parameter p = resolve_path(r, path, key, cx.leaves, cx.leaf_names);
+    read_bounds(r, kv.second, key, p);
+    check_parameter(cx, p, key, controller);
+    out.push_back(p);
+  }
+  return out;
+}
+
+std::vector<Parameter> builtin_parameters(const Context& cx, const std::string& controller) {
+  std::vector<Parameter> out;
+  for (const auto& [path, b] : default_parameters(controller)) {
+    const std::string key = fmt::format("built-in parameters of {}: {}", controller, path);
+    Parameter p = resolve_path(cx.r, path, key, cx.leaves, cx.leaf_names);
+    p.lower = b.first;
+    p.upper = b.second;
+    p.log = true;
+    check_parameter(cx, p, key, controller);
+    out.push_back(p);
+  }
+  return out;
+}
+
+std::uint64_t read_seed(const Reader& r, const YAML::Node& v, const std::string& key) {
+  const std::string s = v.IsScalar() ? v.Scalar() : std::string();
+  if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos || s.size() > 20) {
+    r.fail(key, fmt::format("must be a non-negative integer, got {}", describe_node(v)));
+  }
+  try {
+    return std::stoull(s);
+  } catch (const std::exception&) {
+    r.fail(key, fmt::format("must be at most 2^64 - 1, got {}", s));
+  }
+}
+
+/// A campaign over the base: flights, seed, vary, success (SPEC §15 draws).
+FlightSet make_campaign(const Tuning& t, std::int64_t flights, std::uint64_t seed,
+                        const YAML::Node& vary, const YAML::Node& success,
+                        const std::string& prefix) {
+  YAML::Node root;
+  YAML::Node c = root["campaign"];
+  c["base"] = t.base;
+  c["flights"] = flights;
+  c["seed"] = std::to_string(seed);
+  c["controllers"].push_back(t.controller);
+  if (vary && vary.IsDefined() && !vary.IsNull()) c["vary"] = YAML::Clone(vary);
+  if (success && success.IsDefined() && !success.IsNull()) c["success"] = YAML::Clone(success);
+  YAML::Emitter em;
+  em << root;
+  FlightSet fs;
+  fs.nominal = false;
+  try {
+    fs.campaign = campaign::parse_campaign(em.c_str(), t.file, t.sets);
+  } catch (const InputError& e) {
+    std::string key = e.key();
+    if (key.starts_with("campaign.")) key = key.substr(9);
+    throw InputError(e.file(), prefix + "." + key, e.reason());
+  }
+  return fs;
+}
+
+}  // namespace
+
+double to_value(const Parameter& p, double y) noexcept {
+  if (!(y > 0.0)) return p.lower;
+  if (y >= 1.0) return p.upper;
+  const double x = p.log ? std::exp(std::log(p.lower) + y * (std::log(p.upper) - std::log(p.lower)))
+                         : p.lower + y * (p.upper - p.lower);
+  return std::clamp(x, p.lower, p.upper);
+}
+
+double to_unit(const Parameter& p, double x) noexcept {
+  if (std::isnan(x)) return 0.5;
+  if (x <= p.lower) return 0.0;
+  if (x >= p.upper) return 1.0;
+  return p.log ? (std::log(x) - std::log(p.lower)) / (std::log(p.upper) - std::log(p.lower))
+               : (x - p.lower) / (p.upper - p.lower);
+}
+
+const char* to_string(Aggregate a) noexcept {
+  switch (a) {
+    case Aggregate::kMean:
+      return "mean";
+    case Aggregate::kP95:
+      return "p95";
+    case Aggregate::kMax:
+      return "max";
+  }
+  return "mean";
+}
+
+double aggregate(Aggregate a, const std::vector<double>& v) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  switch (a) {
+    case Aggregate::kMean: {
+      double s = 0.0;
+      for (double x : v) s += x;  // flight order
+      return s / static_cast<double>(v.size());
+    }
+    case Aggregate::kP95: {
+      std::vector<double> s = v;
+      std::sort(s.begin(), s.end());
+      return campaign::percentile_sorted(s, 0.95);
+    }
+    case Aggregate::kMax:
+      return *std::max_element(v.begin(), v.end());
+  }
+  return v[0];
+}
+
+std::vector<std::string> Objective::part_names() const {
+  std::vector<std::string> out{metric};
+  for (const auto& [m, w] : plus) out.push_back(m);
+  return out;
+}
+
+const std::vector<std::string>& algorithm_names() {
+  static const std::vector<std::string> k = {"bobyqa", "neldermead", "cobyla",
+                                             "sbplx",  "crs2",       "isres"};
+  return k;
+}
+
+bool is_global(const std::string& a) { return a == "crs2" || a == "isres"; }
+
+std::vector<std::pair<std::string, std::pair<double, double>>> default_parameters(
+    const std::string& controller) {
+  if (controller == "astsmc") {
+    return {{"controller.beta1[0:3]", {0.1, 20}},
+            {"controller.beta2[0:3]", {0.1, 20}},
+            {"controller.mu[0:3]", {0.001, 0.5}}};
+  }
+  if (controller == "stsmc") {
+    return {{"controller.beta1[0:3]", {0.1, 20}},
+            {"controller.lambda1[0:3]", {0.1, 50}},
+            {"controller.lambda2[0:3]", {0.05, 50}}};
+  }
+  if (controller == "smc") {
+    return {{"controller.beta1[0:3]", {0.1, 20}},
+            {"controller.beta2[0:3]", {0.1, 20}},
+            {"controller.k[0:3]", {0.1, 50}}};
+  }
+  return {{"controller.kp[0:3]", {0.5, 50}},
+          {"controller.ki[0:3]", {0.01, 20}},
+          {"controller.kd[0:3]", {0.1, 20}}};
+}
+
+std::vector<std::string> parameter_sets(const Tuning& t, const ControllerTuning& ct,
+                                        const std::vector<double>& x) {
+  (void)t;
+  std::vector<std::pair<std::string, std::vector<double>>> vectors;  // first-appearance order
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k < ct.parameters.size(); ++k) {
+    const Parameter& p = ct.parameters[k];
+    if (!p.is_vector) {
+      out.push_back(fmt::format("{}={}", p.key, x[k]));
+      continue;
+    }
+    auto it = std::find_if(vectors.begin(), vectors.end(),
+                           [&](const auto& kv) { return kv.first == p.key; });
+    if (it == vectors.end()) {
+      vectors.emplace_back(p.key, p.full_base);
+      it = vectors.end() - 1;
+    }
+    for (int j = p.begin; j < p.end; ++j) it->second[static_cast<std::size_t>(j)] = x[k];
+  }
+  for (const auto& [key, vals] : vectors) {
+    std::string s = key + "=[";
+    for (std::size_t j = 0; j < vals.size(); ++j) s += fmt::format("{}{}", j ? ", " : "", vals[j]);
+    out.push_back(s + "]");
+  }
+  return out;
+}
+
+std::vector<double> base_values(const ControllerTuning& ct) {
+  std::vector<double> x;
+  for (const Parameter& p : ct.parameters) {
+    x.push_back(std::isnan(p.base) ? to_value(p, 0.5) : std::clamp(p.base, p.lower, p.upper));
+  }
+  return x;
+}
+
+Scenario tuned_scenario(const Tuning& t, const ControllerTuning& ct, const std::vector<double>& x) {
+  std::vector<std::string> sets = t.sets;
+  for (const std::string& s : parameter_sets(t, ct, x)) sets.push_back(s);
+  sets.push_back("controller.type=" + ct.controller);
+  return parse_scenario(t.base_text, t.base_source, sets);
+}
+
+Tuning parse_tuning(const std::string& text, const std::string& source,
+                    const std::vector<std::string>& sets,
+                    const std::vector<std::string>& controllers) {
+  Tuning t;
+  t.file = source;
+  t.sets = sets;
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(source, "",
+                     fmt::format("malformed YAML at line {}, column {}: {}", e.mark.line + 1,
+                                 e.mark.column + 1, e.msg));
+  }
+  const Reader r(source, {});
+  r.check_keys(root, "", {"tune"});
+  const YAML::Node tn = root["tune"];
+  if (!tn) r.fail("tune", "missing (a tuning file is `tune: {base: …, parameters: …}`)");
+  r.check_keys(tn, "tune",
+               {"base", "controller", "parameters", "parameters_for", "objective", "evaluate_on",
+                "validate_on", "aggregate", "optimizer"});
+  // The base scenario (a preset, or a file; a relative path is also looked up beside this file).
+  t.base = tn["base"] ? r.string(tn["base"], "tune.base") : std::string("paper");
+  if (auto p = find_preset(t.base)) {
+    t.base_text = std::string(p->yaml);
+    t.base_source = fmt::format("preset {}", t.base);
+  } else {
+    fs::path bp(t.base);
+    const fs::path beside = fs::path(source).parent_path() / bp;
+    std::error_code ec;
+    if (bp.is_relative() && !fs::exists(bp, ec) && fs::exists(beside, ec)) bp = beside;
+    if (!fs::is_regular_file(bp, ec)) {
+      r.fail("tune.base", fmt::format("'{}' is neither a preset nor a scenario file", t.base));
+    }
+    t.base_text = read_text(bp);
+    t.base_source = bp.string();
+    t.base = bp.string();
+  }
+  const Scenario base = parse_scenario(t.base_text, t.base_source, sets);
+  t.controller = std::string(to_string(base.controller.type));
+  if (auto v = tn["controller"]) {
+    t.controller = r.string(v, "tune.controller");
+    if (!is_controller(t.controller)) {
+      r.fail(
+          "tune.controller",
+          fmt::format("unknown controller '{}' (allowed: astsmc, stsmc, smc, pid){}", t.controller,
+                      did_you_mean(t.controller, {"astsmc", "stsmc", "smc", "pid"})));
+    }
+  }
+  // Objective.
+  const std::vector<std::string>& names = metric_names();
+  auto metric = [&](const YAML::Node& v, const std::string& key) {
+    const std::string m = r.string(v, key);
+    if (!is_metric_name(m))
+      r.fail(key, fmt::format("unknown metric '{}'{}", m, did_you_mean(m, names)));
+    return m;
+  };
+  if (!tn["objective"]) r.fail("tune.objective", "missing (e.g. {metric: itae_p})");
+  if (const YAML::Node o = tn["objective"]; o.IsScalar()) {
+    t.objective.metric = metric(o, "tune.objective");
+  } else {
+    r.check_keys(o, "tune.objective", {"metric", "plus"});
+    if (!o["metric"]) r.fail("tune.objective.metric", "missing (a metric name, e.g. itae_p)");
+    t.objective.metric = metric(o["metric"], "tune.objective.metric");
+    if (auto pl = o["plus"]; pl && !pl.IsNull()) {
+      r.require_map(pl, "tune.objective.plus");
+      for (const auto& kv : pl) {
+        const std::string key = "tune.objective.plus." + kv.first.Scalar();
+        const std::string m = metric(kv.first, key);
+        const double w = r.number(kv.second, key);
+        if (w < 0.0) r.fail(key, fmt::format("a weight must be >= 0, got {}", w));
+        t.objective.plus.emplace_back(m, w);
+      }
+    }
+  }
+  if (auto v = tn["aggregate"]) {
+    const std::string a = r.string(v, "tune.aggregate");
+    if (a == "mean") {
+      t.aggregate_by = Aggregate::kMean;
+    } else if (a == "p95") {
+      t.aggregate_by = Aggregate::kP95;
+    } else if (a == "max") {
+      t.aggregate_by = Aggregate::kMax;
+    } else {
+      r.fail("tune.aggregate", fmt::format("unknown aggregate '{}' (allowed: mean, p95, max){}", a,
+                                           did_you_mean(a, {"mean", "p95", "max"})));
+    }
+  }
+  // Optimizer.
+  if (auto o = tn["optimizer"]) {
+    r.check_keys(o, "tune.optimizer", {"algorithm", "max_evaluations", "seed"});
+    if (auto v = o["algorithm"]) {
+      t.optimizer.algorithm = r.string(v, "tune.optimizer.algorithm");
+      const auto& algs = algorithm_names();
+      if (std::find(algs.begin(), algs.end(), t.optimizer.algorithm) == algs.end()) {
+        r.fail("tune.optimizer.algorithm",
+               fmt::format("unknown algorithm '{}' (allowed: {}){}", t.optimizer.algorithm,
+                           fmt::join(algs, ", "), did_you_mean(t.optimizer.algorithm, algs)));
+      }
+    }
+    if (auto v = o["max_evaluations"]) {
+      t.optimizer.max_evaluations = r.positive_int(v, "tune.optimizer.max_evaluations");
+      if (t.optimizer.max_evaluations > 100'000'000) {
+        r.fail("tune.optimizer.max_evaluations", "more than 1e8 evaluations");
+      }
+    }
+    if (auto v = o["seed"]) t.optimizer.seed = read_seed(r, v, "tune.optimizer.seed");
+  }
+  // Evaluation and validation sets.
+  YAML::Node eval_vary, eval_success;
+  std::int64_t eval_flights = 8;
+  std::uint64_t eval_seed = 1;
+  if (auto e = tn["evaluate_on"]; e && !(e.IsScalar() && e.Scalar() == "nominal")) {
+    if (e.IsScalar()) {
+      r.fail("tune.evaluate_on", fmt::format("expected nominal or {{campaign: {{flights, seed, "
+                                             "vary}}}}, got {}",
+                                             describe_node(e)));
+    }
+    r.check_keys(e, "tune.evaluate_on", {"campaign"});
+    const YAML::Node c = e["campaign"];
+    r.check_keys(c, "tune.evaluate_on.campaign", {"flights", "seed", "vary", "success"});
+    if (!c["flights"])
+      r.fail("tune.evaluate_on.campaign.flights", "missing (the number of flights)");
+    eval_flights = r.positive_int(c["flights"], "tune.evaluate_on.campaign.flights");
+    if (c["seed"]) eval_seed = read_seed(r, c["seed"], "tune.evaluate_on.campaign.seed");
+    if (c["vary"]) eval_vary.reset(c["vary"]);
+    if (c["success"]) eval_success.reset(c["success"]);
+    t.evaluation = make_campaign(t, eval_flights, eval_seed, eval_vary, eval_success,
+                                 "tune.evaluate_on.campaign");
+  }
+  {
+    // Default validation set: as many flights as the evaluation set (8 for nominal), the same
+    // vary, and the next campaign seed: other flights than the evaluation's.
+    std::int64_t flights = eval_flights;
+    std::uint64_t seed = eval_seed + 1;
+    YAML::Node vary, success;
+    vary.reset(eval_vary);
+    success.reset(eval_success);
+    if (auto v = tn["validate_on"]) {
+      r.check_keys(v, "tune.validate_on", {"flights", "seed", "vary", "success"});
+      if (v["flights"]) flights = r.positive_int(v["flights"], "tune.validate_on.flights");
+      if (v["seed"]) seed = read_seed(r, v["seed"], "tune.validate_on.seed");
+      if (v["vary"]) vary.reset(v["vary"]);
+      if (v["success"]) success.reset(v["success"]);
+    }
+    t.validation = make_campaign(t, flights, seed, vary, success, "tune.validate_on");
+  }
+  // Parameters, per controller.
+  Context cx{r, t, {}, {}};
+  flatten(YAML::Load(to_yaml(base)), "", cx.leaves);
+  for (const auto& [k, v] : cx.leaves) cx.leaf_names.push_back(k);
+  std::map<std::string, YAML::Node> per;
+  if (auto pf = tn["parameters_for"]; pf && !pf.IsNull()) {
+    r.require_map(pf, "tune.parameters_for");
+    for (const auto& kv : pf) {
+      const std::string c = kv.first.Scalar();
+      if (!is_controller(c)) {
+        r.fail("tune.parameters_for." + c,
+               fmt::format("unknown controller '{}' (allowed: astsmc, stsmc, smc, pid){}", c,
+                           did_you_mean(c, {"astsmc", "stsmc", "smc", "pid"})));
+      }
+      per[c] = kv.second;
+    }
+  }
+  std::vector<std::string> wanted = controllers.empty() ? std::vector{t.controller} : controllers;
+  for (std::size_t i = 0; i < wanted.size(); ++i) {
+    const std::string& c = wanted[i];
+    if (!is_controller(c)) {
+      throw InputError("--controllers", c,
+                       fmt::format("unknown controller '{}' (allowed: astsmc, stsmc, smc, pid){}",
+                                   c, did_you_mean(c, {"astsmc", "stsmc", "smc", "pid"})));
+    }
+    if (std::find(wanted.begin(), wanted.begin() + static_cast<long>(i), c) !=
+        wanted.begin() + static_cast<long>(i)) {
+      throw InputError("--controllers", c, fmt::format("'{}' is given twice", c));
+    }
+    ControllerTuning ct;
+    ct.controller = c;
+    if (c == t.controller && tn["parameters"]) {
+      ct.parameters = read_parameters(cx, tn["parameters"], "tune.parameters", c);
+      ct.parameters_from = "tune.parameters";
+    } else if (per.count(c) > 0) {
+      const std::string prefix = "tune.parameters_for." + c;
+      ct.parameters = read_parameters(cx, per[c], prefix, c);
+      ct.parameters_from = prefix;
+    } else {
+      ct.parameters = builtin_parameters(cx, c);
+      ct.parameters_from = "built-in";
+    }
+    check_overlaps(r, ct.parameters, ct.parameters_from, {&t.evaluation, &t.validation});
+    t.tunings.push_back(std::move(ct));
+  }
+  return t;
+}
+
+Tuning load_tuning(const std::string& path, const std::vector<std::string>& sets,
+                   const std::vector<std::string>& controllers) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw InputError(path, "", "no such tuning file");
+  return parse_tuning(read_text(path), path, sets, controllers);
+}
+
+}  // namespace quadtwist::tune
