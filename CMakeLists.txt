@@ -56,6 +56,7 @@ add_library(quadtwist
   src/sensors/sensors.cpp
   src/metrics/named.cpp
   src/campaign/campaign.cpp
+  src/campaign/flight.cpp
   src/tune/tune.cpp
   src/tune/optimize.cpp
 )

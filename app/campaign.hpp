@@ -8,27 +8,16 @@
 #include <vector>
 
 #include "quadtwist/campaign/campaign.hpp"
+#include "quadtwist/campaign/flight.hpp"
 
 namespace quadtwist::app {
 
-/// One finished (flight, controller): everything the final outputs need, as it is stored in
-/// the append-only record flights.partial.jsonl (one JSON object per line).
-struct FlightRecord {
-  std::int64_t flight = 0;
-  std::string controller;
-  std::uint64_t seed = 0;
-  std::vector<double> values;  ///< drawn values, in the order of drawn_columns
-  bool ok = true;
-  double diverged_at = 0.0;
-  std::string reason;
-  std::vector<double> metrics;  ///< in the order of metric_names(); +∞ when diverged
-  std::optional<std::vector<double>> lambda1_final, lambda1_max;  ///< 6 each, astsmc/stsmc
-  bool success = false;
-};
-
-[[nodiscard]] std::string record_json(const FlightRecord& r);
-/// Parses one line; false when it is not a whole record (a truncated last line).
-[[nodiscard]] bool parse_record(const std::string& line, FlightRecord& r);
+/// One finished (flight, controller), and its line of flights.partial.jsonl (the library's
+/// campaign/flight.hpp).
+using campaign::FlightRecord;
+using campaign::fly;
+using campaign::parse_record;
+using campaign::record_json;
 
 struct CampaignArgs {
   std::string file;

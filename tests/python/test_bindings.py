@@ -358,7 +358,7 @@ def test_bad_dict_names_the_dict_and_key():
 
 def test_module_surface():
     assert quadtwist.__version__
-    assert "campaign" in quadtwist.__doc__ and not hasattr(quadtwist, "campaign")
+    assert "campaign" in quadtwist.__doc__ and callable(quadtwist.campaign)
     assert issubclass(quadtwist.InputError, ValueError)
 
 
@@ -374,3 +374,65 @@ def test_example_script_runs(tmp_path):
         assert (tmp_path / "fly.png").exists()
     except ImportError:
         assert "matplotlib is not installed" in p.stdout
+
+
+# --- campaign() (SPEC §15 from Python) -------------------------------------------------------
+
+SMOKE = {"campaign": {
+    "base": "paper-wind", "flights": 5, "seed": 3, "controllers": ["astsmc", "pid"],
+    "vary": {"vehicle.mass": {"normal": [1.0, 0.1], "min": 0.7},
+             "initial_state.position": {"uniform": [-0.3, 0.3]}},
+    "success": {"rmse_p": 0.5, "max_tilt_deg": 60}}}
+
+
+def test_campaign_equals_the_cli_flights_csv(tmp_path):
+    f = tmp_path / "c.yaml"
+    f.write_text(json.dumps(SMOKE))  # JSON is YAML
+    p = cli("campaign", str(f), "--set", "duration=2", "--out", str(tmp_path / "o"),
+            "--quiet", "--no-plots", cwd=tmp_path)
+    assert p.returncode == 0, p.stderr
+    res = quadtwist.campaign(str(f), set=["duration=2"], jobs=2)
+    assert res["flights"] == 5 and res["controllers"] == ["astsmc", "pid"]
+    assert res["drawn"] == ["vehicle.mass", "initial_state.position[0]",
+                            "initial_state.position[1]", "initial_state.position[2]"]
+    rows = list(csv.DictReader(open(tmp_path / "o" / "flights.csv")))
+    assert len(rows) == 10
+    for row in rows:
+        rec = res["records"][row["controller"]]
+        i = int(row["flight"])
+        assert rec["flight"][i] == i
+        assert rec["seed"][i] == int(row["seed"])
+        assert bool(rec["ok"][i]) == (row["status"] == "ok")
+        assert bool(rec["success"][i]) == (row["success"] == "1")
+        for name in res["drawn"] + res["metrics"]:
+            value = rec[name][i]
+            if row[name] == "":
+                assert not math.isfinite(value), name
+            else:  # the CSV prints the shortest round-trip text: equal bit for bit
+                assert value == float(row[name]), name
+    summary = json.load(open(tmp_path / "o" / "summary.json"))
+    assert summary  # the CLI wrote its summary; the rates below come from the same records
+    for c in res["controllers"]:
+        s = res["success"][c]
+        wins = int(np.sum(res["records"][c]["success"]))
+        assert s["successes"] == wins and s["flights"] == 5
+        lo, hi = s["wilson95"]
+        assert 0.0 <= lo <= s["rate"] <= hi <= 1.0
+
+
+def test_campaign_from_a_dict_is_the_same_on_any_thread_count():
+    a = quadtwist.campaign(SMOKE, set=["duration=1"], jobs=1)
+    b = quadtwist.campaign(SMOKE["campaign"], set=["duration=1"], jobs=3)
+    for c in a["controllers"]:
+        for k, v in a["records"][c].items():
+            assert np.array_equal(np.asarray(v), np.asarray(b["records"][c][k]), equal_nan=True), k
+
+
+def test_campaign_bad_input_is_a_value_error_with_the_cli_message(tmp_path):
+    bad = {"campaign": dict(SMOKE["campaign"], vary={"vehicle.mas": {"uniform": [0.9, 1.1]}})}
+    with pytest.raises(ValueError, match=r"campaign\.vary\.vehicle\.mas: .*did you mean 'vehicle\.mass'"):
+        quadtwist.campaign(bad)
+    with pytest.raises(ValueError, match="no such campaign file"):
+        quadtwist.campaign(str(tmp_path / "missing.yaml"))
+    with pytest.raises(TypeError):
+        quadtwist.campaign(42)

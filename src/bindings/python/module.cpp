@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <atomic>
 #include <exception>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -17,10 +18,13 @@
 #include <utility>
 #include <vector>
 
+#include "quadtwist/campaign/campaign.hpp"
+#include "quadtwist/campaign/flight.hpp"
 #include "quadtwist/control/controller.hpp"
 #include "quadtwist/io/presets.hpp"
 #include "quadtwist/io/results.hpp"
 #include "quadtwist/io/scenario_io.hpp"
+#include "quadtwist/metrics/named.hpp"
 #include "quadtwist/reference/reference.hpp"
 #include "quadtwist/sim/simulator.hpp"
 
@@ -38,6 +42,7 @@ A thin layer over the C++ library (the same code as the `quadtwist` command):
   scenario(source, set=None, controller=None) the resolved scenario as a dict
   run(source, set=None, controller=None)      simulate; a Run with status, summary, timeseries
   compare(source, controllers=None, set=None) several controllers on one scenario
+  campaign(source, set=None, jobs=0)         a Monte Carlo campaign: every flight's record
   Controller(source, set=None, controller=None)
                                               the control law, stepped from your own plant
 
@@ -48,8 +53,6 @@ the CLI's --controller takes (astsmc, stsmc, smc, pid). Bad input raises ValueEr
 while simulating.
 
 State order (x, y, z, phi, theta, psi, vx, vy, vz, dphi, dtheta, dpsi); SI units, radians.
-
-Not here yet: campaign() — the Monte Carlo `campaign` command does not exist yet.
 )doc";
 
 constexpr std::string_view kControllerTypes[] = {"astsmc", "stsmc", "smc", "pid"};
@@ -305,6 +308,34 @@ Run run_source(const py::object& source, const py::object& set,
   return finish(p);
 }
 
+/// Runs `work(i)` for i in [0, n) on up to `jobs` threads (0 = all cores), the GIL released;
+/// the first exception is rethrown after every thread has ended.
+template <class F>
+void parallel_for(std::size_t n, int jobs, const F& work) {
+  std::vector<std::exception_ptr> errors(n);
+  py::gil_scoped_release nogil;
+  const unsigned cores = std::max(1U, std::thread::hardware_concurrency());
+  const std::size_t threads = std::min<std::size_t>(
+      n, jobs > 0 ? static_cast<std::size_t>(jobs) : static_cast<std::size_t>(cores));
+  std::atomic<std::size_t> next{0};
+  auto loop = [&] {
+    for (std::size_t i = next++; i < n; i = next++) {
+      try {
+        work(i);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t i = 1; i < threads; ++i) pool.emplace_back(loop);
+  loop();
+  for (auto& th : pool) th.join();
+  for (const auto& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+}
+
 py::dict compare(const py::object& source, const py::object& controllers, const py::object& set,
                  bool timeseries, int jobs) {
   std::vector<std::string> names;
@@ -329,32 +360,88 @@ py::dict compare(const py::object& source, const py::object& controllers, const 
   runs.reserve(names.size());
   for (const std::string& c : names)
     runs.push_back(prepare(load_source(source, set, c), timeseries));
-  std::vector<std::exception_ptr> errors(runs.size());
-  {
-    py::gil_scoped_release nogil;
-    const unsigned cores = std::max(1U, std::thread::hardware_concurrency());
-    const std::size_t threads = std::min<std::size_t>(
-        runs.size(), jobs > 0 ? static_cast<std::size_t>(jobs) : static_cast<std::size_t>(cores));
-    std::atomic<std::size_t> next{0};
-    auto work = [&] {
-      for (std::size_t i = next++; i < runs.size(); i = next++) {
-        try {
-          simulate_prepared(runs[i]);
-        } catch (...) {
-          errors[i] = std::current_exception();
-        }
-      }
-    };
-    std::vector<std::thread> pool;
-    for (std::size_t i = 1; i < threads; ++i) pool.emplace_back(work);
-    work();
-    for (auto& th : pool) th.join();
-  }
-  for (const auto& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
+  parallel_for(runs.size(), jobs, [&](std::size_t i) { simulate_prepared(runs[i]); });
   py::dict out;
   for (std::size_t i = 0; i < runs.size(); ++i) out[py::str(names[i])] = finish(runs[i]);
+  return out;
+}
+
+/// SPEC §15 from Python: the campaign file (a path, or a dict of the file's YAML: with its
+/// `campaign:` key or the inner map), every (flight, controller) flown as by
+/// `quadtwist campaign`, the records returned column by column.
+py::dict campaign_run(const py::object& source, const py::object& set, int jobs) {
+  const std::vector<std::string> sets = to_strings(set);
+  campaign::Campaign c;
+  if (py::isinstance<py::dict>(source)) {
+    py::dict d = source.cast<py::dict>();
+    if (!d.contains("campaign")) {
+      py::dict wrapped;
+      wrapped["campaign"] = d;
+      d = wrapped;
+    }
+    c = campaign::parse_campaign(dict_to_yaml(d), "<dict>", sets);
+  } else if (py::isinstance<py::str>(source) || py::hasattr(source, "__fspath__")) {
+    c = campaign::load_campaign(py::str(source).cast<std::string>(), sets);
+  } else {
+    throw py::type_error("campaign: source must be a campaign file path or a dict");
+  }
+  const std::size_t nc = c.controllers.size();
+  const auto n = static_cast<std::size_t>(c.flights) * nc;
+  std::vector<campaign::FlightRecord> recs(n);
+  parallel_for(static_cast<std::size_t>(c.flights), jobs, [&](std::size_t i) {
+    const campaign::FlightDraw d = campaign::draw_flight(c, static_cast<std::int64_t>(i));
+    for (std::size_t k = 0; k < nc; ++k) recs[i * nc + k] = campaign::fly(c, d, c.controllers[k]);
+  });
+  const std::vector<std::string> drawn = campaign::drawn_columns(c);
+  const std::vector<std::string>& metrics = metric_names();
+  py::dict per_controller, success;
+  for (std::size_t k = 0; k < nc; ++k) {
+    const auto nf = static_cast<std::size_t>(c.flights);
+    auto column = [&](auto&& get) {
+      std::vector<double> v(nf);
+      for (std::size_t i = 0; i < nf; ++i) v[i] = get(recs[i * nc + k]);
+      return to_numpy(std::move(v));
+    };
+    py::dict cols;
+    cols["flight"] = column([](const auto& r) { return static_cast<double>(r.flight); });
+    py::list seeds;  // uint64: exact as Python ints
+    std::int64_t wins = 0;
+    for (std::size_t i = 0; i < nf; ++i) {
+      seeds.append(py::int_(recs[i * nc + k].seed));
+      if (recs[i * nc + k].success) ++wins;
+    }
+    cols["seed"] = seeds;
+    for (std::size_t j = 0; j < drawn.size(); ++j)
+      cols[py::str(drawn[j])] = column([j](const auto& r) { return r.values[j]; });
+    py::array_t<bool> ok(static_cast<py::ssize_t>(nf)), won(static_cast<py::ssize_t>(nf));
+    for (std::size_t i = 0; i < nf; ++i) {
+      ok.mutable_at(static_cast<py::ssize_t>(i)) = recs[i * nc + k].ok;
+      won.mutable_at(static_cast<py::ssize_t>(i)) = recs[i * nc + k].success;
+    }
+    cols["ok"] = ok;
+    cols["diverged_at"] = column([](const auto& r) {
+      return r.ok ? std::numeric_limits<double>::quiet_NaN() : r.diverged_at;
+    });
+    cols["success"] = won;
+    for (std::size_t j = 0; j < metrics.size(); ++j)
+      cols[py::str(metrics[j])] = column([j](const auto& r) { return r.metrics[j]; });
+    per_controller[py::str(c.controllers[k])] = cols;
+    const campaign::Interval w = campaign::wilson_interval(wins, c.flights);
+    py::dict sd;
+    sd["successes"] = wins;
+    sd["flights"] = c.flights;
+    sd["rate"] = static_cast<double>(wins) / static_cast<double>(c.flights);
+    sd["wilson95"] = py::make_tuple(w.low, w.high);
+    success[py::str(c.controllers[k])] = sd;
+  }
+  py::dict out;
+  out["flights"] = c.flights;
+  out["seed"] = py::int_(c.seed);
+  out["controllers"] = c.controllers;
+  out["drawn"] = drawn;
+  out["metrics"] = metrics;
+  out["records"] = per_controller;
+  out["success"] = success;
   return out;
 }
 
@@ -514,6 +601,17 @@ while simulating.)doc");
         R"doc(Runs several controllers (default astsmc, stsmc, smc, pid) on the identical
 scenario, on up to `jobs` threads (0 = all cores), and returns a dict controller -> Run.
 Each Run equals run(source, set, controller=c).)doc");
+
+  m.def("campaign", &campaign_run, py::arg("source"), py::arg("set") = py::none(), py::kw_only(),
+        py::arg("jobs") = 0,
+        R"doc(Flies a Monte Carlo campaign (as `quadtwist campaign`, without files): `source` is
+a campaign file path or a dict of its YAML, `set` applies to the base scenario. Every flight
+is flown by each controller with identical draws, on up to `jobs` threads (0 = all cores),
+the GIL released. Returns a dict: flights, seed, controllers, drawn (the drawn columns),
+metrics (the metric names), records (controller -> dict of numpy arrays by flight: flight,
+seed (a list of ints), each drawn column, ok, diverged_at (NaN when ok), success, each
+metric; +inf where a diverged flight has no value) and success (controller -> successes,
+flights, rate, wilson95 = (low, high)). The numbers equal flights.csv of the CLI's run.)doc");
 
   py::class_<PyController>(m, "Controller", R"doc(The scenario's control law, stepped from your
 own plant: at each sample call compute(t, x, ref), apply out['u'] (u1 total thrust, u2..u4

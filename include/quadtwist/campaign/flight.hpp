@@ -1,0 +1,40 @@
+// quadtwist — one flight of a campaign (SPEC §15): fly flight i's drawn scenario with one
+// controller and keep what the outputs need. The record is the line format of the
+// append-only flights.partial.jsonl; what a flight returns has already been through that
+// text, so a resumed campaign and an uninterrupted one hold the same numbers.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "quadtwist/campaign/campaign.hpp"
+
+namespace quadtwist::campaign {
+
+/// One finished (flight, controller).
+struct FlightRecord {
+  std::int64_t flight = 0;
+  std::string controller;
+  std::uint64_t seed = 0;
+  std::vector<double> values;   ///< drawn values, in the order of drawn_columns
+  bool ok = true;               ///< status ok (false: diverged)
+  double diverged_at = 0.0;     ///< [s], when !ok
+  std::string reason;           ///< why it diverged, when !ok
+  std::vector<double> metrics;  ///< in the order of metric_names(); +∞ when diverged
+  std::optional<std::vector<double>> lambda1_final, lambda1_max;  ///< 6 each, astsmc/stsmc
+  bool success = false;  ///< status ok and every `success` metric ≤ its bound
+};
+
+/// One JSON object on one line (non-finite metrics as null).
+[[nodiscard]] std::string record_json(const FlightRecord& r);
+/// Parses one line; false when it is not a whole record (a truncated last line).
+[[nodiscard]] bool parse_record(const std::string& line, FlightRecord& r);
+
+/// Flies flight `d` of `c` with `controller` (one of c.controllers): its scenario, the run
+/// (no time series), the metrics of metric_names() and the success test. Pure: no I/O.
+[[nodiscard]] FlightRecord fly(const Campaign& c, const FlightDraw& d,
+                               const std::string& controller);
+
+}  // namespace quadtwist::campaign

@@ -1,0 +1,94 @@
+#include "quadtwist/campaign/flight.hpp"
+
+#include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "quadtwist/metrics/named.hpp"
+#include "quadtwist/sim/simulator.hpp"
+
+namespace quadtwist::campaign {
+
+namespace {
+using nlohmann::json;
+
+json num_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+double from_json(const json& j) {
+  return j.is_null() ? std::numeric_limits<double>::infinity() : j.get<double>();
+}
+}  // namespace
+
+std::string record_json(const FlightRecord& r) {
+  json j;
+  j["flight"] = r.flight;
+  j["controller"] = r.controller;
+  j["seed"] = std::to_string(r.seed);
+  j["values"] = r.values;
+  j["status"] = r.ok ? "ok" : "diverged";
+  j["diverged_at"] = r.ok ? json(nullptr) : json(r.diverged_at);
+  j["reason"] = r.reason;
+  json m = json::array();
+  for (double v : r.metrics) m.push_back(num_or_null(v));
+  j["metrics"] = m;
+  j["lambda1_final"] = r.lambda1_final ? json(*r.lambda1_final) : json(nullptr);
+  j["lambda1_max"] = r.lambda1_max ? json(*r.lambda1_max) : json(nullptr);
+  j["success"] = r.success;
+  return j.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+bool parse_record(const std::string& line, FlightRecord& r) {
+  try {
+    const json j = json::parse(line);
+    r.flight = j.at("flight").get<std::int64_t>();
+    r.controller = j.at("controller").get<std::string>();
+    r.seed = std::stoull(j.at("seed").get<std::string>());
+    r.values = j.at("values").get<std::vector<double>>();
+    r.ok = j.at("status") == "ok";
+    r.diverged_at = r.ok ? 0.0 : j.at("diverged_at").get<double>();
+    r.reason = j.at("reason").get<std::string>();
+    r.metrics.clear();
+    for (const json& v : j.at("metrics")) r.metrics.push_back(from_json(v));
+    if (!j.at("lambda1_final").is_null()) {
+      r.lambda1_final = j["lambda1_final"].get<std::vector<double>>();
+      r.lambda1_max = j["lambda1_max"].get<std::vector<double>>();
+    } else {
+      r.lambda1_final.reset();
+      r.lambda1_max.reset();
+    }
+    r.success = j.at("success").get<bool>();
+    return r.metrics.size() == metric_names().size();
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+FlightRecord fly(const Campaign& c, const FlightDraw& d, const std::string& controller) {
+  const Scenario sc = flight_scenario(c, d, controller);
+  const RunResult r = simulate(sc);
+  FlightRecord rec;
+  rec.flight = d.flight;
+  rec.controller = controller;
+  rec.seed = d.seed;
+  rec.values = d.values;
+  rec.ok = r.status == RunStatus::kOk;
+  rec.diverged_at = r.diverged_at;
+  rec.reason = r.reason;
+  for (const std::string& m : metric_names())
+    rec.metrics.push_back(metric_value(r, m, sc.duration));
+  if (r.has_gains) {
+    rec.lambda1_final =
+        std::vector<double>(r.metrics.lambda1_final.data(), r.metrics.lambda1_final.data() + 6);
+    rec.lambda1_max =
+        std::vector<double>(r.metrics.lambda1_max.data(), r.metrics.lambda1_max.data() + 6);
+  }
+  rec.success = rec.ok;
+  for (const auto& [m, bound] : c.success) {
+    if (!(metric_value(r, m, sc.duration) <= bound)) rec.success = false;
+  }
+  // SPEC §15: what the files hold is what the outputs use — round-trip through the text.
+  FlightRecord back;
+  (void)parse_record(record_json(rec), back);
+  return back;
+}
+
+}  // namespace quadtwist::campaign
