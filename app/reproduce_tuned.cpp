@@ -95,6 +95,7 @@ TunedSection tuned_section(const ReproduceArgs& a, const fs::path& out) {
       "| controller | gains | objective | success | 95 % Wilson | diverged | steady RMSE median "
       "[m] | p95 | settling median [s] | chattering u1 median [N/s] |\n"
       "|---|---|---|---|---|---|---|---|---|---|\n";
+  std::string values;
   for (std::size_t k = 0; k < tcs.size(); ++k) {
     const SetStats d = set_stats(t, tcs[k].validation.def_runs, dur);
     const SetStats& s = val[k];
@@ -108,18 +109,20 @@ TunedSection tuned_section(const ReproduceArgs& a, const fs::path& out) {
     }
     std::string vals;
     for (std::size_t p = 0; p < tcs[k].ct.parameters.size(); ++p) {
-      vals += fmt::format("{}{} = {:.4g}", p ? ", " : "", tcs[k].ct.parameters[p].path,
+      vals += fmt::format("{}`{}` = {:.4g}", p ? ", " : "", tcs[k].ct.parameters[p].path,
                           tcs[k].best_x[p]);
     }
+    values += fmt::format("- {} (`tuned/{}/tuned.yaml`): {}\n", tcs[k].ct.controller,
+                          tcs[k].ct.controller, vals);
     sec.console.push_back(fmt::format(
         "  section 8 {:<7} tuned: validation objective {} (default {}), {} of {} diverged",
         tcs[k].ct.controller, g4(s.objective), g4(d.objective), s.diverged, s.flights));
-    md += fmt::format("\n{} tuned: {} (`tuned/{}/tuned.yaml`).\n\n", tcs[k].ct.controller, vals,
-                      tcs[k].ct.controller);
   }
   md +=
-      "Medians over the validation flights; a diverged flight counts as ∞ RMSE and never "
-      "settled (the full run's duration).\n\n";
+      "\nMedians over the validation flights; a diverged flight counts as ∞ RMSE and never "
+      "settled (the full run's duration). The objective is the tuning objective (a diverged "
+      "flight scores at least 10⁶). Tuned values:\n\n" +
+      values + "\n";
   // The claims, restated for tuned controllers (the same criteria as section 3).
   const bool c2 = ast.settling_median <= 0.95 * smc.settling_median;
   const bool c3 = ast.rmse_median < smc.rmse_median;

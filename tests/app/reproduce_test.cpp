@@ -24,7 +24,9 @@ Reproduction reproduce(const std::string& name, const std::string& sets) {
   Reproduction r;
   r.dir = d / "rep";
   // A small robustness campaign (claim 6) keeps the suite fast; the default is 200 flights.
-  r.cli = run_cli("reproduce --no-plots --flights 12 " + sets + " --out '" + r.dir.string() + "'");
+  // A small tuning budget too (section 8, tuned against tuned); the default is 20.
+  r.cli = run_cli("reproduce --no-plots --flights 12 --tune-budget 4 " + sets + " --out '" +
+                  r.dir.string() + "'");
   r.report = read_text(r.dir / "report.md");
   return r;
 }
@@ -54,6 +56,19 @@ TEST(Reproduce, ReportStatesAVerdictForEachClaimWithTheRunsNumbers) {
   EXPECT_TRUE(fs::exists(r.dir / "comparison.md"));
   // Section 7: every controller on paper-wind and paper-realistic, with the runs' numbers.
   EXPECT_NE(r.report.find("## 7. The realistic world"), std::string::npos);
+  // Section 8: every controller tuned with the same budget, verdicts on the validation flights.
+  EXPECT_NE(r.report.find("## 8. Tuned against tuned"), std::string::npos);
+  for (const char* c : {"astsmc", "stsmc", "smc", "pid"}) {
+    const json ts = json::parse(read_text(r.dir / "tuned" / c / "summary.json"));
+    EXPECT_EQ(ts["evaluations"].get<int>(), 4) << c;
+    const double obj = ts["validation"]["tuned"]["objective"];
+    EXPECT_NE(r.report.find(fmt::format("| {} | tuned | {:.4g} |", c, obj)), std::string::npos)
+        << c;
+  }
+  for (const char* claim : {"- Claim 2, faster", "- Claim 3", "- Claim 4", "- Claim 6"}) {
+    EXPECT_NE(r.report.find(claim), std::string::npos) << claim;
+  }
+  EXPECT_TRUE(fs::exists(r.dir / "tuned" / "validation" / "flights.csv"));
   for (const char* preset : {"paper-wind", "paper-realistic"}) {
     for (const char* c : {"astsmc-paper", "astsmc-deadband", "stsmc", "smc", "pid"}) {
       const fs::path f = r.dir / "runs" / preset / c / "summary.json";
