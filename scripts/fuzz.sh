@@ -3,13 +3,13 @@
 # ASan and UBSan, then runs each in turn for SECONDS (default 20) on its corpus. A crash, a
 # hang (> 5 s for one input), an out-of-memory (> 2048 MB), a leak or UB fails the script;
 # the reproducer is left in build/fuzz/artifacts/.
-#   scripts/fuzz.sh [SECONDS] [HARNESS...]     HARNESS: scenario, set, roundtrip, campaign
+#   scripts/fuzz.sh [SECONDS] [HARNESS...]     HARNESS: scenario, set, roundtrip, campaign, tune
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-20}
 shift || true
 harnesses=("$@")
-[ ${#harnesses[@]} -gt 0 ] || harnesses=(scenario set roundtrip campaign)
+[ ${#harnesses[@]} -gt 0 ] || harnesses=(scenario set roundtrip campaign tune)
 cxx=${QUADTWIST_FUZZ_CXX:-clang++-15}
 cmake -S . -B build/fuzz -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DQUADTWIST_FUZZ=ON -DQUADTWIST_WERROR=ON -DQUADTWIST_BUILD_TESTS=OFF \
