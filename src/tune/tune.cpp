@@ -14,6 +14,7 @@
 
 #include "../io/reader.hpp"
 #include "quadtwist/io/presets.hpp"
+#include "quadtwist/io/schema.hpp"
 #include "quadtwist/metrics/named.hpp"
 
 namespace quadtwist::tune {
@@ -71,8 +72,7 @@ bool numeric(const YAML::Node& n, double& v) {
 
 /// Parses `key`, `key[i]` or `key[a:b]` against the leaves; fills key, begin, end, base.
 Parameter resolve_path(const Reader& r, const std::string& path, const std::string& errkey,
-                       const std::map<std::string, YAML::Node>& leaves,
-                       const std::vector<std::string>& leaf_names) {
+                       const std::map<std::string, YAML::Node>& leaves) {
   Parameter p;
   p.path = path;
   p.key = path;
@@ -105,10 +105,26 @@ Parameter resolve_path(const Reader& r, const std::string& path, const std::stri
     }
   }
   if (p.key == "seed") r.fail(errkey, "the scenario seed is not a tunable parameter");
+  // SPEC §16 with the one schema of the keys (as campaign `vary`): the schema says which
+  // paths are keys and which are numeric, the resolved base scenario gives the base value.
+  const KeyInfo* info = find_key(p.key);
+  if (info == nullptr || p.key.find('[') != std::string::npos) {
+    const std::string near = nearest_key(p.key, is_numeric_key);
+    r.fail(errkey,
+           fmt::format("'{}' is not a numeric scenario key{}", p.key,
+                       near.empty() ? std::string() : fmt::format(" (did you mean '{}'?)", near)));
+  }
+  if (!is_numeric_key(*info)) {
+    r.fail(errkey,
+           fmt::format("'{}' is not numeric (it is {})", p.key,
+                       info->type == KeyType::kEnum ? fmt::format("one of {}", info->allowed)
+                                                    : fmt::format("a {}", to_string(info->type))));
+  }
   const auto it = leaves.find(p.key);
   if (it == leaves.end()) {
-    r.fail(errkey, fmt::format("'{}' is not a numeric scenario key{}", p.key,
-                               did_you_mean(p.key, leaf_names)));
+    // A key of another reference or yaw type than the base scenario's.
+    r.fail(errkey, fmt::format("'{}' does not apply to the base scenario (only with {}: {})", p.key,
+                               info->when, info->when_values));
   }
   const YAML::Node leaf = it->second;
   double x = 0.0;
@@ -152,7 +168,6 @@ struct Context {
   const Reader& r;
   const Tuning& t;
   std::map<std::string, YAML::Node> leaves;
-  std::vector<std::string> leaf_names;
 };
 
 /// Reads `path: [lo, hi]` or `path: {bounds: [lo, hi], log: true}`.
@@ -241,7 +256,7 @@ std::vector<Parameter> read_parameters(const Context& cx, const YAML::Node& n,
   for (const auto& kv : n) {
     const std::string path = kv.first.Scalar();
     const std::string key = prefix + "." + path;
-    Parameter p = resolve_path(r, path, key, cx.leaves, cx.leaf_names);
+    Parameter p = resolve_path(r, path, key, cx.leaves);
     read_bounds(r, kv.second, key, p);
     check_parameter(cx, p, key, controller);
     out.push_back(p);
@@ -253,7 +268,7 @@ std::vector<Parameter> builtin_parameters(const Context& cx, const std::string& 
   std::vector<Parameter> out;
   for (const auto& [path, b] : default_parameters(controller)) {
     const std::string key = fmt::format("built-in parameters of {}: {}", controller, path);
-    Parameter p = resolve_path(cx.r, path, key, cx.leaves, cx.leaf_names);
+    Parameter p = resolve_path(cx.r, path, key, cx.leaves);
     p.lower = b.first;
     p.upper = b.second;
     p.log = true;
@@ -576,9 +591,8 @@ Tuning parse_tuning(const std::string& text, const std::string& source,
     t.validation = make_campaign(t, flights, seed, vary, success, "tune.validate_on");
   }
   // Parameters, per controller.
-  Context cx{r, t, {}, {}};
+  Context cx{r, t, {}};
   flatten(YAML::Load(to_yaml(base)), "", cx.leaves);
-  for (const auto& [k, v] : cx.leaves) cx.leaf_names.push_back(k);
   std::map<std::string, YAML::Node> per;
   if (auto pf = tn["parameters_for"]; pf && !pf.IsNull()) {
     r.require_map(pf, "tune.parameters_for");
