@@ -76,7 +76,7 @@ struct ReproduceArgs {
   bool no_plots = false;
   int jobs = 0;
   /// Once the figures are drawn, each run's timeseries.csv keeps every n-th row (1 = all).
-  int timeseries_every = 50;
+  int timeseries_every = 100;
   /// Keep full-rate series, SVG figures and the figures' data files.
   bool full = false;
   /// Flights per controller of the claim-6 campaign.

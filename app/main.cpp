@@ -304,7 +304,7 @@ int main(int argc, char** argv) {
                    "keep every N-th row of each run's timeseries.csv once its figures are "
                    "drawn (metrics, report and figures always use every sample)")
       ->check(CLI::PositiveNumber)
-      ->default_val(50);
+      ->default_val(100);
   reproduce
       ->add_option("--flights", rep.flights,
                    "flights per controller of the robustness campaign (claim 6)")
@@ -317,7 +317,7 @@ int main(int argc, char** argv) {
       ->default_val(20);
   reproduce->add_flag("--full", rep.full,
                       "keep everything: full-rate time series, SVG figures and the figures' "
-                      "data files (about 450 MB instead of about 15 MB)");
+                      "data files (about 450 MB instead of about 17 MB)");
   reproduce
       ->add_option("--jobs,-j", rep.jobs,
                    "threads (default: all cores); results do not depend on it")
