@@ -13,6 +13,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "../io/base_leaves.hpp"
 #include "../io/reader.hpp"
 #include "quadtwist/io/presets.hpp"
 #include "quadtwist/io/schema.hpp"
@@ -23,6 +24,8 @@ namespace quadtwist::campaign {
 
 namespace fs = std::filesystem;
 using detail::describe_node;
+using detail::flatten;
+using detail::numeric;
 using detail::Reader;
 using nlohmann::json;
 
@@ -57,34 +60,6 @@ double percentile_sorted(const std::vector<double>& v, double p) noexcept {
 }
 
 namespace {
-
-/// Leaves of the resolved base scenario: path → node (scalars, null, or lists of numbers),
-/// where a varied key's base value is read. Which paths may vary is the schema's business.
-void flatten(const YAML::Node& n, const std::string& path, std::map<std::string, YAML::Node>& out) {
-  if (n.IsMap()) {
-    for (const auto& kv : n) {
-      const std::string key = kv.first.Scalar();
-      flatten(kv.second, path.empty() ? key : path + "." + key, out);
-    }
-    return;
-  }
-  if (n.IsSequence()) {
-    for (const auto& e : n) {
-      if (!e.IsScalar()) return;
-    }
-  }
-  out[path] = n;
-}
-
-bool numeric(const YAML::Node& n, double& v) {
-  if (!n.IsScalar()) return false;
-  try {
-    v = n.as<double>();
-    return std::isfinite(v);
-  } catch (const YAML::Exception&) {
-    return false;
-  }
-}
 
 Distribution read_distribution(const Reader& r, const YAML::Node& n, const std::string& key,
                                bool inner = false) {
@@ -300,28 +275,10 @@ Campaign parse_campaign(const std::string& text, const std::string& source,
       if (vk.base_path == "seed") {
         r.fail(key, "each flight's seed is drawn from campaign.seed; it cannot be varied");
       }
-      // SPEC §15: any scalar or vector scenario key; the schema says which paths are keys
-      // and which are numeric, the resolved base scenario gives the base value.
+      // SPEC §15: any scalar or vector scenario key (the schema's), its base value from the
+      // resolved base scenario.
+      const YAML::Node leaf = detail::numeric_leaf(r, vk.base_path, key, leaves);
       const KeyInfo* info = find_key(vk.base_path);
-      if (info == nullptr || vk.base_path.find('[') != std::string::npos) {
-        const std::string near = nearest_key(vk.base_path, is_numeric_key);
-        r.fail(key, fmt::format(
-                        "'{}' is not a numeric scenario key{}", vk.base_path,
-                        near.empty() ? std::string() : fmt::format(" (did you mean '{}'?)", near)));
-      }
-      if (!is_numeric_key(*info)) {
-        r.fail(key, fmt::format("'{}' is not numeric (it is {})", vk.base_path,
-                                info->type == KeyType::kEnum
-                                    ? fmt::format("one of {}", info->allowed)
-                                    : fmt::format("a {}", to_string(info->type))));
-      }
-      const auto it = leaves.find(vk.base_path);
-      if (it == leaves.end()) {
-        // A key of another reference or yaw type than the base scenario's.
-        r.fail(key, fmt::format("'{}' does not apply to the base scenario (only with {}: {})",
-                                vk.base_path, info->when, info->when_values));
-      }
-      const YAML::Node leaf = it->second;
       double x = 0.0;
       if (info->type == KeyType::kVector) {
         vk.is_vector = true;

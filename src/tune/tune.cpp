@@ -12,6 +12,7 @@
 #include <map>
 #include <sstream>
 
+#include "../io/base_leaves.hpp"
 #include "../io/reader.hpp"
 #include "quadtwist/io/presets.hpp"
 #include "quadtwist/io/schema.hpp"
@@ -21,6 +22,8 @@ namespace quadtwist::tune {
 
 namespace fs = std::filesystem;
 using detail::describe_node;
+using detail::flatten;
+using detail::numeric;
 using detail::Reader;
 
 namespace {
@@ -41,33 +44,6 @@ std::string read_text(const fs::path& p) {
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
-}
-
-/// Numeric leaves of the resolved base (as the campaign's `vary` sees them).
-void flatten(const YAML::Node& n, const std::string& path, std::map<std::string, YAML::Node>& out) {
-  if (n.IsMap()) {
-    for (const auto& kv : n) {
-      const std::string key = kv.first.Scalar();
-      flatten(kv.second, path.empty() ? key : path + "." + key, out);
-    }
-    return;
-  }
-  if (n.IsSequence()) {
-    for (const auto& e : n) {
-      if (!e.IsScalar()) return;
-    }
-  }
-  out[path] = n;
-}
-
-bool numeric(const YAML::Node& n, double& v) {
-  if (!n.IsScalar()) return false;
-  try {
-    v = n.as<double>();
-    return std::isfinite(v);
-  } catch (const YAML::Exception&) {
-    return false;
-  }
 }
 
 /// Parses `key`, `key[i]` or `key[a:b]` against the leaves; fills key, begin, end, base.
@@ -105,28 +81,8 @@ Parameter resolve_path(const Reader& r, const std::string& path, const std::stri
     }
   }
   if (p.key == "seed") r.fail(errkey, "the scenario seed is not a tunable parameter");
-  // SPEC §16 with the one schema of the keys (as campaign `vary`): the schema says which
-  // paths are keys and which are numeric, the resolved base scenario gives the base value.
-  const KeyInfo* info = find_key(p.key);
-  if (info == nullptr || p.key.find('[') != std::string::npos) {
-    const std::string near = nearest_key(p.key, is_numeric_key);
-    r.fail(errkey,
-           fmt::format("'{}' is not a numeric scenario key{}", p.key,
-                       near.empty() ? std::string() : fmt::format(" (did you mean '{}'?)", near)));
-  }
-  if (!is_numeric_key(*info)) {
-    r.fail(errkey,
-           fmt::format("'{}' is not numeric (it is {})", p.key,
-                       info->type == KeyType::kEnum ? fmt::format("one of {}", info->allowed)
-                                                    : fmt::format("a {}", to_string(info->type))));
-  }
-  const auto it = leaves.find(p.key);
-  if (it == leaves.end()) {
-    // A key of another reference or yaw type than the base scenario's.
-    r.fail(errkey, fmt::format("'{}' does not apply to the base scenario (only with {}: {})", p.key,
-                               info->when, info->when_values));
-  }
-  const YAML::Node leaf = it->second;
+  // SPEC §16: a numeric scenario key of the schema, as campaign `vary` addresses it.
+  const YAML::Node leaf = detail::numeric_leaf(r, p.key, errkey, leaves);
   double x = 0.0;
   if (leaf.IsSequence()) {
     p.is_vector = true;

@@ -1,0 +1,75 @@
+// quadtwist — internal: the numeric keys that campaign `vary` (SPEC §15) and `tune`
+// parameters (SPEC §16) address by dotted path. The schema (quadtwist/io/schema.hpp) says
+// which paths are keys and which are numeric; the resolved base scenario gives each key's
+// base value. Not installed, not part of the public API.
+#pragma once
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "quadtwist/io/schema.hpp"
+#include "reader.hpp"
+
+namespace quadtwist::detail {
+
+/// Leaves of a resolved scenario: path → node (scalars, null, or lists of scalars).
+inline void flatten(const YAML::Node& n, const std::string& path,
+                    std::map<std::string, YAML::Node>& out) {
+  if (n.IsMap()) {
+    for (const auto& kv : n) {
+      const std::string key = kv.first.Scalar();
+      flatten(kv.second, path.empty() ? key : path + "." + key, out);
+    }
+    return;
+  }
+  if (n.IsSequence()) {
+    for (const auto& e : n) {
+      if (!e.IsScalar()) return;
+    }
+  }
+  out[path] = n;
+}
+
+/// A finite number in a scalar node.
+inline bool numeric(const YAML::Node& n, double& v) {
+  if (!n.IsScalar()) return false;
+  try {
+    v = n.as<double>();
+    return std::isfinite(v);
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+}
+
+/// The base node of the numeric scenario key `path` (no element index), or a failure at
+/// `errkey`: not a key (with the nearest numeric key), not numeric (an enum names its
+/// words), or a key of another reference or yaw type than the base scenario's.
+inline const YAML::Node& numeric_leaf(const Reader& r, const std::string& path,
+                                      const std::string& errkey,
+                                      const std::map<std::string, YAML::Node>& leaves) {
+  const KeyInfo* info = find_key(path);
+  if (info == nullptr || path.find('[') != std::string::npos) {
+    const std::string near = nearest_key(path, is_numeric_key);
+    r.fail(errkey,
+           fmt::format("'{}' is not a numeric scenario key{}", path,
+                       near.empty() ? std::string() : fmt::format(" (did you mean '{}'?)", near)));
+  }
+  if (!is_numeric_key(*info)) {
+    r.fail(errkey,
+           fmt::format("'{}' is not numeric (it is {})", path,
+                       info->type == KeyType::kEnum ? fmt::format("one of {}", info->allowed)
+                                                    : fmt::format("a {}", to_string(info->type))));
+  }
+  const auto it = leaves.find(path);
+  if (it == leaves.end()) {
+    r.fail(errkey, fmt::format("'{}' does not apply to the base scenario (only with {}: {})", path,
+                               info->when, info->when_values));
+  }
+  return it->second;
+}
+
+}  // namespace quadtwist::detail
