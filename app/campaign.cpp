@@ -356,12 +356,18 @@ int cmd_campaign(const CampaignArgs& a) {
     }
     return 130;
   }
-  const std::vector<std::string> gathered = gather_lines(ranks, mine);
+  // Memory: one copy of the records at a time (the lines are freed as they are parsed, the
+  // records are moved into flight order), about 2 KB per run.
+  std::vector<std::string> gathered =
+      ranks.size > 1 ? gather_lines(ranks, mine) : std::vector<std::string>(std::move(mine));
+  std::vector<std::string>().swap(mine);
   if (!root) return kExitOk;
-  for (const std::string& line : gathered) {
+  for (std::string& line : gathered) {
     FlightRecord r;
-    if (parse_record(line, r)) done[{r.flight, r.controller}] = r;
+    if (parse_record(line, r)) done[{r.flight, r.controller}] = std::move(r);
+    std::string().swap(line);
   }
+  std::vector<std::string>().swap(gathered);
   std::vector<FlightRecord> records;
   records.reserve(static_cast<std::size_t>(total));
   for (std::int64_t i = 0; i < c.flights; ++i) {
@@ -370,9 +376,10 @@ int cmd_campaign(const CampaignArgs& a) {
       if (it == done.end()) {
         throw std::runtime_error(fmt::format("flight {} ({}) is missing from the records", i, ctl));
       }
-      records.push_back(it->second);
+      records.push_back(std::move(it->second));
     }
   }
+  decltype(done)().swap(done);
   write_campaign_outputs(out, c, records, !a.no_plots);
   // Complete: the record has served; the outputs hold everything it did.
   for (const auto& e : fs::directory_iterator(out, ec)) {
