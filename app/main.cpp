@@ -357,6 +357,9 @@ int main(int argc, char** argv) {
   tune->add_option("--jobs,-j", tun.jobs,
                    "threads (default: all cores); results do not depend on it")
       ->check(CLI::Range(0, 4096));
+  tune->add_option("--budget", tun.budget,
+                   "evaluations per controller, replacing the file's optimizer.max_evaluations")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{100'000'000}));
   tune->add_flag("--quiet,-q", tun.quiet, "no progress on stderr");
   tune->add_flag("--no-plots", tun.no_plots, "do not draw figures");
 

@@ -207,7 +207,8 @@ void measure(const tune::Tuning& t, TunedController& tc, const fs::path& dir, bo
 }
 
 int cmd_tune(const TuneArgs& a) {
-  const tune::Tuning t = tune::load_tuning(a.file, a.sets, a.controllers);
+  tune::Tuning t = tune::load_tuning(a.file, a.sets, a.controllers);
+  if (a.budget > 0) t.optimizer.max_evaluations = a.budget;  // --budget
   const fs::path out =
       a.out.empty() ? fs::path("results") / fs::path(a.file).stem() : fs::path(a.out);
   std::error_code ec;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <atomic>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -20,6 +21,7 @@ struct TuneArgs {
   std::vector<std::string> sets;
   std::vector<std::string> controllers;  ///< empty: the file's controller
   int jobs = 0;
+  std::int64_t budget = 0;  ///< > 0: replaces tune.optimizer.max_evaluations
   bool quiet = false, no_plots = false;
 };
 int cmd_tune(const TuneArgs& a);

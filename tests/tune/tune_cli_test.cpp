@@ -179,19 +179,22 @@ TEST(TuneCli, CtrlCKeepsTheBestSoFarAndExits130) {
 }
 
 TEST(TuneCli, TheDocumentedExampleRunsWithATinyBudget) {
+  // The file as documented; --budget replaces its max_evaluations (and is what changes).
   const test::TempDir d("tune_cli_example");
-  std::string text =
-      test::read_text(fs::path(QUADTWIST_SOURCE_DIR) / "tunings" / "deadband-realistic.yaml");
-  const std::regex budget("max_evaluations: *[0-9]+");
-  ASSERT_TRUE(std::regex_search(text, budget));
-  text = std::regex_replace(text, budget, "max_evaluations: 3");
-  test::write_text(d / "t.yaml", text);
-  const auto r = test::run_cli("tune " + q(d / "t.yaml") + " --out " + q(d / "o") +
+  const fs::path file = fs::path(QUADTWIST_SOURCE_DIR) / "tunings" / "deadband-realistic.yaml";
+  ASSERT_TRUE(std::regex_search(test::read_text(file), std::regex("max_evaluations: *120")));
+  const auto r = test::run_cli("tune " + q(file) + " --budget 3 --out " + q(d / "o") +
                                " --quiet --no-plots --set duration=6");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(csv_rows(d / "o" / "history.csv").size(), 4u);
   EXPECT_TRUE(fs::exists(d / "o" / "tuned.yaml"));
+  EXPECT_EQ(
+      test::read_json(d / "o" / "summary.json")["optimizer"]["max_evaluations"].get<std::int64_t>(),
+      3);
   EXPECT_EQ(csv_rows(d / "o" / "validation" / "tuned" / "flights.csv").size(), 17u);
+  const auto bad = test::run_cli("tune " + q(file) + " --budget 0 --out " + q(d / "p"));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(contains(bad.err, "--budget")) << bad.err;
 }
 
 struct Bad {
