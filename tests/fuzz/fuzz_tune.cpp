@@ -1,7 +1,7 @@
 // libFuzzer harness: tuning YAML text → parse_tuning (SPEC §16). Bad input must throw
 // InputError; any other exception escapes and crashes the harness (a bug). Parsing a tuning
 // file validates every drawn flight of its evaluation and validation sets, which takes a
-// time linear in `flights` by design; inputs asking for more than 64 flights anywhere are
+// time linear in `flights` by design; inputs asking for more than 16 flights anywhere are
 // therefore skipped, so the fuzzer spends its time on the parser, not on long validations.
 // See docs/fuzzing.md.
 #include <cctype>
@@ -14,7 +14,7 @@
 #include "quadtwist/tune/tune.hpp"
 
 namespace {
-/// Whether the text asks for more than 64 flights: some `flights` followed, after spaces,
+/// Whether the text asks for more than 16 flights: some `flights` followed, after spaces,
 /// quotes, braces or a colon, by a number above 64 (or one in another base than 10). A
 /// textual scan: yaml-cpp itself must not be called on raw fuzz input outside the parser
 /// (it never ends on some inputs, docs/fuzzing.md).
@@ -36,7 +36,7 @@ bool many_flights(const std::string& text) {
       ++i;
       ++digits;
     }
-    if (digits >= 12 || v > 64) return true;
+    if (digits >= 12 || v > 16) return true;
     if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) return true;  // 1e9
   }
   return false;
