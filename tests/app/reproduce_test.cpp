@@ -104,7 +104,7 @@ TEST(Reproduce, ReportStatesAVerdictForEachClaimWithTheRunsNumbers) {
   EXPECT_TRUE(fs::exists(r.dir / "campaign/paper-law/flights.csv"));
 }
 
-// The time series are thinned after the figures (every 50th row by default, or as
+// The time series are thinned after the figures (every 100th row by default, or as
 // --timeseries-every says); the metrics are those of the full-rate run; --full keeps all.
 TEST(Reproduce, TimeSeriesAreThinnedButMetricsAreNot) {
   const Reproduction a = reproduce("reproduce_thin", "--set duration=2 --timeseries-every 20");
@@ -121,7 +121,7 @@ TEST(Reproduce, TimeSeriesAreThinnedButMetricsAreNot) {
   EXPECT_EQ(rows(b.dir / run / "timeseries.csv"), 2000);
   EXPECT_EQ(rows(a.dir / run / "timeseries.csv"), 100);
   EXPECT_EQ(rows(a.dir / "runs/paper-realistic/pid/timeseries.csv"), 100);
-  EXPECT_EQ(rows(c.dir / run / "timeseries.csv"), 40);
+  EXPECT_EQ(rows(c.dir / run / "timeseries.csv"), 20);
   // Every 20th row of the full series, byte for byte.
   const std::string full = read_text(b.dir / run / "timeseries.csv");
   const std::string thin = read_text(a.dir / run / "timeseries.csv");
