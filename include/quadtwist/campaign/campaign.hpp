@@ -58,8 +58,8 @@ struct Campaign {
   /// Further --set per controller, after `sets` and before the draws (set by `tune` to fly
   /// tuned controllers on one campaign; empty from a campaign file).
   std::map<std::string, std::vector<std::string>> controller_sets;
-  std::string base_resolved;      ///< to_yaml of the base with the sets
-  double duration = 0.0;          ///< of the base scenario [s]
+  std::string base_resolved;  ///< to_yaml of the base with the sets
+  double duration = 0.0;      ///< of the base scenario [s]
   std::int64_t flights = 0;
   std::uint64_t seed = 1;
   std::vector<std::string> controllers;
