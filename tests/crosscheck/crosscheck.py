@@ -354,6 +354,8 @@ def layer_cases():
     C.append(case('preset paper-realistic, saturating (speed_max 760), seed 3 (3 s)',
                   'paper-realistic', [D(3), 'seed=3', 'actuators.speed_max=760']))
     C.append(case('preset paper-realistic, full 20 s', 'paper-realistic', [], quick=False))
+    C.extend(law_cases())
+    C.extend(fault_cases())
     C.append(case('preset paper-wind, full 20 s', 'paper-wind', [], quick=False))
     return C
 
@@ -538,6 +540,83 @@ def run_cpp(qt, src, sets, out):
     return p.returncode, p.stdout + p.stderr, cmd
 
 
+DL = 'controller.adaptation=dual_layer'
+BR = 'controller.adaptation=barrier'
+FREEZE = 'controller.anti_windup=freeze'
+REAL_BASE = ['actuators.time_constant=0.02', 'wind.turbulence.w20=7.72']
+
+
+def law_cases():
+    """The adaptations of the integral gain (docs/controller.md#dual-layer,
+    docs/controller.md#barrier) and the anti-windup (docs/controller.md#anti-windup)."""
+    C = []
+    C.append(case('dual_layer defaults, paper-deadband (4 s)', 'paper-deadband', [D(4), DL]))
+    C.append(case('dual_layer defaults, full 20 s', 'paper-deadband', [DL], quick=False))
+    C.append(case('dual_layer single layer (gamma 0), alpha 0.6, tau 0.05, small l_max '
+                  '(clamps hit)', 'paper-deadband',
+                  [D(3), DL, 'controller.dual_layer.gamma=0', 'controller.dual_layer.alpha=0.6',
+                   'controller.dual_layer.tau=0.05', 'controller.dual_layer.l_max=[2,2,2,30,30,30]',
+                   'controller.dual_layer.l_init=[2,2,2,30,30,30]',
+                   'controller.dual_layer.r_max=[0.5,0.5,0.5,5,5,5]']))
+    C.append(case('dual_layer, paper cascade with rotors and noisy sensors (3 s)',
+                  'paper-realistic', [D(3), DL] + REAL_BASE))
+    C.append(case('dual_layer+freeze, realistic, saturating (speed_max 760) (3 s)',
+                  'paper-realistic', [D(3), DL, FREEZE, 'seed=3', 'actuators.speed_max=760']))
+    C.append(case('barrier defaults, paper-deadband (4 s)', 'paper-deadband', [D(4), BR]))
+    C.append(case('barrier, narrow width 0.02 and k_reach 50 (3 s)', 'paper-deadband',
+                  [D(3), BR, 'controller.barrier.width=[0.02,0.02,0.02,0.1,0.1,0.1]',
+                   'controller.barrier.k_reach=50', 'controller.barrier.l_floor=0.5',
+                   'controller.barrier.l_init=0.5']))
+    C.append(case('barrier+freeze, realistic (3 s)', 'paper-realistic',
+                  [D(3), BR, FREEZE] + REAL_BASE))
+    C.append(case('freeze: paper law with thrust floor and max_tilt engaging (3 s)', 'paper',
+                  [D(3), FREEZE, 'controller.max_tilt=0.2', 'controller.thrust_floor=9.5']))
+    C.append(case('freeze: shtessel, realistic saturating (3 s)', 'paper-realistic',
+                  [D(3), FREEZE, 'seed=3', 'actuators.speed_max=760']))
+    C.append(case('freeze: stsmc, realistic saturating (3 s)', 'paper-realistic',
+                  [D(3), FREEZE, 'controller.type=stsmc', 'actuators.speed_max=760']))
+    C.append(case('freeze: pid with ki on every axis, max_tilt (3 s)', 'paper',
+                  [D(3), FREEZE, 'controller.type=pid', 'controller.ki=[1,1,1,2,2,2]',
+                   'controller.max_tilt=0.15']))
+    C.append(case('no freeze: limited_share counted, stsmc with max_tilt (2 s)', 'paper',
+                  [D(2), 'controller.type=stsmc', 'controller.max_tilt=0.15']))
+    return C
+
+
+def fault_cases():
+    """Faults of the world (docs/realistic-world.md#faults)."""
+    C = []
+    C.append(case('fault: rotor 2 at 70 % from 1 s, realistic (3 s)', 'paper-realistic',
+                  [D(3), 'faults=[{type: rotor, rotor: 2, effectiveness: 0.7, t_start: 1}]']))
+    C.append(case('fault: dead rotor 4 from 0.5 to 1.2 s, two overlapping rotor faults on 1, '
+                  'pid (2 s)', 'paper-realistic',
+                  [D(2), 'controller.type=pid',
+                   'faults=[{type: rotor, rotor: 4, effectiveness: 0, t_start: 0.5, t_end: 1.2}, '
+                   '{type: rotor, rotor: 1, effectiveness: 0.8, t_start: 0.3}, '
+                   '{type: rotor, rotor: 1, effectiveness: 0.6, t_start: 0.6, t_end: 0.9}]']))
+    C.append(case('fault: thrust limits 0.6 and 0.5 overlapping, stsmc (3 s)', 'paper-realistic',
+                  [D(3), 'controller.type=stsmc',
+                   'faults=[{type: thrust_limit, scale: 0.6, t_start: 0.5, t_end: 2.0}, '
+                   '{type: thrust_limit, scale: 0.5, t_start: 1.0, t_end: 1.5}]']))
+    C.append(case('fault: thrust limit from t = 0 (the motors start at the capped command), '
+                  'dual_layer+freeze (2 s)', 'paper-realistic',
+                  [D(2), DL, FREEZE, 'faults=[{type: thrust_limit, scale: 0.55}]']))
+    C.append(case('fault: position dropout 0.4-0.65 s, noisy delayed sensors, stsmc (2 s)',
+                  'paper-realistic',
+                  [D(2), 'controller.type=stsmc',
+                   'faults=[{type: sensor_dropout, channel: position, t_start: 0.4, '
+                   't_end: 0.65}]']))
+    C.append(case('fault: dropouts of every channel, two overlapping on velocity, ideal '
+                  'sensors, one active at sample 0 (2 s)', 'paper-deadband',
+                  [D(2), 'faults=[{type: sensor_dropout, channel: rates, t_start: 0, t_end: 0.05}, '
+                   '{type: sensor_dropout, channel: velocity, t_start: 0.3, t_end: 0.5}, '
+                   '{type: sensor_dropout, channel: velocity, t_start: 0.45, t_end: 0.6}, '
+                   '{type: sensor_dropout, channel: attitude, t_start: 0.8, t_end: 0.81}, '
+                   '{type: sensor_dropout, channel: position, t_start: 1.0}]']))
+    C.append(case('preset paper-rotor-fault (7 s)', 'paper-rotor-fault', [D(7)], quick=False))
+    return C
+
+
 def ref_scalars(sc, res):
     """Flat dict of the summary quantities the reference computes."""
     out = {'status': res.status, 'divergence.time': res.divergence_time,
@@ -566,6 +645,7 @@ def ref_scalars(sc, res):
         out['final_state.' + n] = res.final_state[i]
     met = res.metrics
     out['metrics.max_tilt_deg'] = met['max_tilt_deg']
+    out['metrics.limited_share'] = met['limited_share']
     if 'saturation_share' in met:
         out['metrics.saturation_share'] = met['saturation_share']
         for fn, v in met['rotor_chattering'].items():
@@ -596,7 +676,7 @@ def cpp_scalars(summ, nrows):
                 out['%s.%s.%s' % (lam, which, a)] = v
     for n, v in (summ.get('final_state') or {}).items():
         out['final_state.' + n] = v
-    for key in ('max_tilt_deg', 'saturation_share'):
+    for key in ('max_tilt_deg', 'saturation_share', 'limited_share'):
         if key in met:
             out['metrics.' + key] = met[key]
     for fn, v in (met.get('rotor_chattering') or {}).items():
@@ -676,6 +756,9 @@ PRESETS['paper-wind'] = {
     'seed': 1}
 PRESETS['paper-realistic'] = dict(PRESETS['paper-wind'], actuators={'model': 'rotors'},
                                   sensors={'model': 'noisy'})
+# docs/realistic-world.md#faults: rotor 2 at 70 % from t = 5 s
+PRESETS['paper-rotor-fault'] = dict(PRESETS['paper-realistic'], faults=[
+    {'type': 'rotor', 'rotor': 2, 'effectiveness': 0.7, 't_start': 5}])
 COMMON_ATTRS = ('duration', 'Ts', 'substeps', 'm', 'kf', 'kr', 'J', 'g', 'coupling', 'X0',
                 'ref_type', 'yaw_type', 'yaw_offset', 'yaw_amp', 'yaw_omega', 'sines', 'steps',
                 'ctype', 'cm', 'ckf', 'ckr', 'cJ', 'cg', 'wn', 'zeta', 'thrust_floor',
@@ -684,10 +767,16 @@ COMMON_ATTRS = ('duration', 'Ts', 'substeps', 'm', 'kf', 'kr', 'J', 'g', 'coupli
                 'seed', 'wind_mean', 'gusts', 'turb_model', 'w20', 'turb_altitude',
                 'turb_airspeed', 'turb_heading', 'has_wind', 'act_model', 'layout', 'arm',
                 'k_eta', 'c_tau', 'speed_min', 'speed_max', 'motor_tau', 'allocation',
-                'sens_model', 'sens')
+                'sens_model', 'sens',
+                # anti-windup (docs/controller.md#anti-windup) and faults
+                # (docs/realistic-world.md#faults)
+                'anti_windup', 'faults')
 CTRL_ATTRS = {'astsmc': ('alpha1', 'beta1', 'beta2', 'beta3', 'omega1', 'gamma1', 'chi',
                          'epsilon', 'lambda1_init', 'mu', 'adaptation', 'lambda1_min', 'eta',
-                         'switching_form'),
+                         'switching_form', 'dl_a0', 'dl_l_init', 'dl_alpha', 'dl_margin',
+                         'dl_tau', 'dl_r0', 'dl_gamma', 'dl_l_min', 'dl_l_max', 'dl_r_max',
+                         'br_a0', 'br_l_init', 'br_width', 'br_l_floor', 'br_k_reach',
+                         'br_l_max'),
               'stsmc': ('alpha1', 'beta1', 'beta2', 'beta3', 'st_lambda1', 'st_lambda2'),
               'smc': ('alpha1', 'beta1', 'beta2', 'beta3', 'smc_k', 'smc_phi'),
               'pid': ('kp', 'ki', 'kd')}
@@ -753,7 +842,7 @@ def source_columns(key):
         return {parts[1]}
     if key == 'metrics.max_tilt_deg':
         return {'phi', 'theta'}
-    if key == 'metrics.saturation_share':
+    if key in ('metrics.saturation_share', 'metrics.limited_share'):
         return {'u1', 'u2', 'u3', 'u4'}
     if parts[0] in ('lambda1', 'lambda2'):
         return {'s_' + parts[2]}

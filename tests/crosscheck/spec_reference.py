@@ -376,6 +376,27 @@ class Scenario:
         self.lambda1_min = vec6(_get(c, 'lambda1_min', None), 0.01)
         self.eta = vec6(_get(c, 'eta', None), 0.1)
         self.switching_form = _get(c, 'switching_form', 'integral')
+        # §4.7: the adaptations of the integral gain L (astsmc only)
+        dl = _get(c, 'dual_layer', {})
+        self.dl_a0 = vec6(_get(dl, 'a0', None), 2.0)
+        self.dl_l_init = vec6(_get(dl, 'l_init', None), [1, 1, 1, 20, 20, 20])
+        self.dl_alpha = float(_get(dl, 'alpha', 0.9))
+        self.dl_margin = vec6(_get(dl, 'margin', None), [0.05, 0.05, 0.05, 1, 1, 1])
+        self.dl_tau = float(_get(dl, 'tau', 0.1))
+        self.dl_r0 = vec6(_get(dl, 'r0', None), [0.5, 0.5, 0.5, 10, 10, 10])
+        self.dl_gamma = vec6(_get(dl, 'gamma', None), [1, 1, 1, 20, 20, 20])
+        self.dl_l_min = vec6(_get(dl, 'l_min', None), [0.05, 0.05, 0.05, 1, 1, 1])
+        self.dl_l_max = vec6(_get(dl, 'l_max', None), [20, 20, 20, 400, 400, 400])
+        self.dl_r_max = vec6(_get(dl, 'r_max', None), [5, 5, 5, 100, 100, 100])
+        br = _get(c, 'barrier', {})
+        self.br_a0 = vec6(_get(br, 'a0', None), 2.0)
+        self.br_l_init = vec6(_get(br, 'l_init', None), [1, 1, 1, 20, 20, 20])
+        self.br_width = vec6(_get(br, 'width', None), [0.1, 0.1, 0.1, 0.5, 0.5, 0.5])
+        self.br_l_floor = vec6(_get(br, 'l_floor', None), [1, 1, 1, 20, 20, 20])
+        self.br_k_reach = vec6(_get(br, 'k_reach', None), [10, 10, 10, 200, 200, 200])
+        self.br_l_max = vec6(_get(br, 'l_max', None), [20, 20, 20, 400, 400, 400])
+        # §4.8
+        self.anti_windup = _get(c, 'anti_windup', 'none')
         self.st_lambda1 = vec6(_get(c, 'lambda1', None), [2, 2, 2, 10, 10, 10])
         self.st_lambda2 = vec6(_get(c, 'lambda2', None), [1, 1, 1, 20, 20, 20])
         self.smc_k = vec6(_get(c, 'k', None), 2.0)
@@ -397,7 +418,8 @@ class Scenario:
         self.decimation = int(_get(o, 'decimation', 1))
         self._layers(d)
         for key, allowed in (('ctype', ('astsmc', 'stsmc', 'smc', 'pid')),
-                             ('adaptation', ('paper', 'shtessel')),
+                             ('adaptation', ('paper', 'shtessel', 'dual_layer', 'barrier')),
+                             ('anti_windup', ('none', 'freeze')),
                              ('switching_form', ('integral', 'literal')),
                              ('ref_type', ('helix', 'lemniscate', 'setpoint'))):
             if getattr(self, key) not in allowed:
@@ -449,6 +471,19 @@ class Scenario:
             raise ValueError('actuators.allocation: %r' % self.allocation)
         if self.act_model == 'rotors' and self.coupling != 'attitude':
             raise ValueError('actuators.model rotors needs vehicle.coupling attitude')
+        # §12.1 faults: (type, fields, t_start, t_end) with t_end inf = never
+        self.faults = []
+        for fl in _get(d, 'faults', []) or []:
+            te = fl.get('t_end')
+            self.faults.append({'type': fl['type'], 'rotor': fl.get('rotor'),
+                                'effectiveness': fl.get('effectiveness'),
+                                'scale': fl.get('scale'), 'channel': fl.get('channel'),
+                                't_start': float(_get(fl, 't_start', 0.0)),
+                                't_end': math.inf if te is None else float(te)})
+            if fl['type'] not in ('rotor', 'thrust_limit', 'sensor_dropout'):
+                raise ValueError('faults: type %r' % fl['type'])
+            if fl['type'] != 'sensor_dropout' and self.act_model != 'rotors':
+                raise ValueError('faults: %s needs actuators.model rotors' % fl['type'])
         se = _get(d, 'sensors', {})
         self.sens_model = _get(se, 'model', 'ideal')
         if self.sens_model not in ('ideal', 'noisy'):
@@ -852,15 +887,16 @@ class Rotors:
     def start(self, fcmd):
         self.omega = [math.sqrt(v / self.k_eta) for v in fcmd]
 
-    def substep(self, fcmd, h):
-        """Advance the motors over a substep of length h; returns U_act for it."""
+    def substep(self, fcmd, h, eff=(1.0, 1.0, 1.0, 1.0)):
+        """Advance the motors over a substep of length h; returns U_act for it (a rotor
+        fault of §12.1 scales the delivered thrust by its effectiveness)."""
         wc = [math.sqrt(v / self.k_eta) for v in fcmd]
         if self.tau > 0:
             e = math.exp(-h / self.tau)
             self.omega = [wc[i] + (self.omega[i] - wc[i]) * e for i in range(4)]
         else:
             self.omega = wc
-        return self.wrench(self.thrusts())
+        return self.wrench([eff[i] * v for i, v in enumerate(self.thrusts())])
 
 
 # ----------------------------------------------------------------------------------------
@@ -1041,6 +1077,27 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
     shtessel = sc.adaptation == 'shtessel'
     has_s = ctype in ('astsmc', 'stsmc', 'smc')
     has_lam = ctype in ('astsmc', 'stsmc')
+    # §4.7: dual_layer / barrier adapt one gain L per axis, lambda1 = a0 sqrt(L), lambda2 = L
+    adapt = sc.adaptation if ctype == 'astsmc' else None
+    dual = adapt == 'dual_layer'
+    barrier = adapt == 'barrier'
+    if dual or barrier:
+        a0 = sc.dl_a0 if dual else sc.br_a0
+        Lst = list(sc.dl_l_init if dual else sc.br_l_init)   # the state L
+        ubar = [0.0] * 6
+        rr = [0.0] * 6
+        reaching = [True] * 6
+        Lk = list(Lst)                                       # L in use at sample k
+        lam1 = [a0[i] * math.sqrt(Lst[i]) for i in range(6)]
+    freeze_on = sc.anti_windup == 'freeze'
+    n_limited = 0
+    # §12.1 faults
+    faults = sc.faults
+    fault_on = [None] * len(faults)    # t_k it became active
+    fault_off = [None] * len(faults)   # t_k it became inactive (after being active)
+    fault_prev = [False] * len(faults)
+    hold = {}                          # sensor dropout: channel -> held 3 values
+    prev_seen = None
 
     wind = Wind(sc) if sc.has_wind else None
     rotors = Rotors(sc) if sc.act_model == 'rotors' else None
@@ -1079,6 +1136,41 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
         # the layers of step 1: w_k, Y_k (the controller's steps 2-4 use Y_k)
         w = wind.at_sample(t) if wind is not None else None
         Y = sensors.measure(k, X) if sensors is not None else X
+        # §12.1: which faults are active at t_k
+        eff = [1.0] * 4
+        scale = None
+        drop = set()
+        for fi, fl in enumerate(faults):
+            act = fl['t_start'] <= t < fl['t_end']
+            if act and not fault_prev[fi] and fault_on[fi] is None:
+                fault_on[fi] = t
+            if not act and fault_prev[fi] and fault_off[fi] is None:
+                fault_off[fi] = t
+            fault_prev[fi] = act
+            if not act:
+                continue
+            if fl['type'] == 'rotor':
+                r_ = int(fl['rotor']) - 1
+                eff[r_] = min(eff[r_], float(fl['effectiveness']))
+            elif fl['type'] == 'thrust_limit':
+                sv = float(fl['scale'])
+                scale = sv if scale is None else min(scale, sv)
+            else:
+                drop.add(fl['channel'])
+        if drop or hold:
+            Y = list(Y)
+            for ch in list(hold):
+                if ch not in drop:
+                    del hold[ch]
+            for ch in drop:
+                i0 = SENSOR_SLICES[ch]
+                if ch not in hold:
+                    src = prev_seen if prev_seen is not None else Y
+                    hold[ch] = list(src[i0:i0 + 3])
+                Y[i0:i0 + 3] = hold[ch]
+        prev_seen = list(Y)
+        ev_before = sum(events.values())
+        rot_sat = False
         ey = [Y[i] - Pd[i] for i in range(3)]
         s = [0.0] * 6
         A = [0.0] * 6
@@ -1091,6 +1183,18 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
 
         def sw(i):
             si = s[i]
+            if dual or barrier:
+                # §4.7: L_k (barrier: from s_k once entered), lambda1 = a0 sqrt(L_k)
+                if barrier and not reaching[i]:
+                    wdt = sc.br_width[i]
+                    if abs(si) < wdt:
+                        Lk[i] = min(sc.br_l_floor[i] * wdt / (wdt - abs(si)), sc.br_l_max[i])
+                    else:
+                        Lk[i] = sc.br_l_max[i]
+                else:
+                    Lk[i] = Lst[i]
+                lam1[i] = a0[i] * math.sqrt(Lk[i])
+                lam2[i] = Lk[i]
             if ctype in ('astsmc', 'stsmc'):
                 if literal and ctype == 'astsmc':
                     return M[i] * (-lam1[i] * sig(si, 0.5) - lam2[i] * zst[i])
@@ -1173,10 +1277,14 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
         if rotors is not None:
             if rotors.saturated(U):
                 n_sat += 1
+                rot_sat = True
             fcmd = rotors.allocate(U)
+            falloc = fcmd
+            if scale is not None:   # §12.1 thrust_limit: the motors' ceiling after the allocation
+                fcmd = [min(v, scale * rotors.fmax) for v in fcmd]
             if k == 0:
                 rotors.start(fcmd)
-            fk = rotors.thrusts()
+            fk = [eff[j] * v for j, v in enumerate(rotors.thrusts())]
             for j in range(4):
                 f_hist[j].append(fk[j])
         # metrics bookkeeping (every sample)
@@ -1198,14 +1306,14 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
             if wind is not None:
                 row += list(w)
             if rotors is not None:
-                row += fk + list(rotors.wrench(fcmd)) + list(rotors.wrench(fk))
+                row += fk + list(rotors.wrench(falloc)) + list(rotors.wrench(fk))
             if sensors is not None:
                 row += list(Y)
             rows.append(row)
         # 6. integrate the plant with U held
         upos = (ux, uy, uz)
         for j in range(nsub):
-            Uj = rotors.substep(fcmd, h) if rotors is not None else U
+            Uj = rotors.substep(fcmd, h, eff) if rotors is not None else U
             X = rk4(t + j * h, X, Uj, upos, h, w)
         if noise:
             if noise_pattern == 0:
@@ -1213,14 +1321,19 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
             else:
                 X = [X[i] * (1.0 + noise * 0.5 * ((7 * k + 3 * i) % 5 - 2))
                      for i in range(12)]
-        # 7. controller state updates (forward Euler)
+        # 7. controller state updates (forward Euler); §4.8: a saturated sample
+        limited = sum(events.values()) > ev_before or rot_sat
+        if limited:
+            n_limited += 1
+        frozen = freeze_on and limited
         if ctype == 'pid':
-            for i in range(6):
-                ie[i] += Ts * A[i]
+            if not frozen:
+                for i in range(6):
+                    ie[i] += Ts * A[i]
         else:
             for i in range(6):
                 I[i] += Ts * A[i]
-            if ctype in ('astsmc', 'stsmc'):
+            if ctype in ('astsmc', 'stsmc') and not frozen:
                 for i in range(6):
                     if literal and ctype == 'astsmc':
                         zst[i] += Ts * sign(s[i])
@@ -1231,6 +1344,27 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
                     lam2_max = list(lam2)
                 for i in range(6):
                     lam2_max[i] = max(lam2_max[i], lam2[i])
+                    if dual or barrier:
+                        lam1_max[i] = max(lam1_max[i], lam1[i])
+                    if dual:
+                        if not frozen:
+                            sg = sign(s[i])
+                            delta = Lst[i] - abs(ubar[i]) / sc.dl_alpha - sc.dl_margin[i]
+                            ubar[i] = ubar[i] + (Ts / sc.dl_tau) * (Lst[i] * sg - ubar[i])
+                            Ln = Lst[i] - Ts * (sc.dl_r0[i] + rr[i]) * sign(delta)
+                            Lst[i] = min(max(Ln, sc.dl_l_min[i]), sc.dl_l_max[i])
+                            rr[i] = min(rr[i] + Ts * sc.dl_gamma[i] * abs(delta), sc.dl_r_max[i])
+                        continue
+                    if barrier:
+                        if reaching[i]:
+                            if not frozen:
+                                Lst[i] = min(Lst[i] + Ts * sc.br_k_reach[i] * abs(s[i]),
+                                             sc.br_l_max[i])
+                            if abs(s[i]) <= sc.br_width[i] / 2.0:
+                                reaching[i] = False
+                        continue
+                    if frozen:
+                        continue
                     if shtessel:
                         if lam1[i] > sc.lambda1_min[i]:
                             rate = lam1_rate_base[i] * sign(abs(s[i]) - sc.mu[i])
@@ -1307,7 +1441,25 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
             fh = f_hist[j]
             tv = sum(abs(fh[k + 1] - fh[k]) for k in range(len(fh) - 1))
             met['rotor_chattering']['f%d' % (j + 1)] = tv / simt if simt > 0 else None
-    if ctype == 'astsmc':
+    met['limited_share'] = n_limited / n if n else None
+    res.faults = [{'type': fl['type'], 'active_from': fault_on[i], 'active_until': fault_off[i]}
+                  for i, fl in enumerate(faults)]
+    if ctype == 'astsmc' and (dual or barrier):
+        # §4.7 final gains: a0 sqrt(L_N), L_N; an entered barrier axis: those of sample N-1
+        l1f, l2f = [], []
+        for i in range(6):
+            if barrier and not reaching[i] and n:
+                l1f.append(lam1[i])
+                l2f.append(Lk[i])
+            else:
+                l1f.append(a0[i] * math.sqrt(Lst[i]))
+                l2f.append(Lst[i])
+        met['lambda1_final'] = dict(zip(AXES, l1f))
+        met['lambda2_final'] = dict(zip(AXES, l2f))
+        met['lambda1_max'] = dict(zip(AXES, [max(a, b) for a, b in zip(lam1_max, l1f)]))
+        met['lambda2_max'] = dict(zip(AXES, [max(a, b) for a, b in
+                                             zip(lam2_max or l2f, l2f)]))
+    elif ctype == 'astsmc':
         met['lambda1_final'] = dict(zip(AXES, lam1))
         met['lambda1_max'] = dict(zip(AXES, lam1_max))
         lam2_fin = [sc.chi[i] + sc.epsilon[i] ** 2 / 4.0 + lam1[i] * sc.epsilon[i] / 4.0
