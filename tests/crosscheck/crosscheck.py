@@ -881,6 +881,17 @@ def compare(qt, c, workdir, verbose=False):
     report['t_cpp'], report['t_py'] = t_cpp, t_py
     report['rows'] = (len(crow), len(res.rows))
     want_rc = 0 if res.status == 'ok' else 3
+    # summary.json `faults`: the times each fault became active and inactive
+    # (docs/realistic-world.md#faults), exactly on the sample grid
+    cfaults = summ.get('faults') or []
+    if len(cfaults) != len(res.faults):
+        problems.append('summary faults: C++ lists %d, reference %d' % (len(cfaults), len(res.faults)))
+    for fi, (cf, rf) in enumerate(zip(cfaults, res.faults)):
+        for key in ('type', 'active_from', 'active_until'):
+            a, b = cf.get(key), rf[key]
+            same = (a == b) if (a is None or b is None or isinstance(a, str)) else abs(a - b) <= 1e-9
+            if not same:
+                problems.append('summary faults[%d].%s: C++ %r, reference %r' % (fi, key, a, b))
     for col in REQUIRED:
         if col not in chead:
             problems.append('column %s missing from timeseries.csv' % col)
