@@ -227,6 +227,8 @@ int cmd_check(const std::string& spec, const std::vector<std::string>& sets,
       }
       fmt::print("    {:<6} lambda1 > {:<10} {}\n", sym[i], bound, met);
     }
+  } else if (!rep.bound_note.empty()) {
+    fmt::print("  {}\n", rep.bound_note);
   } else {
     fmt::print("  eq. (24) applies to astsmc only (its lambda2 follows eq. 22)\n");
   }

@@ -18,6 +18,20 @@ std::string_view to_string(ControllerType t) noexcept {
   return "?";
 }
 
+std::string_view to_string(Adaptation a) noexcept {
+  switch (a) {
+    case Adaptation::kPaper:
+      return "paper";
+    case Adaptation::kShtessel:
+      return "shtessel";
+    case Adaptation::kDualLayer:
+      return "dual_layer";
+    case Adaptation::kBarrier:
+      return "barrier";
+  }
+  return "?";
+}
+
 namespace {
 
 void copy6(const Vec6& from, double (&to)[kNumAxes]) noexcept {
@@ -52,11 +66,12 @@ class CascadeController final : public Controller {
     core_.compute(x, r, out);
   }
 
-  void advance(double ts) noexcept override { core_.advance(ts); }
+  void advance(double ts, bool saturated) noexcept override { core_.advance(ts, saturated); }
+  [[nodiscard]] bool guarded() const noexcept override { return core_.guarded(); }
   [[nodiscard]] const EventCounts& events() const noexcept override { return core_.events(); }
   [[nodiscard]] Vec6 lambda1() const noexcept override {
     Vec6 l;
-    for (int i = 0; i < kNumAxes; ++i) l[i] = core_.law().lambda1()[i];
+    for (int i = 0; i < kNumAxes; ++i) l[i] = core_.law().lambda1_now(i);
     return l;
   }
   [[nodiscard]] Vec6 lambda2() const noexcept override {
@@ -91,8 +106,38 @@ embedded::Params<double> to_embedded(const ControllerParams& p) noexcept {
   copy6(p.epsilon, e.epsilon);
   copy6(p.lambda1_init, e.lambda1_init);
   copy6(p.mu, e.mu);
-  e.adaptation = p.adaptation == Adaptation::kShtessel ? embedded::Adaptation::kShtessel
-                                                       : embedded::Adaptation::kPaper;
+  switch (p.adaptation) {
+    case Adaptation::kPaper:
+      e.adaptation = embedded::Adaptation::kPaper;
+      break;
+    case Adaptation::kShtessel:
+      e.adaptation = embedded::Adaptation::kShtessel;
+      break;
+    case Adaptation::kDualLayer:
+      e.adaptation = embedded::Adaptation::kDualLayer;
+      break;
+    case Adaptation::kBarrier:
+      e.adaptation = embedded::Adaptation::kBarrier;
+      break;
+  }
+  e.anti_windup = p.anti_windup == AntiWindup::kFreeze ? embedded::AntiWindup::kFreeze
+                                                       : embedded::AntiWindup::kNone;
+  e.dual_layer.alpha = p.dual_layer.alpha;
+  e.dual_layer.tau = p.dual_layer.tau;
+  copy6(p.dual_layer.a0, e.dual_layer.a0);
+  copy6(p.dual_layer.l_init, e.dual_layer.l_init);
+  copy6(p.dual_layer.margin, e.dual_layer.margin);
+  copy6(p.dual_layer.r0, e.dual_layer.r0);
+  copy6(p.dual_layer.gamma, e.dual_layer.gamma);
+  copy6(p.dual_layer.l_min, e.dual_layer.l_min);
+  copy6(p.dual_layer.l_max, e.dual_layer.l_max);
+  copy6(p.dual_layer.r_max, e.dual_layer.r_max);
+  copy6(p.barrier.a0, e.barrier.a0);
+  copy6(p.barrier.l_init, e.barrier.l_init);
+  copy6(p.barrier.width, e.barrier.width);
+  copy6(p.barrier.l_floor, e.barrier.l_floor);
+  copy6(p.barrier.k_reach, e.barrier.k_reach);
+  copy6(p.barrier.l_max, e.barrier.l_max);
   copy6(p.lambda1_min, e.lambda1_min);
   copy6(p.eta, e.eta);
   e.switching_form = p.switching_form == SwitchingForm::kLiteral

@@ -64,6 +64,40 @@ TheoryReport check_theory(const Scenario& sc, const std::optional<Vec6>& delta) 
     rep.conditions.push_back(all_positive("beta2", c.beta2));
     rep.conditions.push_back(all_positive("beta3", c.beta3));
   }
+  const bool adapts_l =
+      c.type == ControllerType::kAstsmc &&
+      (c.adaptation == Adaptation::kDualLayer || c.adaptation == Adaptation::kBarrier);
+  if (adapts_l) {
+    // The L laws (docs/controller.md#dual-layer, #barrier): no bound on the perturbation is
+    // needed, so eq. (24) does not apply; check the relations between their parameters.
+    if (c.adaptation == Adaptation::kDualLayer) {
+      const DualLayerParams& d = c.dual_layer;
+      rep.conditions.push_back(all_positive("dual_layer.a0", d.a0));
+      rep.conditions.push_back({"0 < dual_layer.alpha < 1", fmt::format("{:g}", d.alpha),
+                                d.alpha > 0.0 && d.alpha < 1.0});
+      rep.conditions.push_back({"dual_layer.tau > 0", fmt::format("{:g}", d.tau), d.tau > 0.0});
+      rep.conditions.push_back(
+          {"dual_layer.l_min <= l_init <= l_max",
+           axes_text(d.l_min) + " <= " + axes_text(d.l_init) + " <= " + axes_text(d.l_max),
+           (d.l_min.array() <= d.l_init.array()).all() &&
+               (d.l_init.array() <= d.l_max.array()).all()});
+    } else {
+      const BarrierParams& b = c.barrier;
+      rep.conditions.push_back(all_positive("barrier.a0", b.a0));
+      rep.conditions.push_back(all_positive("barrier.width", b.width));
+      rep.conditions.push_back(all_positive("barrier.l_floor", b.l_floor));
+      rep.conditions.push_back(
+          {"barrier.l_init <= l_max and l_floor <= l_max",
+           axes_text(b.l_init) + ", " + axes_text(b.l_floor) + " <= " + axes_text(b.l_max),
+           (b.l_init.array() <= b.l_max.array()).all() &&
+               (b.l_floor.array() <= b.l_max.array()).all()});
+    }
+    rep.bound_note = fmt::format(
+        "no gain bound is needed: adaptation {} adapts lambda2 = L and lambda1 = a0 sqrt(L) "
+        "(eq. (24) applies to the paper and shtessel laws only)",
+        to_string(c.adaptation));
+    return rep;
+  }
   switch (c.type) {
     case ControllerType::kAstsmc:
       rep.conditions.push_back(

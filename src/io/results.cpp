@@ -333,6 +333,7 @@ std::string summary_json(const Scenario& sc, const RunResult& r, const RunInfo& 
   metrics["max_ep_steady"] = m.steady_samples > 0 ? json(m.max_ep_steady) : json(nullptr);
   metrics["max_tilt_deg"] = num(m.max_tilt_deg);
   metrics["saturation_share"] = opt(m.saturation_share);
+  metrics["limited_share"] = num(m.limited_share);
   if (m.rotor_chattering) {
     const Vec4& f = *m.rotor_chattering;
     metrics["rotor_chattering"] = {{"f1", f[0]}, {"f2", f[1]}, {"f3", f[2]}, {"f4", f[3]}};

@@ -182,6 +182,74 @@ void read_disturbance(const Reader& r, const YAML::Node& n, Scenario& sc) {
   }
 }
 
+void read_dual_layer(const Reader& r, const YAML::Node& n, DualLayerParams& d) {
+  const std::string path = "controller.dual_layer";
+  r.check_section(n, path);
+  const std::pair<std::string_view, Vec6*> vecs[] = {
+      {"a0", &d.a0},       {"l_init", &d.l_init}, {"margin", &d.margin}, {"r0", &d.r0},
+      {"gamma", &d.gamma}, {"l_min", &d.l_min},   {"l_max", &d.l_max},   {"r_max", &d.r_max}};
+  for (const auto& [key, value] : vecs) {
+    if (auto v = n[std::string(key)]) *value = r.key_vec<6>(v, Reader::sub(path, key));
+  }
+  if (auto v = n["alpha"]) d.alpha = r.key_number(v, path + ".alpha");
+  if (auto v = n["tau"]) d.tau = r.key_number(v, path + ".tau");
+}
+
+void read_barrier(const Reader& r, const YAML::Node& n, BarrierParams& b) {
+  const std::string path = "controller.barrier";
+  r.check_section(n, path);
+  const std::pair<std::string_view, Vec6*> vecs[] = {
+      {"a0", &b.a0},           {"l_init", &b.l_init},   {"width", &b.width},
+      {"l_floor", &b.l_floor}, {"k_reach", &b.k_reach}, {"l_max", &b.l_max}};
+  for (const auto& [key, value] : vecs) {
+    if (auto v = n[std::string(key)]) *value = r.key_vec<6>(v, Reader::sub(path, key));
+  }
+}
+
+/// The relations between the keys of the law `adaptation` names (docs/controller.md#dual-layer,
+/// #barrier): checked whenever the file names the law, whatever controller.type, so that a
+/// valid file stays valid under `--controller astsmc`.
+void validate_laws(const Reader& r, const ControllerParams& c) {
+  if (c.adaptation != Adaptation::kDualLayer && c.adaptation != Adaptation::kBarrier) return;
+  const std::string law = c.adaptation == Adaptation::kDualLayer ? "dual_layer" : "barrier";
+  if (c.switching_form == SwitchingForm::kLiteral) {
+    r.fail_related("controller.switching_form",
+                   {"controller.switching_form", "controller.adaptation"},
+                   fmt::format("literal is not defined for adaptation: {} (it adapts the "
+                               "integral gain of the integral form)",
+                               law));
+  }
+  const std::string p = "controller." + law;
+  auto fail = [&](const std::string& key, int i, const std::string& other, const std::string& why) {
+    r.fail_related(fmt::format("{}.{}[{}]", p, key, i), {p + "." + key, p + "." + other},
+                   fmt::format("{} ({} axis)", why, kAxisNames[static_cast<std::size_t>(i)]));
+  };
+  for (int i = 0; i < 6; ++i) {
+    if (c.adaptation == Adaptation::kDualLayer) {
+      const DualLayerParams& d = c.dual_layer;
+      if (d.l_min[i] > d.l_max[i]) {
+        fail("l_min", i, "l_max",
+             fmt::format("must be ≤ l_max = {:g}, got {:g}", d.l_max[i], d.l_min[i]));
+      }
+      if (d.l_init[i] < d.l_min[i] || d.l_init[i] > d.l_max[i]) {
+        fail("l_init", i, "l_min",
+             fmt::format("must lie in [l_min, l_max] = [{:g}, {:g}], got {:g}", d.l_min[i],
+                         d.l_max[i], d.l_init[i]));
+      }
+    } else {
+      const BarrierParams& b = c.barrier;
+      if (b.l_init[i] > b.l_max[i]) {
+        fail("l_init", i, "l_max",
+             fmt::format("must be ≤ l_max = {:g}, got {:g}", b.l_max[i], b.l_init[i]));
+      }
+      if (b.l_floor[i] > b.l_max[i]) {
+        fail("l_floor", i, "l_max",
+             fmt::format("must be ≤ l_max = {:g}, got {:g}", b.l_max[i], b.l_floor[i]));
+      }
+    }
+  }
+}
+
 void read_controller(const Reader& r, const YAML::Node& n, Scenario& sc, bool& floor_given) {
   const std::string path = "controller";
   r.check_section(n, path);
@@ -224,8 +292,17 @@ void read_controller(const Reader& r, const YAML::Node& n, Scenario& sc, bool& f
   }
   if (auto v = n["adaptation"]) {
     const std::string a = r.key_word(v, path + ".adaptation");
-    c.adaptation = a == "paper" ? Adaptation::kPaper : Adaptation::kShtessel;
+    c.adaptation = a == "paper"        ? Adaptation::kPaper
+                   : a == "shtessel"   ? Adaptation::kShtessel
+                   : a == "dual_layer" ? Adaptation::kDualLayer
+                                       : Adaptation::kBarrier;
   }
+  if (auto v = n["anti_windup"]) {
+    const std::string a = r.key_word(v, path + ".anti_windup");
+    c.anti_windup = a == "freeze" ? AntiWindup::kFreeze : AntiWindup::kNone;
+  }
+  if (auto d = n["dual_layer"]) read_dual_layer(r, d, c.dual_layer);
+  if (auto b = n["barrier"]) read_barrier(r, b, c.barrier);
   if (auto v = n["switching_form"]) {
     const std::string f = r.key_word(v, path + ".switching_form");
     c.switching_form = f == "integral" ? SwitchingForm::kIntegral : SwitchingForm::kLiteral;
@@ -494,6 +571,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
   if (ctrl) {
     read_controller(r, ctrl, sc, floor_given);
     read_model(r, ctrl["model"], sc);
+    validate_laws(r, sc.controller);
   } else {
     sc.controller.model = sc.vehicle;
   }
@@ -687,11 +765,29 @@ std::string to_yaml(const Scenario& sc) {
   line("  epsilon: " + list<6>(c.epsilon));
   line("  lambda1_init: " + list<6>(c.lambda1_init));
   line("  mu: " + list<6>(c.mu));
-  line(fmt::format("  adaptation: {}", c.adaptation == Adaptation::kPaper ? "paper" : "shtessel"));
+  line(fmt::format("  adaptation: {}", to_string(c.adaptation)));
   line("  lambda1_min: " + list<6>(c.lambda1_min));
   line("  eta: " + list<6>(c.eta));
   line(fmt::format("  switching_form: {}",
                    c.switching_form == SwitchingForm::kIntegral ? "integral" : "literal"));
+  line("  dual_layer:  # adaptation: dual_layer (docs/controller.md#dual-layer)");
+  line("    a0: " + list<6>(c.dual_layer.a0));
+  line("    l_init: " + list<6>(c.dual_layer.l_init));
+  line("    alpha: " + num(c.dual_layer.alpha));
+  line("    margin: " + list<6>(c.dual_layer.margin));
+  line("    tau: " + num(c.dual_layer.tau));
+  line("    r0: " + list<6>(c.dual_layer.r0));
+  line("    gamma: " + list<6>(c.dual_layer.gamma));
+  line("    l_min: " + list<6>(c.dual_layer.l_min));
+  line("    l_max: " + list<6>(c.dual_layer.l_max));
+  line("    r_max: " + list<6>(c.dual_layer.r_max));
+  line("  barrier:  # adaptation: barrier (docs/controller.md#barrier)");
+  line("    a0: " + list<6>(c.barrier.a0));
+  line("    l_init: " + list<6>(c.barrier.l_init));
+  line("    width: " + list<6>(c.barrier.width));
+  line("    l_floor: " + list<6>(c.barrier.l_floor));
+  line("    k_reach: " + list<6>(c.barrier.k_reach));
+  line("    l_max: " + list<6>(c.barrier.l_max));
   line("  # stsmc (docs/controller.md)");
   line("  lambda1: " + list<6>(c.lambda1));
   line("  lambda2: " + list<6>(c.lambda2));
@@ -707,6 +803,8 @@ std::string to_yaml(const Scenario& sc) {
                    num(c.command_filter.zeta)));
   line("  thrust_floor: " + num(c.thrust_floor));
   line(c.max_tilt > 0.0 ? "  max_tilt: " + num(c.max_tilt) : "  max_tilt: null  # none");
+  line(fmt::format("  anti_windup: {}  # all controllers (docs/controller.md#anti-windup)",
+                   c.anti_windup == AntiWindup::kFreeze ? "freeze" : "none"));
   line(fmt::format("metrics: {{steady_after: {}, settle_band: {}, hf_cutoff: {}}}",
                    num(sc.metrics.steady_after), num(sc.metrics.settle_band),
                    num(sc.metrics.hf_cutoff)));

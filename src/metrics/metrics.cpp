@@ -121,6 +121,7 @@ RunMetrics MetricsAccumulator::finish(const Vec6& lambda1_final, const Vec6& lam
   }
   m.max_ep_steady = max_ep_steady_;
   m.max_tilt_deg = std::acos(std::clamp(min_cos_tilt_, -1.0, 1.0)) * 180.0 / std::numbers::pi;
+  m.limited_share = n_ > 0 ? static_cast<double>(n_limited_) / static_cast<double>(n_) : 0.0;
   if (n_rotor_ > 0) {
     m.saturation_share = static_cast<double>(n_saturated_) / static_cast<double>(n_rotor_);
     m.rotor_chattering = m.simulated_time > 0.0 ? Vec4(f_tv_ / m.simulated_time) : Vec4::Zero();

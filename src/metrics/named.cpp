@@ -7,10 +7,10 @@ namespace quadtwist {
 
 const std::vector<std::string>& metric_names() {
   static const std::vector<std::string> k = {
-      "steady_rmse_p", "rmse_p",        "max_ep",        "itae_p",
-      "iae_p",         "settling_time", "max_tilt_deg",  "saturation_share",
-      "chattering_u1", "chattering_u2", "chattering_u3", "chattering_u4",
-      "energy_u1",     "energy_u2",     "energy_u3",     "energy_u4"};
+      "steady_rmse_p", "rmse_p",        "max_ep",           "itae_p",        "iae_p",
+      "settling_time", "max_tilt_deg",  "saturation_share", "limited_share", "chattering_u1",
+      "chattering_u2", "chattering_u3", "chattering_u4",    "energy_u1",     "energy_u2",
+      "energy_u3",     "energy_u4"};
   return k;
 }
 
@@ -39,6 +39,7 @@ double metric_value(const RunResult& r, std::string_view name, double duration) 
   if (name == "settling_time") return m.settling_time ? *m.settling_time : duration;
   if (name == "max_tilt_deg") return m.max_tilt_deg;
   if (name == "saturation_share") return m.saturation_share ? *m.saturation_share : 0.0;
+  if (name == "limited_share") return m.limited_share;
   for (int i = 0; i < 4; ++i) {
     if (name == "chattering_u" + std::to_string(i + 1)) return m.chattering[i];
     if (name == "energy_u" + std::to_string(i + 1)) return m.energy[i];

@@ -133,13 +133,18 @@ RunResult simulate(const Scenario& sc, RowSink* sink, const ProgressFn* progress
     const Vec4 u(out.input.u1, out.input.torque[0], out.input.torque[1], out.input.torque[2]);
     // 4b. the allocation turns U_k into rotor thrust commands.
     PlantInput applied = out.input;
+    bool alloc_saturated = false;
     if (rotors) {
       const Allocation& a = rotors->command(u);
       layer.rotor_thrust = rotors->thrust();
       layer.u_alloc = a.wrench;
       layer.u_act = rotors->wrench();
+      alloc_saturated = a.saturated;
       acc.add_rotors(a.saturated, layer.rotor_thrust);
     }
+    // The saturated-sample test of the anti-windup (docs/controller.md#anti-windup): the
+    // allocator's saturation or an eq. (2) guard of this sample.
+    acc.add_limited(alloc_saturated || ctrl->guarded());
     // 5. log and metrics (on the true state).
     const Vec6 e = x.head<6>() - out.desired;
     acc.add(t, e, u, out.lambda1, out.lambda2);
@@ -156,8 +161,8 @@ RunResult simulate(const Scenario& sc, RowSink* sink, const ProgressFn* progress
       x = rk4_step(sc.vehicle, sc.coupling, x, applied, t + static_cast<double>(j) * h, h, dist,
                    layer.wind);
     }
-    // 7. controller states.
-    ctrl->advance(ts);
+    // 7. controller states; the law is told what the allocator knows.
+    ctrl->advance(ts, alloc_saturated);
   }
   res.samples_run = k;
   if (fault.fault == Fault::kNone) {

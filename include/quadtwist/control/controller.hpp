@@ -13,7 +13,8 @@
 //     astsmc (§4.3)  u_sw/M = −λ1 sig(s)^½ + z,  ż = −λ2 sign(s)   (integral form)
 //                    u_sw/M = −λ1 sig(s)^½ − λ2 w,  ẇ = sign(s)   (literal form)
 //                    λ̇1 = ω1 √(γ1/2) while |s| > μ else 0 (paper), or the Shtessel law;
-//                    λ2 = χ + ε²/4 + λ1 ε/4 (eq. 13/22)
+//                    λ2 = χ + ε²/4 + λ1 ε/4 (eq. 13/22); or λ2 = L, λ1 = a0 √L with L
+//                    adapted by the dual-layer or the barrier law (docs/controller.md)
 //     stsmc (§4.4)   u_sw/M = −λ1 sig(s)^½ + z,  ż = −λ2 sign(s), constant λ1, λ2
 //     smc   (§4.5)   u_sw/M = −k sign(s), or −k sat(s/Φ) with Φ > 0
 //   pid (§4.6):      v = −Kp e − Kd ė − Ki ∫e
@@ -35,8 +36,36 @@
 namespace quadtwist {
 
 enum class ControllerType { kAstsmc, kStsmc, kSmc, kPid };
-enum class Adaptation { kPaper, kShtessel };
+enum class Adaptation { kPaper, kShtessel, kDualLayer, kBarrier };
 enum class SwitchingForm { kIntegral, kLiteral };
+enum class AntiWindup { kNone, kFreeze };  ///< docs/controller.md#anti-windup
+
+[[nodiscard]] std::string_view to_string(Adaptation a) noexcept;
+
+/// The dual-layer law (docs/controller.md#dual-layer; Edwards & Shtessel, Automatica 2016).
+struct DualLayerParams {
+  Vec6 a0 = Vec6::Constant(2.0);  ///< λ1 = a0 √L
+  Vec6 l_init = (Vec6() << 1, 1, 1, 20, 20, 20).finished();
+  double alpha = 0.9;  ///< 0 < α < 1
+  Vec6 margin = (Vec6() << 0.05, 0.05, 0.05, 1, 1, 1).finished();
+  double tau = 0.1;  ///< [s]
+  Vec6 r0 = (Vec6() << 0.5, 0.5, 0.5, 10, 10, 10).finished();
+  Vec6 gamma = (Vec6() << 1, 1, 1, 20, 20, 20).finished();
+  Vec6 l_min = (Vec6() << 0.05, 0.05, 0.05, 1, 1, 1).finished();
+  Vec6 l_max = (Vec6() << 20, 20, 20, 400, 400, 400).finished();
+  Vec6 r_max = (Vec6() << 5, 5, 5, 100, 100, 100).finished();
+};
+
+/// The barrier law (docs/controller.md#barrier; Obeid, Fridman, Laghrouche, Harmouche,
+/// Automatica 2018).
+struct BarrierParams {
+  Vec6 a0 = Vec6::Constant(2.0);
+  Vec6 l_init = (Vec6() << 1, 1, 1, 20, 20, 20).finished();
+  Vec6 width = (Vec6() << 0.1, 0.1, 0.1, 0.5, 0.5, 0.5).finished();
+  Vec6 l_floor = (Vec6() << 1, 1, 1, 20, 20, 20).finished();
+  Vec6 k_reach = (Vec6() << 10, 10, 10, 200, 200, 200).finished();
+  Vec6 l_max = (Vec6() << 20, 20, 20, 400, 400, 400).finished();
+};
 
 [[nodiscard]] std::string_view to_string(ControllerType t) noexcept;
 
@@ -60,6 +89,8 @@ struct ControllerParams {
   Vec6 lambda1_min = Vec6::Constant(0.01);
   Vec6 eta = Vec6::Constant(0.1);
   SwitchingForm switching_form = SwitchingForm::kIntegral;
+  DualLayerParams dual_layer;  ///< adaptation dual_layer
+  BarrierParams barrier;       ///< adaptation barrier
   // stsmc (§4.4).
   Vec6 lambda1 = (Vec6() << 2, 2, 2, 10, 10, 10).finished();
   Vec6 lambda2 = (Vec6() << 1, 1, 1, 20, 20, 20).finished();
@@ -72,8 +103,9 @@ struct ControllerParams {
   Vec6 kd = (Vec6() << 4, 4, 4, 20, 20, 20).finished();
   // Attitude-command path (§4.2).
   CommandFilterParams command_filter;
-  double thrust_floor = 0.1 * 1.0 * 9.81;  ///< [N]: 0.1·m·g of the nominal model (SPEC §4.2)
-  double max_tilt = 0.0;                   ///< [rad]; 0 = none
+  double thrust_floor = 0.1 * 1.0 * 9.81;      ///< [N]: 0.1·m·g of the nominal model (SPEC §4.2)
+  double max_tilt = 0.0;                       ///< [rad]; 0 = none
+  AntiWindup anti_windup = AntiWindup::kNone;  ///< every controller type
 };
 
 /// What a controller produces at sample k, with what the log needs (SPEC §7).
@@ -98,8 +130,12 @@ class Controller {
   virtual void compute(double t, const Vec12& x, const ReferenceSample& r,
                        ControlOutput& out) noexcept = 0;
   /// SPEC §5 step 7: forward-Euler update of every controller state with the values of
-  /// the last `compute`.
-  virtual void advance(double ts) noexcept = 0;
+  /// the last `compute`; `saturated`: the allocator could not deliver U_k (with anti-windup
+  /// freeze such a sample, or one whose eq. (2) guards engaged, holds the integrators).
+  virtual void advance(double ts, bool saturated) noexcept = 0;
+  void advance(double ts) noexcept { advance(ts, false); }
+  /// Whether the thrust floor, the asin clamp or max_tilt engaged in the last `compute`.
+  [[nodiscard]] virtual bool guarded() const noexcept = 0;
   [[nodiscard]] virtual const EventCounts& events() const noexcept = 0;
   /// Gains after the last update (for the summary's final λ1, λ2).
   [[nodiscard]] virtual Vec6 lambda1() const noexcept = 0;

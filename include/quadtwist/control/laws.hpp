@@ -27,8 +27,10 @@ class SlidingLaw {
   void reset() noexcept { law_.reset(); }
   /// v_i = −A_i + u_sw,i / M_i at the current sample; caches A, s, λ2 for `advance`.
   double axis(int i, double e, double de) noexcept { return law_.axis(i, e, de); }
-  /// SPEC §5 step 7: I += Ts·A, z += −Ts·λ2·sign(s) (or w += Ts·sign(s)), λ1 += Ts·λ̇1.
-  void advance(double ts) noexcept { law_.advance(ts); }
+  /// SPEC §5 step 7: I += Ts·A, z += −Ts·λ2·sign(s) (or w += Ts·sign(s)), λ1 += Ts·λ̇1
+  /// (or the L laws' updates); `freeze`: the anti-windup hold of a saturated sample
+  /// (docs/controller.md#anti-windup) — z and the adaptation states stay, I advances.
+  void advance(double ts, bool freeze = false) noexcept { law_.advance(ts, freeze); }
   [[nodiscard]] Vec6 s() const noexcept { return detail::to_vec6(law_.s()); }
   [[nodiscard]] Vec6 surface_integral() const noexcept {  ///< I
     return detail::to_vec6(law_.integral());
@@ -43,6 +45,18 @@ class SlidingLaw {
     for (int i = 0; i < kNumAxes; ++i) l[i] = law_.lambda2_now(i);
     return l;
   }
+  [[nodiscard]] Vec6 lambda1_now() const noexcept {
+    Vec6 l;
+    for (int i = 0; i < kNumAxes; ++i) l[i] = law_.lambda1_now(i);
+    return l;
+  }
+  /// The dual-layer states L, ū, r and the barrier's L and phase of axis i.
+  [[nodiscard]] const embedded::DualLayerState<double>& dual_layer_state(int i) const noexcept {
+    return law_.dual_layer_state(i);
+  }
+  [[nodiscard]] const embedded::BarrierState<double>& barrier_state(int i) const noexcept {
+    return law_.barrier_state(i);
+  }
   [[nodiscard]] bool has_surface() const noexcept { return true; }
   [[nodiscard]] bool has_gains() const noexcept { return law_.has_gains(); }
 
@@ -56,7 +70,7 @@ class PidLaw {
   explicit PidLaw(const ControllerParams& p) noexcept : law_(pid_params(p)) {}
   void reset() noexcept { law_.reset(); }
   double axis(int i, double e, double de) noexcept { return law_.axis(i, e, de); }
-  void advance(double ts) noexcept { law_.advance(ts); }
+  void advance(double ts, bool freeze = false) noexcept { law_.advance(ts, freeze); }
   [[nodiscard]] Vec6 s() const noexcept { return Vec6::Zero(); }
   [[nodiscard]] Vec6 error_integral() const noexcept {  ///< ∫e
     return detail::to_vec6(law_.integral());

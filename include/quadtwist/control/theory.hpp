@@ -27,7 +27,8 @@ struct TheoryReport {
   std::vector<Condition> conditions;
   Vec6 delta = Vec6::Zero();
   bool delta_from_scenario = true;
-  bool has_bound = false;  ///< astsmc: eq. (24) applies
+  bool has_bound = false;  ///< astsmc with paper or shtessel: eq. (24) applies
+  std::string bound_note;  ///< when no bound applies and the reason is not the type
   Vec6 bound = Vec6::Zero();
   std::array<std::optional<double>, 6> met_at;  ///< first t with λ1 > bound (simulated)
   Vec6 lambda1_max = Vec6::Zero();

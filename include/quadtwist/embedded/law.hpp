@@ -4,8 +4,9 @@
 // Everything the cascade of the paper's Fig. 2 computes lives here, templated on the scalar
 // type T: the sliding surface (eqs. 8–9), the equivalent control (eq. 10), the switching
 // laws of astsmc / stsmc / smc and the cascade PID (SPEC §4.3–§4.6), the gain adaptation
-// (eq. 13 and the Shtessel law), eq. (2) with its floor, clamp, tilt limit and event counts
-// (SPEC §4.2), and the second-order command filter (SPEC §4.2). The host-side
+// (eq. 13, the Shtessel law, and the dual-layer and barrier laws of adaptation.hpp), the
+// anti-windup freeze (docs/controller.md#anti-windup), eq. (2) with its floor, clamp, tilt limit
+// and event counts (SPEC §4.2), and the second-order command filter (SPEC §4.2). The host-side
 // `quadtwist::Controller` (control/controller.hpp) is a thin adapter that copies Eigen
 // vectors in and out of the plain arrays used here.
 //
@@ -24,88 +25,23 @@
 //   quadtwist::embedded::Cascade<float> law(params);   // once
 //   law.compute(x, ref, out);                          // every Ts: x, setpoint → out
 //   apply(out.input.u1, out.input.torque);             // thrust [N], torques [N·m]
-//   law.advance(ts);                                   // forward-Euler state update
+//   law.advance(ts, allocator_saturated);              // forward-Euler state update
 #pragma once
 
-#include <stdint.h>  // NOLINT(modernize-deprecated-headers): no C++ library on the target
+#include "quadtwist/embedded/adaptation.hpp"
+#include "quadtwist/embedded/scalar.hpp"
 
 namespace quadtwist::embedded {
 
-inline constexpr int kNumAxes = 6;     ///< (x, y, z, φ, θ, ψ) — SPEC §1
-inline constexpr int kStateSize = 12;  ///< X = (x, y, z, φ, θ, ψ, ẋ, ẏ, ż, φ̇, θ̇, ψ̇)
-
-// ---- scalar math: the compiler's builtins, overloaded on the scalar type ---------------
-namespace math {
-inline float sqrt(float v) noexcept { return __builtin_sqrtf(v); }
-inline double sqrt(double v) noexcept { return __builtin_sqrt(v); }
-inline float abs(float v) noexcept { return __builtin_fabsf(v); }
-inline double abs(double v) noexcept { return __builtin_fabs(v); }
-inline float pow(float b, float e) noexcept { return __builtin_powf(b, e); }
-inline double pow(double b, double e) noexcept { return __builtin_pow(b, e); }
-inline float sin(float v) noexcept { return __builtin_sinf(v); }
-inline double sin(double v) noexcept { return __builtin_sin(v); }
-inline float cos(float v) noexcept { return __builtin_cosf(v); }
-inline double cos(double v) noexcept { return __builtin_cos(v); }
-inline float asin(float v) noexcept { return __builtin_asinf(v); }
-inline double asin(double v) noexcept { return __builtin_asin(v); }
-inline float atan(float v) noexcept { return __builtin_atanf(v); }
-inline double atan(double v) noexcept { return __builtin_atan(v); }
-inline float copysign(float m, float s) noexcept { return __builtin_copysignf(m, s); }
-inline double copysign(double m, double s) noexcept { return __builtin_copysign(m, s); }
-template <class T>
-inline bool isfinite(T v) noexcept {
-  return __builtin_isfinite(v);
-}
-}  // namespace math
-
-/// sign(0) = 0 (SPEC §1).
-template <class T>
-[[nodiscard]] inline T sign(T v) noexcept {
-  return static_cast<T>((v > T(0)) - (v < T(0)));
-}
-
-/// sig(v)^a = |v|^a sign(v) (eq. 3); sig(v)^0 = sign(v); a = ½ uses the exact square root.
-template <class T>
-[[nodiscard]] inline T sig(T v, T a) noexcept {
-  if (a == T(0)) return sign(v);
-  if (a == T(0.5)) return math::sqrt(math::abs(v)) * sign(v);
-  return math::pow(math::abs(v), a) * sign(v);
-}
-
-/// sig(v)^(1/2), the super-twisting term.
-template <class T>
-[[nodiscard]] inline T sig_half(T v) noexcept {
-  return math::sqrt(math::abs(v)) * sign(v);
-}
-
-/// sat(v) = clamp(v, −1, 1), the boundary layer of SPEC §4.5.
-template <class T>
-[[nodiscard]] inline T sat(T v) noexcept {
-  return v > T(1) ? T(1) : (v < T(-1) ? T(-1) : v);
-}
-
-/// Surface acceleration A = β1 sig(e)^α1 + β2 sig(ė)^α2 + β3 e (eq. 9), α2 = 2α1/(1+α1).
-template <class T>
-[[nodiscard]] inline T surface_accel(T e, T de, T alpha1, T alpha2, T b1, T b2, T b3) noexcept {
-  return b1 * sig(e, alpha1) + b2 * sig(de, alpha2) + b3 * e;
-}
-
-/// α2 = 2α1/(1+α1) (eq. 9).
-template <class T>
-[[nodiscard]] inline T alpha2_of(T alpha1) noexcept {
-  return T(2) * alpha1 / (T(1) + alpha1);
-}
-
-/// λ2 = χ + ε²/4 + λ1 ε/4 (eq. 13 / 22).
-template <class T>
-[[nodiscard]] inline T lambda2_of(T lambda1, T chi, T eps) noexcept {
-  return chi + eps * eps / T(4) + lambda1 * eps / T(4);
-}
-
 // ---- parameters ------------------------------------------------------------------------
 enum class ControllerType : uint8_t { kAstsmc, kStsmc, kSmc, kPid };  ///< SPEC §4.3–§4.6
-enum class Adaptation : uint8_t { kPaper, kShtessel };                ///< SPEC §4.3
-enum class SwitchingForm : uint8_t { kIntegral, kLiteral };           ///< SPEC §4.3
+/// The gain law of astsmc (docs/controller.md): eq. (13), its dead-band fix, and the two
+/// laws that adapt the integral gain (adaptation.hpp).
+enum class Adaptation : uint8_t { kPaper, kShtessel, kDualLayer, kBarrier };
+enum class SwitchingForm : uint8_t { kIntegral, kLiteral };  ///< SPEC §4.3
+/// docs/controller.md#anti-windup: `kFreeze` holds z (or w), every adaptation state and the
+/// PID ∫e over a saturated sample.
+enum class AntiWindup : uint8_t { kNone, kFreeze };
 
 /// The controller's nominal vehicle model (SPEC §2, §4.1). Units: kg, N·s/m, N·m·s/rad,
 /// kg·m², m/s².
@@ -147,6 +83,8 @@ struct Params {
   T lambda1_min[kNumAxes] = {T(0.01), T(0.01), T(0.01), T(0.01), T(0.01), T(0.01)};
   T eta[kNumAxes] = {T(0.1), T(0.1), T(0.1), T(0.1), T(0.1), T(0.1)};
   SwitchingForm switching_form = SwitchingForm::kIntegral;
+  DualLayerParams<T> dual_layer;  ///< adaptation kDualLayer
+  BarrierParams<T> barrier;       ///< adaptation kBarrier
   // stsmc (SPEC §4.4).
   T lambda1[kNumAxes] = {T(2), T(2), T(2), T(10), T(10), T(10)};
   T lambda2[kNumAxes] = {T(1), T(1), T(1), T(20), T(20), T(20)};
@@ -159,8 +97,9 @@ struct Params {
   T kd[kNumAxes] = {T(4), T(4), T(4), T(20), T(20), T(20)};
   // Attitude command (SPEC §4.2).
   CommandFilterParams<T> command_filter;
-  T thrust_floor = T(0.1 * 1.0 * 9.81);  ///< [N], 0.1·m·g of the nominal model
-  T max_tilt = T(0);                     ///< [rad]; ≤ 0 or infinite = none
+  T thrust_floor = T(0.1 * 1.0 * 9.81);        ///< [N], 0.1·m·g of the nominal model
+  T max_tilt = T(0);                           ///< [rad]; ≤ 0 or infinite = none
+  AntiWindup anti_windup = AntiWindup::kNone;  ///< every controller type
 };
 
 /// The same parameters in another scalar type (e.g. the simulator's double → float).
@@ -176,6 +115,9 @@ template <class To, class From>
   t.alpha1 = static_cast<To>(f.alpha1);
   t.adaptation = f.adaptation;
   t.switching_form = f.switching_form;
+  t.anti_windup = f.anti_windup;
+  t.dual_layer.alpha = static_cast<To>(f.dual_layer.alpha);
+  t.dual_layer.tau = static_cast<To>(f.dual_layer.tau);
   for (int i = 0; i < kNumAxes; ++i) {
     t.beta1[i] = static_cast<To>(f.beta1[i]);
     t.beta2[i] = static_cast<To>(f.beta2[i]);
@@ -195,6 +137,20 @@ template <class To, class From>
     t.kp[i] = static_cast<To>(f.kp[i]);
     t.ki[i] = static_cast<To>(f.ki[i]);
     t.kd[i] = static_cast<To>(f.kd[i]);
+    t.dual_layer.a0[i] = static_cast<To>(f.dual_layer.a0[i]);
+    t.dual_layer.l_init[i] = static_cast<To>(f.dual_layer.l_init[i]);
+    t.dual_layer.margin[i] = static_cast<To>(f.dual_layer.margin[i]);
+    t.dual_layer.r0[i] = static_cast<To>(f.dual_layer.r0[i]);
+    t.dual_layer.gamma[i] = static_cast<To>(f.dual_layer.gamma[i]);
+    t.dual_layer.l_min[i] = static_cast<To>(f.dual_layer.l_min[i]);
+    t.dual_layer.l_max[i] = static_cast<To>(f.dual_layer.l_max[i]);
+    t.dual_layer.r_max[i] = static_cast<To>(f.dual_layer.r_max[i]);
+    t.barrier.a0[i] = static_cast<To>(f.barrier.a0[i]);
+    t.barrier.l_init[i] = static_cast<To>(f.barrier.l_init[i]);
+    t.barrier.width[i] = static_cast<To>(f.barrier.width[i]);
+    t.barrier.l_floor[i] = static_cast<To>(f.barrier.l_floor[i]);
+    t.barrier.k_reach[i] = static_cast<To>(f.barrier.k_reach[i]);
+    t.barrier.l_max[i] = static_cast<To>(f.barrier.l_max[i]);
   }
   t.command_filter.omega_n = static_cast<To>(f.command_filter.omega_n);
   t.command_filter.zeta = static_cast<To>(f.command_filter.zeta);
@@ -323,8 +279,12 @@ class AxisLaws {
     const bool pid = p_.type == ControllerType::kPid;
     for (int i = 0; i < kNumAxes; ++i) {
       integral_[i] = z_[i] = a_[i] = s_[i] = T(0);
+      dual_[i] = {p_.dual_layer.l_init[i], T(0), T(0)};
+      barrier_[i] = {p_.barrier.l_init[i], false};
+      lk_[i] = adaptation_l_init(i);
       lambda1_[i] = pid                                 ? T(0)
                     : p_.type == ControllerType::kStsmc ? p_.lambda1[i]
+                    : adapts_l()                        ? adaptation_a0(i) * math::sqrt(lk_[i])
                                                         : p_.lambda1_init[i];
       lambda2_[i] = pid ? T(0) : current_lambda2(i);
     }
@@ -341,6 +301,17 @@ class AxisLaws {
     T sw = T(0);
     switch (p_.type) {
       case ControllerType::kAstsmc:
+        if (adapts_l()) {
+          // λ2 = L_k, λ1 = a0 √L_k (docs/controller.md#dual-layer, #barrier); integral form.
+          const T l = p_.adaptation == Adaptation::kDualLayer
+                          ? dual_[i].l
+                          : barrier_gain(p_.barrier, i, s, barrier_[i]);
+          lk_[i] = l;
+          lambda1_[i] = adaptation_a0(i) * math::sqrt(l);
+          lambda2_[i] = l;
+          sw = -lambda1_[i] * sig_half(s) + z_[i];
+          break;
+        }
         lambda2_[i] = current_lambda2(i);
         sw = p_.switching_form == SwitchingForm::kIntegral
                  ? -lambda1_[i] * sig_half(s) + z_[i]                 // SPEC §4.3 (default)
@@ -360,9 +331,12 @@ class AxisLaws {
     return -a_[i] + sw;
   }
   /// SPEC §5 step 7: I += Ts·A (pid: ∫e += Ts·e), z += −Ts·λ2·sign(s) (or w += Ts·sign(s)),
-  /// λ1 += Ts·λ̇1.
-  void advance(T ts) noexcept {
+  /// λ1 += Ts·λ̇1, or the L laws' updates (adaptation.hpp). With `freeze` (a saturated
+  /// sample under anti-windup freeze, docs/controller.md#anti-windup) z (w), every
+  /// adaptation state and the PID ∫e stay; I advances; the barrier's phase test still runs.
+  void advance(T ts, bool freeze = false) noexcept {
     if (p_.type == ControllerType::kPid) {
+      if (freeze) return;
       for (int i = 0; i < kNumAxes; ++i) integral_[i] += ts * a_[i];
       return;
     }
@@ -371,6 +345,16 @@ class AxisLaws {
       const T sg = sign(s_[i]);
       switch (p_.type) {
         case ControllerType::kAstsmc: {
+          if (adapts_l()) {
+            if (!freeze) z_[i] += -ts * lambda2_[i] * sg;  // z ← z − Ts L_k sign(s_k)
+            if (p_.adaptation == Adaptation::kDualLayer) {
+              if (!freeze) dual_layer_advance(p_.dual_layer, i, s_[i], ts, dual_[i]);
+            } else {
+              barrier_advance(p_.barrier, i, s_[i], ts, !freeze, barrier_[i]);
+            }
+            break;
+          }
+          if (freeze) break;
           if (p_.switching_form == SwitchingForm::kIntegral) {
             z_[i] += -ts * lambda2_[i] * sg;
           } else {
@@ -389,7 +373,7 @@ class AxisLaws {
           break;
         }
         case ControllerType::kStsmc:
-          z_[i] += -ts * lambda2_[i] * sg;
+          if (!freeze) z_[i] += -ts * lambda2_[i] * sg;
           break;
         default:
           break;
@@ -405,10 +389,25 @@ class AxisLaws {
   [[nodiscard]] const T (&lambda1() const noexcept)[kNumAxes] { return lambda1_; }
   /// λ2 in use at the last `axis` call.
   [[nodiscard]] const T (&lambda2() const noexcept)[kNumAxes] { return lambda2_; }
-  /// λ2 of the current λ1 (after the last `advance`).
+  /// λ1 after the last `advance` (the summary's final gain): the state λ1, or a0 √L with
+  /// the L of `lambda2_now`.
+  [[nodiscard]] T lambda1_now(int i) const noexcept {
+    if (p_.type == ControllerType::kPid) return T(0);
+    return adapts_l() ? adaptation_a0(i) * math::sqrt(l_now(i)) : lambda1_[i];
+  }
+  /// λ2 of the current λ1 (after the last `advance`); for the L laws L_N, except on a
+  /// barrier axis past its reaching phase, whose L depends on s at a sample not yet taken:
+  /// there the L of the last sample.
   [[nodiscard]] T lambda2_now(int i) const noexcept {
     return p_.type == ControllerType::kPid ? T(0) : current_lambda2(i);
   }
+  /// Whether λ2 = L, λ1 = a0 √L are adapted (astsmc with dual_layer or barrier).
+  [[nodiscard]] bool adapts_l() const noexcept {
+    return p_.type == ControllerType::kAstsmc &&
+           (p_.adaptation == Adaptation::kDualLayer || p_.adaptation == Adaptation::kBarrier);
+  }
+  [[nodiscard]] const DualLayerState<T>& dual_layer_state(int i) const noexcept { return dual_[i]; }
+  [[nodiscard]] const BarrierState<T>& barrier_state(int i) const noexcept { return barrier_[i]; }
   [[nodiscard]] bool has_surface() const noexcept { return p_.type != ControllerType::kPid; }
   [[nodiscard]] bool has_gains() const noexcept {
     return p_.type == ControllerType::kAstsmc || p_.type == ControllerType::kStsmc;
@@ -416,14 +415,28 @@ class AxisLaws {
 
  private:
   [[nodiscard]] T current_lambda2(int i) const noexcept {
+    if (adapts_l()) return l_now(i);
     return p_.type == ControllerType::kStsmc ? p_.lambda2[i]
                                              : lambda2_of(lambda1_[i], p_.chi[i], p_.epsilon[i]);
+  }
+  [[nodiscard]] T l_now(int i) const noexcept {
+    if (p_.adaptation == Adaptation::kDualLayer) return dual_[i].l;
+    return barrier_[i].entered ? lk_[i] : barrier_[i].l;
+  }
+  [[nodiscard]] T adaptation_a0(int i) const noexcept {
+    return p_.adaptation == Adaptation::kDualLayer ? p_.dual_layer.a0[i] : p_.barrier.a0[i];
+  }
+  [[nodiscard]] T adaptation_l_init(int i) const noexcept {
+    return p_.adaptation == Adaptation::kDualLayer ? p_.dual_layer.l_init[i] : p_.barrier.l_init[i];
   }
   Params<T> p_;
   T alpha2_ = T(0);
   T rate1_[kNumAxes] = {};
   T integral_[kNumAxes] = {}, z_[kNumAxes] = {}, a_[kNumAxes] = {}, s_[kNumAxes] = {};
   T lambda1_[kNumAxes] = {}, lambda2_[kNumAxes] = {};
+  T lk_[kNumAxes] = {};  ///< L in use at the last `axis` (L laws)
+  DualLayerState<T> dual_[kNumAxes] = {};
+  BarrierState<T> barrier_[kNumAxes] = {};
 };
 
 // ---- the Fig. 2 cascade (SPEC §4.1–§4.2, §5 steps 2–4 and 7) --------------------------
@@ -469,6 +482,7 @@ class Cascade {
     law_.reset();
     filter_.reset();
     events_ = {};
+    guarded_ = false;
   }
 
   /// SPEC §5 steps 2–4 for the (measured) state x and the reference r. The types are
@@ -491,8 +505,10 @@ class Cascade {
       u_p[i] = m.mass * (r.acc[i] + h + v);
     }
     // Step 3 — eq. (2) and the command filter (SPEC §4.2).
+    const int64_t guards_before = guard_count();
     const AttitudeCommand<T> cmd =
         attitude_command(u_p, r.psi, p.thrust_floor, p.max_tilt, events_);
+    guarded_ = guard_count() != guards_before;
     filter_.set_input(cmd.phi, cmd.theta);
     const T(&th_d)[2] = filter_.value();
     const T(&dth_d)[2] = filter_.rate();
@@ -536,11 +552,18 @@ class Cascade {
   }
 
   /// SPEC §5 step 7: forward-Euler update of every state with the values of the last
-  /// `compute`.
-  void advance(T ts) noexcept {
-    law_.advance(ts);
+  /// `compute`. `saturated` is the caller's knowledge that U_k could not be delivered (its
+  /// allocator's saturation); the law ORs its own eq. (2) guards of the sample. With
+  /// anti_windup freeze a saturated sample leaves z (w), the adaptation states and the PID
+  /// ∫e as they are (docs/controller.md#anti-windup).
+  void advance(T ts, bool saturated = false) noexcept {
+    const bool freeze = law_.params().anti_windup == AntiWindup::kFreeze && (saturated || guarded_);
+    law_.advance(ts, freeze);
     filter_.advance(ts);
   }
+
+  /// Whether the thrust floor, the asin clamp or max_tilt engaged in the last `compute`.
+  [[nodiscard]] bool guarded() const noexcept { return guarded_; }
 
   [[nodiscard]] const EventCounts& events() const noexcept { return events_; }
   [[nodiscard]] const AxisLaws<T>& law() const noexcept { return law_; }
@@ -548,9 +571,14 @@ class Cascade {
   [[nodiscard]] const Params<T>& params() const noexcept { return law_.params(); }
 
  private:
+  [[nodiscard]] int64_t guard_count() const noexcept {
+    return events_.thrust_floor + events_.asin_clamp + events_.max_tilt_phi +
+           events_.max_tilt_theta;
+  }
   AxisLaws<T> law_;
   CommandFilter<T> filter_;
   EventCounts events_;
+  bool guarded_ = false;
 };
 
 }  // namespace quadtwist::embedded

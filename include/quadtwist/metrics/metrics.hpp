@@ -10,7 +10,8 @@
 //   50 Hz) of u over the energy of u − mean(u).
 //   With the layers (SPEC §7): the maximum tilt acos(cos φ cos θ) of the true state [deg],
 //   the share of samples whose allocation saturated, and the chattering index of each
-//   actual rotor thrust f1..f4.
+//   actual rotor thrust f1..f4. For every run: the share of samples the anti-windup counts
+//   as saturated (an eq. (2) guard engaged or the allocation saturated), limited_share.
 // Sums are left Riemann sums over k = 0 … N−1, logged or not.
 #pragma once
 
@@ -39,8 +40,9 @@ struct RunMetrics {
   double max_ep_steady = 0.0;              ///< max ‖e_p‖ for t ≥ steady_after [m]
   double max_tilt_deg = 0.0;               ///< max over k of acos(cos φ cos θ) [deg]
   std::optional<double> saturation_share;  ///< rotors only: saturated samples / samples
-  std::optional<Vec4> rotor_chattering;    ///< rotors only: Σ|f_{k+1} − f_k| / time [N/s]
-  double simulated_time = 0.0;             ///< samples × Ts [s]
+  double limited_share = 0.0;  ///< samples whose eq. (2) guards or allocator saturated / samples
+  std::optional<Vec4> rotor_chattering;  ///< rotors only: Σ|f_{k+1} − f_k| / time [N/s]
+  double simulated_time = 0.0;           ///< samples × Ts [s]
   std::int64_t samples = 0;
   std::int64_t steady_samples = 0;  ///< samples with t ≥ steady_after
 };
@@ -56,6 +58,10 @@ class MetricsAccumulator {
   void add_tilt(double phi, double theta) noexcept;
   /// Rotors only: whether the allocation saturated, and the actual rotor thrusts at t_k.
   void add_rotors(bool saturated, const Vec4& thrust) noexcept;
+  /// Whether sample k was saturated in the anti-windup's sense (docs/metrics.md).
+  void add_limited(bool limited) noexcept {
+    if (limited) ++n_limited_;
+  }
   /// Closes the run: `samples` taken, gains after the last update.
   [[nodiscard]] RunMetrics finish(const Vec6& lambda1_final, const Vec6& lambda2_final) const;
 
@@ -79,7 +85,7 @@ class MetricsAccumulator {
   // Tilt: the smallest cos φ cos θ so far, and a cheap upper bound test (|φ| + |θ|).
   double min_cos_tilt_ = 1.0, max_tilt_bound_ = 0.0;
   double max_ep_steady_ = 0.0;
-  std::int64_t n_rotor_ = 0, n_saturated_ = 0;
+  std::int64_t n_rotor_ = 0, n_saturated_ = 0, n_limited_ = 0;
   Vec4 f_prev_ = Vec4::Zero(), f_tv_ = Vec4::Zero();
   Vec6 l1_max_ = Vec6::Constant(-std::numeric_limits<double>::infinity());
   Vec6 l2_max_ = Vec6::Constant(-std::numeric_limits<double>::infinity());

@@ -6,6 +6,8 @@
 //   settling_time        a never-settled run counts as the duration
 //   chattering_u1..u4, energy_u1..u4, max_tilt_deg,
 //   saturation_share     0 without rotors
+//   limited_share        share of samples an eq. (2) guard engaged or the allocation
+//                        saturated (docs/metrics.md)
 // A diverged run has no meaningful metric: `metric_value` then returns +∞ (callers decide
 // the penalty).
 #pragma once
