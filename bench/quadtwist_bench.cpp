@@ -2,6 +2,7 @@
 //
 //   BM_ControllerStep/<type>   Controller::compute + advance, replaying the recorded
 //                              paper-deadband closed loop of that controller
+//   BM_ControllerStepLaw/<law> the same for astsmc with adaptation dual_layer or barrier
 //   BM_Rk4Step                 one plant RK4 step with the scenario's DisturbanceModel
 //   BM_StateDerivative, BM_Disturbance, BM_Reference   the pieces of one sample
 //   BM_RunNoTimeseries/...     a whole run, simulate(sc, nullptr)      (CPU time)
@@ -77,6 +78,33 @@ BENCHMARK_CAPTURE(BM_ControllerStep, astsmc, qt::ControllerType::kAstsmc);
 BENCHMARK_CAPTURE(BM_ControllerStep, stsmc, qt::ControllerType::kStsmc);
 BENCHMARK_CAPTURE(BM_ControllerStep, smc, qt::ControllerType::kSmc);
 BENCHMARK_CAPTURE(BM_ControllerStep, pid, qt::ControllerType::kPid);
+
+/// The controller step of astsmc with one of the laws that adapt L (docs/controller.md),
+/// replaying the recorded paper-deadband closed loop of that law.
+void BM_ControllerStepLaw(benchmark::State& state, qt::Adaptation adaptation) {
+  qt::Scenario sc = qb::scenario(qt::ControllerType::kAstsmc);
+  sc.controller.adaptation = adaptation;
+  const std::vector<qb::Sample> traj = qb::record(sc);
+  const auto ctrl = qt::make_controller(sc.controller);
+  const double ts = sc.sample_time;
+  const double allocs = allocs_per_controller_step(*ctrl, traj, ts);
+  qt::ControlOutput out;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const qb::Sample& s = traj[i];
+    ctrl->compute(s.t, s.x, s.r, out);
+    ctrl->advance(ts, false);
+    benchmark::DoNotOptimize(out);
+    if (++i == traj.size()) {
+      i = 0;
+      ctrl->reset();
+    }
+  }
+  state.counters["allocs_per_step"] = allocs;
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK_CAPTURE(BM_ControllerStepLaw, dual_layer, qt::Adaptation::kDualLayer);
+BENCHMARK_CAPTURE(BM_ControllerStepLaw, barrier, qt::Adaptation::kBarrier);
 
 // ---------------------------------------------------------------------------------------
 // (2) The plant: one RK4 step (4 derivatives, 3 disturbance evaluations) and its parts.

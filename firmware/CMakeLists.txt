@@ -4,6 +4,8 @@
 #                         → trajectory_data.hpp (inputs, parameters, the simulator's U)
 #   fw.elf                cross-compiled firmware: the float law over the recording
 #   fw-mutant.elf         the same with a deliberately wrong gain (the test must notice)
+#   fw-dual.elf           the float law over a recording of paper-deadband with
+#                         adaptation: dual_layer (dual/trajectory_data.hpp)
 #   quadtwist_fw_compare  host: float and double law on the recording vs the QEMU output
 #   firmware-report.txt   arm-none-eabi-size and -fstack-usage figures (docs/embedded.md)
 set(QUADTWIST_FW_SAMPLES 4000 CACHE STRING "Samples of the recorded trajectory run on the target")
@@ -21,6 +23,14 @@ add_custom_command(
   COMMAND quadtwist_fw_record ${fw_data} paper-deadband ${QUADTWIST_FW_SAMPLES}
   DEPENDS quadtwist_fw_record
   COMMENT "Recording the law's inputs on paper-deadband (${QUADTWIST_FW_SAMPLES} samples)")
+set(fw_data_dual ${fw_bin}/dual/trajectory_data.hpp)
+add_custom_command(
+  OUTPUT ${fw_data_dual}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${fw_bin}/dual
+  COMMAND quadtwist_fw_record ${fw_data_dual} paper-deadband ${QUADTWIST_FW_SAMPLES}
+          controller.adaptation=dual_layer
+  DEPENDS quadtwist_fw_record
+  COMMENT "Recording the law's inputs on paper-deadband, dual_layer (${QUADTWIST_FW_SAMPLES} samples)")
 
 # Cortex-M4F, single-precision FPU, hard-float ABI; no exceptions, no RTTI (SPEC §19).
 # -ffp-contract=off: no FMA contraction, so the target performs the host's float operations.
@@ -30,7 +40,9 @@ set(fw_flags -std=c++20 -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=ha
     -I${PROJECT_SOURCE_DIR}/include -I${fw_src} -I${fw_bin})
 set(fw_link -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -nostartfiles
     -T${fw_src}/mps2_an386.ld --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections)
-set(fw_headers ${PROJECT_SOURCE_DIR}/include/quadtwist/embedded/law.hpp ${fw_src}/law_step.hpp
+set(fw_headers ${PROJECT_SOURCE_DIR}/include/quadtwist/embedded/law.hpp
+    ${PROJECT_SOURCE_DIR}/include/quadtwist/embedded/adaptation.hpp
+    ${PROJECT_SOURCE_DIR}/include/quadtwist/embedded/scalar.hpp ${fw_src}/law_step.hpp
     ${fw_src}/semihost.hpp ${fw_src}/trajectory.hpp ${fw_data})
 
 foreach(obj startup law_step main)
@@ -46,10 +58,18 @@ add_custom_command(
           -o ${fw_bin}/main-mutant.o
   DEPENDS ${fw_src}/main.cpp ${fw_headers}
   COMMENT "arm-none-eabi-g++ main.cpp (mutant)")
-foreach(elf fw fw-mutant)
+add_custom_command(
+  OUTPUT ${fw_bin}/main-dual.o
+  COMMAND ${QUADTWIST_ARM_CXX} -I${fw_bin}/dual ${fw_flags} -c ${fw_src}/main.cpp
+          -o ${fw_bin}/main-dual.o
+  DEPENDS ${fw_src}/main.cpp ${fw_headers} ${fw_data_dual}
+  COMMENT "arm-none-eabi-g++ main.cpp (dual_layer recording)")
+foreach(elf fw fw-mutant fw-dual)
   set(main_obj ${fw_bin}/main.o)
   if(elf STREQUAL "fw-mutant")
     set(main_obj ${fw_bin}/main-mutant.o)
+  elseif(elf STREQUAL "fw-dual")
+    set(main_obj ${fw_bin}/main-dual.o)
   endif()
   add_custom_command(
     OUTPUT ${fw_bin}/${elf}.elf
@@ -65,7 +85,8 @@ add_custom_command(
   DEPENDS ${fw_bin}/fw.elf ${fw_src}/report.cmake
   COMMENT "Code size and stack use of the float law")
 add_custom_target(quadtwist_firmware ALL
-  DEPENDS ${fw_bin}/fw.elf ${fw_bin}/fw-mutant.elf ${fw_bin}/firmware-report.txt)
+  DEPENDS ${fw_bin}/fw.elf ${fw_bin}/fw-mutant.elf ${fw_bin}/fw-dual.elf
+          ${fw_bin}/firmware-report.txt)
 
 add_executable(quadtwist_fw_compare host_compare.cpp ${fw_data})
 target_include_directories(quadtwist_fw_compare PRIVATE ${PROJECT_SOURCE_DIR}/include ${fw_src}
@@ -73,18 +94,32 @@ target_include_directories(quadtwist_fw_compare PRIVATE ${PROJECT_SOURCE_DIR}/in
 target_compile_definitions(quadtwist_fw_compare PRIVATE QUADTWIST_FW_HOST)
 target_compile_options(quadtwist_fw_compare PRIVATE -ffp-contract=off -fno-math-errno)
 target_link_libraries(quadtwist_fw_compare PRIVATE quadtwist_warnings)
+add_executable(quadtwist_fw_compare_dual host_compare.cpp ${fw_data_dual})
+target_include_directories(quadtwist_fw_compare_dual BEFORE PRIVATE ${fw_bin}/dual)
+target_include_directories(quadtwist_fw_compare_dual PRIVATE ${PROJECT_SOURCE_DIR}/include
+                                                             ${fw_src})
+target_compile_definitions(quadtwist_fw_compare_dual PRIVATE QUADTWIST_FW_HOST
+                                                             QUADTWIST_FW_COMPARE_SAMPLES=100
+                                                             QUADTWIST_FW_TARGET_TOL=1e-3
+                                                             QUADTWIST_FW_DOUBLE_TOL=5e-2)
+target_compile_options(quadtwist_fw_compare_dual PRIVATE -ffp-contract=off -fno-math-errno)
+target_link_libraries(quadtwist_fw_compare_dual PRIVATE quadtwist_warnings)
 
-foreach(variant fw fw-mutant)
+foreach(variant fw fw-mutant fw-dual)
   set(expect pass)
   set(name embedded.qemu_float_law)
+  set(compare quadtwist_fw_compare)
   if(variant STREQUAL "fw-mutant")
     set(expect fail)
     set(name embedded.qemu_detects_wrong_law)
+  elseif(variant STREQUAL "fw-dual")
+    set(name embedded.qemu_float_law_dual_layer)
+    set(compare quadtwist_fw_compare_dual)
   endif()
   add_test(NAME ${name}
            COMMAND ${CMAKE_COMMAND} -DQEMU=${QUADTWIST_QEMU_ARM} -DELF=${fw_bin}/${variant}.elf
                    -DOUT=${fw_bin}/${variant}-qemu.txt
-                   -DCOMPARE=$<TARGET_FILE:quadtwist_fw_compare> -DEXPECT=${expect}
+                   -DCOMPARE=$<TARGET_FILE:${compare}> -DEXPECT=${expect}
                    -P ${fw_src}/run_qemu.cmake)
   set_tests_properties(${name} PROPERTIES TIMEOUT 180)
 endforeach()

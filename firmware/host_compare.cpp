@@ -167,6 +167,24 @@ int main(int argc, char** argv) {
       }
     }
   }
+  // The first sample at which the target and the double law leave the tolerances below
+  // (diagnostics: where the divergence starts).
+  double peak_d[4] = {};
+  for (const U4d& u : ud)
+    for (int c = 0; c < 4; ++c) peak_d[c] = std::max(peak_d[c], std::abs(u[c]));
+  int first_q = -1, first_d = -1;
+  for (int k = 0; k < fw::kSamples; ++k) {
+    for (int c = 0; c < 4; ++c) {
+      const double dq = std::abs(static_cast<double>(uq[k][c]) - ufd[k][c]) / peak[c];
+      const double dd = std::abs(ufd[k][c] - ud[k][c]) / peak_d[c];
+      if (first_q < 0 && dq > 1e-4) first_q = k;
+      if (first_d < 0 && dd > 1e-2) first_d = k;
+    }
+  }
+  std::printf(
+      "first sample beyond 1e-4 (target vs host float): %d; beyond 1e-2 (float vs "
+      "double): %d\n",
+      first_q, first_d);
   const Diff q_vs_f = compare(uq, ufd);
   std::printf(
       "Cortex-M4F (QEMU) float vs host float: %d of %d values bit-identical, %d within "
@@ -181,12 +199,41 @@ int main(int argc, char** argv) {
   // Tolerances: the target and the host run the same float operations; only libm's
   // transcendental functions may round differently. Float vs double: ~1e-7 per operation,
   // amplified by the law's integrators and the switching terms.
-  const double kTargetTol = 1e-4, kDoubleTol = 1e-2;
-  if (worst(q_vs_f) > kTargetTol) {
+#ifndef QUADTWIST_FW_TARGET_TOL
+#define QUADTWIST_FW_TARGET_TOL 1e-4
+#endif
+#ifndef QUADTWIST_FW_DOUBLE_TOL
+#define QUADTWIST_FW_DOUBLE_TOL 1e-2
+#endif
+  const double kTargetTol = QUADTWIST_FW_TARGET_TOL, kDoubleTol = QUADTWIST_FW_DOUBLE_TOL;
+#ifdef QUADTWIST_FW_COMPARE_SAMPLES
+  // An open-loop replay of a law whose states integrate sign(s) and sign(δ) (dual_layer)
+  // has no feedback to pull the float states back: last-ulp differences flip a sign near 0
+  // and the states drift apart (docs/embedded.md). The tolerances then hold over the first
+  // QUADTWIST_FW_COMPARE_SAMPLES samples; the closed loop is compared on the host
+  // (EmbeddedLaw.FloatLawTracksTheDoubleLawWithTheGainLaws).
+  const std::size_t n_cmp = QUADTWIST_FW_COMPARE_SAMPLES;
+  const std::vector<U4f> uq_w(uq.begin(), uq.begin() + n_cmp), uf_w(uf.begin(), uf.begin() + n_cmp);
+  const std::vector<U4d> ud_w(ud.begin(), ud.begin() + n_cmp),
+      ufd_w(ufd.begin(), ufd.begin() + n_cmp);
+  const Diff q_vs_f_w = compare(uq_w, ufd_w), q_vs_d_w = compare(uq_w, ud_w),
+             f_vs_d_w = compare(uf_w, ud_w);
+  std::printf("over the first %zu samples:\n", n_cmp);
+  print("  QEMU float vs host float", q_vs_f_w);
+  print("  host float vs double", f_vs_d_w);
+  const Diff& q_vs_f_tol = q_vs_f_w;
+  const Diff& q_vs_d_tol = q_vs_d_w;
+  const Diff& f_vs_d_tol = f_vs_d_w;
+#else
+  const Diff& q_vs_f_tol = q_vs_f;
+  const Diff& q_vs_d_tol = q_vs_d;
+  const Diff& f_vs_d_tol = f_vs_d;
+#endif
+  if (worst(q_vs_f_tol) > kTargetTol) {
     std::printf("FAIL: QEMU vs host float exceeds %.0e of the channel peak\n", kTargetTol);
     ok = false;
   }
-  if (worst(q_vs_d) > kDoubleTol || worst(f_vs_d) > kDoubleTol) {
+  if (worst(q_vs_d_tol) > kDoubleTol || worst(f_vs_d_tol) > kDoubleTol) {
     std::printf("FAIL: float vs double exceeds %.0e of the channel peak\n", kDoubleTol);
     ok = false;
   }

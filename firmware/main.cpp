@@ -1,8 +1,10 @@
 // quadtwist test firmware (SPEC §19): the float law on an emulated Cortex-M4F (QEMU
-// mps2-an386) over a recorded closed-loop trajectory of paper-deadband. For each sample it
-// prints "k u1 u2 u3 u4" as the hexadecimal bit patterns of the floats, then the event
-// counts, the final λ1, the stack high-water mark below fw_main, an FNV-1a checksum of every output
-// bit and "done". The host (host_compare.cpp) runs the same law in float and double and compares.
+// mps2-an386) over a recorded closed-loop trajectory of paper-deadband (or, built with
+// -I dual/, of paper-deadband with adaptation: dual_layer). For each sample it prints
+// "k u1 u2 u3 u4" as the hexadecimal bit patterns of the floats, then the event counts, the
+// final λ1 (after the last update), the stack high-water mark below fw_main, an FNV-1a
+// checksum of every output bit and "done". The host (host_compare.cpp) runs the same law in
+// float and double and compares.
 #include <stdint.h>
 
 #include "law_step.hpp"
@@ -118,7 +120,7 @@ extern "C" int fw_main() {
   console.str("\nlambda1");
   for (int i = 0; i < embedded::kNumAxes; ++i) {
     console.put(' ');
-    console.hex(bits(law.law().lambda1()[i]));
+    console.hex(bits(law.law().lambda1_now(i)));
   }
   console.str("\nstack ");  // deepest use below fw_main: law_step (with libm) or the console
   console.dec(static_cast<int64_t>(sp - stack_watermark()));

@@ -1,7 +1,8 @@
 // quadtwist test firmware — records the law's inputs on a closed-loop double simulation
 // (SPEC §19) and writes them, the controller parameters and the simulator's applied inputs
 // as a C++ header for the firmware and the host comparison.
-//   quadtwist_fw_record OUT.hpp [SCENARIO [SAMPLES]]   (defaults: paper-deadband, 4000)
+//   quadtwist_fw_record OUT.hpp [SCENARIO [SAMPLES [KEY=VALUE...]]]
+//   (defaults: paper-deadband, 4000; KEY=VALUE as `--set` gives them)
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -49,7 +50,9 @@ int main(int argc, char** argv) {
   const std::string spec = argc > 2 ? argv[2] : "paper-deadband";
   const std::int64_t n = argc > 3 ? std::atoll(argv[3]) : 4000;
   try {
-    const Scenario sc = load_scenario(spec).scenario;
+    std::vector<std::string> sets;
+    for (int a = 4; a < argc; ++a) sets.emplace_back(argv[a]);
+    const Scenario sc = load_scenario(spec, sets).scenario;
     Recorder rec(n);
     (void)simulate(sc, nullptr, nullptr, &rec);
     if (static_cast<std::int64_t>(rec.rows.size()) != n) {
@@ -94,6 +97,24 @@ int main(int argc, char** argv) {
                  static_cast<int>(p.adaptation));
     std::fprintf(f, "  p.switching_form = static_cast<embedded::SwitchingForm>(%d);\n",
                  static_cast<int>(p.switching_form));
+    std::fprintf(f, "  p.anti_windup = static_cast<embedded::AntiWindup>(%d);\n",
+                 static_cast<int>(p.anti_windup));
+    arr(f, "dual_layer.a0", p.dual_layer.a0);
+    arr(f, "dual_layer.l_init", p.dual_layer.l_init);
+    std::fprintf(f, "  p.dual_layer.alpha = %a;\n  p.dual_layer.tau = %a;\n", p.dual_layer.alpha,
+                 p.dual_layer.tau);
+    arr(f, "dual_layer.margin", p.dual_layer.margin);
+    arr(f, "dual_layer.r0", p.dual_layer.r0);
+    arr(f, "dual_layer.gamma", p.dual_layer.gamma);
+    arr(f, "dual_layer.l_min", p.dual_layer.l_min);
+    arr(f, "dual_layer.l_max", p.dual_layer.l_max);
+    arr(f, "dual_layer.r_max", p.dual_layer.r_max);
+    arr(f, "barrier.a0", p.barrier.a0);
+    arr(f, "barrier.l_init", p.barrier.l_init);
+    arr(f, "barrier.width", p.barrier.width);
+    arr(f, "barrier.l_floor", p.barrier.l_floor);
+    arr(f, "barrier.k_reach", p.barrier.k_reach);
+    arr(f, "barrier.l_max", p.barrier.l_max);
     std::fprintf(f, "  p.model.mass = %a;\n  p.model.drag = %a;\n  p.model.rot_drag = %a;\n",
                  p.model.mass, p.model.drag, p.model.rot_drag);
     std::fprintf(f, "  p.model.gravity = %a;\n", p.model.gravity);

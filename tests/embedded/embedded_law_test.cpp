@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <string>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -25,7 +26,7 @@ namespace em = quadtwist::embedded;
 static_assert(std::is_trivially_copyable_v<em::Cascade<float>>);
 static_assert(std::is_trivially_destructible_v<em::Cascade<float>>);
 static_assert(std::is_nothrow_invocable_v<decltype(&em::Cascade<float>::advance),
-                                          em::Cascade<float>&, float>);
+                                          em::Cascade<float>&, float, bool>);
 
 constexpr ControllerType kTypes[] = {ControllerType::kAstsmc, ControllerType::kStsmc,
                                      ControllerType::kSmc, ControllerType::kPid};
@@ -48,9 +49,20 @@ void to_law(const Vec12& x, const ReferenceSample& r, T (&xs)[12], em::Reference
 TEST(EmbeddedLaw, ControllerIsTheDoubleCascade) {
   std::mt19937_64 rng(19);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (ControllerType type : kTypes) {
+  struct Case {
+    ControllerType type;
+    Adaptation adaptation;
+  };
+  std::vector<Case> cases;
+  for (ControllerType type : kTypes) cases.push_back({type, Adaptation::kPaper});
+  cases.push_back({ControllerType::kAstsmc, Adaptation::kDualLayer});
+  cases.push_back({ControllerType::kAstsmc, Adaptation::kBarrier});
+  for (const Case& c : cases) {
+    const ControllerType type = c.type;
     ControllerParams p;
     p.type = type;
+    p.adaptation = c.adaptation;
+    p.anti_windup = c.adaptation == Adaptation::kBarrier ? AntiWindup::kFreeze : AntiWindup::kNone;
     p.max_tilt = 0.4;
     auto ctrl = make_controller(p);
     em::Cascade<double> core(to_embedded(p));
@@ -81,9 +93,12 @@ TEST(EmbeddedLaw, ControllerIsTheDoubleCascade) {
         ASSERT_EQ(out.lambda1[i], o.lambda1[i]);
         ASSERT_EQ(out.desired[i], o.desired[i]);
       }
-      ctrl->advance(1e-3);
-      core.advance(1e-3);
+      ASSERT_EQ(ctrl->guarded(), core.guarded());
+      const bool sat = k % 7 == 0;
+      ctrl->advance(1e-3, sat);
+      core.advance(1e-3, sat);
     }
+    for (int i = 0; i < 6; ++i) EXPECT_EQ(ctrl->lambda1()[i], core.law().lambda1_now(i));
     EXPECT_EQ(ctrl->events().thrust_floor, core.events().thrust_floor);
     EXPECT_EQ(ctrl->events().max_tilt_phi, core.events().max_tilt_phi);
     EXPECT_GT(core.events().thrust_floor + core.events().max_tilt_phi, 0);
@@ -252,6 +267,35 @@ TEST(EmbeddedLaw, FloatLawClosedLoopTracksTheDoubleLaw) {
         ctl, d, static_cast<double>(at) * sc.sample_time, sc.duration / 2, ed, ef);
     EXPECT_LT(d, 0.03) << ctl;
     EXPECT_LT(ef, 1.5 * ed + 1e-3) << ctl;
+  }
+}
+
+// The laws that adapt L (dual_layer, barrier) and the anti-windup freeze in float track the
+// double law in closed loop too (10 s of paper-deadband; the simulator's loop is the double
+// one bit for bit), and the host adapter is the double cascade for them as well.
+TEST(EmbeddedLaw, FloatLawTracksTheDoubleLawWithTheGainLaws) {
+  const std::vector<std::string> laws[] = {
+      {"controller.adaptation=dual_layer"},
+      {"controller.adaptation=barrier"},
+      {"controller.adaptation=dual_layer", "controller.anti_windup=freeze"}};
+  for (const auto& sets : laws) {
+    std::vector<std::string> s = sets;
+    s.emplace_back("duration=10");
+    const Scenario sc = load_scenario("paper-deadband", s).scenario;
+    const RunResult res = simulate(sc);
+    ASSERT_EQ(res.status, RunStatus::kOk) << sets[0];
+    const std::vector<Vec12> xd = run_double(sc);
+    for (int i = 0; i < 12; ++i) ASSERT_EQ(xd.back()[i], res.final_state[i]) << sets[0];
+    const std::vector<Vec12> xf = run_float(sc);
+    const auto [d, at] = max_position_diff(xd, xf);
+    const double ed = steady_error(sc, xd), ef = steady_error(sc, xf);
+    std::printf(
+        "[ float-vs-double ] paper-deadband %s%s: max |p_float - p_double| = %.3g m (at "
+        "t = %.3f s); max tracking error over the last %.0f s: double %.3g m, float %.3g m\n",
+        sets[0].c_str(), sets.size() > 1 ? " +freeze" : "", d,
+        static_cast<double>(at) * sc.sample_time, sc.duration / 2, ed, ef);
+    EXPECT_LT(d, 1e-3) << sets[0];
+    EXPECT_LT(ef, 1.5 * ed + 1e-4) << sets[0];
   }
 }
 

@@ -428,7 +428,8 @@ TEST(Schema, CampaignVaryResolvesPathsThroughTheSchema) {
             "'vehicle.mas' is not a numeric scenario key (did you mean "
             "'vehicle.mass'?)");
   EXPECT_EQ(vary_error("controller.adaptation"),
-            "'controller.adaptation' is not numeric (it is one of paper, shtessel)");
+            "'controller.adaptation' is not numeric (it is one of paper, shtessel, dual_layer, "
+            "barrier)");
   EXPECT_EQ(vary_error("wind.gusts"), "'wind.gusts' is not numeric (it is a list)");
   // Keys inside lists of maps (terms, gusts) cannot vary: the list is replaced as a whole.
   EXPECT_NE(vary_error("wind.gusts[0].rise").find("KEY[i]"), std::string::npos);
