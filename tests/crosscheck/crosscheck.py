@@ -96,6 +96,30 @@ def fixed_cases():
     C.append(case('astsmc literal + shtessel mu=0.05', 'paper',
                   [D(3), 'controller.switching_form=literal',
                    'controller.adaptation=shtessel', 'controller.mu=0.05']))
+    # the laws that adapt L and the anti-windup (docs/controller.md#dual-layer, #barrier,
+    # #anti-windup)
+    C.append(case('astsmc dual_layer', 'paper-deadband',
+                  [D(3), 'controller.adaptation=dual_layer']))
+    C.append(case('astsmc dual_layer, gamma=0 (single layer), alpha=0.5, tau=0.02',
+                  'paper-deadband',
+                  [D(3), 'controller.adaptation=dual_layer', 'controller.dual_layer.gamma=0',
+                   'controller.dual_layer.alpha=0.5', 'controller.dual_layer.tau=0.02']))
+    C.append(case('astsmc barrier', 'paper-deadband', [D(3), 'controller.adaptation=barrier']))
+    C.append(case('astsmc barrier, width 0.02, k_reach 50, full 20 s', 'paper-deadband',
+                  ['controller.adaptation=barrier', 'controller.barrier.width=0.02',
+                   'controller.barrier.k_reach=50'], quick=False))
+    C.append(case('astsmc dual_layer + freeze, max_tilt 0.05 (saturated samples)', 'paper',
+                  [D(3), 'controller.adaptation=dual_layer', 'controller.anti_windup=freeze',
+                   'controller.max_tilt=0.05']))
+    C.append(case('astsmc barrier + freeze, max_tilt 0.05', 'paper',
+                  [D(3), 'controller.adaptation=barrier', 'controller.anti_windup=freeze',
+                   'controller.max_tilt=0.05']))
+    C.append(case('pid + freeze, setpoint 8 m below (thrust floor)', 'paper',
+                  [D(3), 'controller.type=pid', 'controller.anti_windup=freeze',
+                   "reference={type: setpoint, position: [0, 0, -8]}"]))
+    C.append(case('stsmc + freeze, rotors speed_max 700 (allocation saturates)', 'paper',
+                  [D(3), 'controller.type=stsmc', 'controller.anti_windup=freeze',
+                   'actuators={model: rotors, speed_max: 700}']))
     C.append(case('astsmc mu=0.02 (paper adaptation, dead-band), lambda1_init=3', 'paper',
                   [D(3), 'controller.mu=0.02', 'controller.lambda1_init=3']))
     C.append(case('stsmc defaults', 'paper', [D(3), 'controller.type=stsmc']))
@@ -566,6 +590,7 @@ def ref_scalars(sc, res):
         out['final_state.' + n] = res.final_state[i]
     met = res.metrics
     out['metrics.max_tilt_deg'] = met['max_tilt_deg']
+    out['metrics.limited_share'] = met['limited_share']
     if 'saturation_share' in met:
         out['metrics.saturation_share'] = met['saturation_share']
         for fn, v in met['rotor_chattering'].items():
@@ -596,7 +621,7 @@ def cpp_scalars(summ, nrows):
                 out['%s.%s.%s' % (lam, which, a)] = v
     for n, v in (summ.get('final_state') or {}).items():
         out['final_state.' + n] = v
-    for key in ('max_tilt_deg', 'saturation_share'):
+    for key in ('max_tilt_deg', 'saturation_share', 'limited_share'):
         if key in met:
             out['metrics.' + key] = met[key]
     for fn, v in (met.get('rotor_chattering') or {}).items():
@@ -679,7 +704,7 @@ PRESETS['paper-realistic'] = dict(PRESETS['paper-wind'], actuators={'model': 'ro
 COMMON_ATTRS = ('duration', 'Ts', 'substeps', 'm', 'kf', 'kr', 'J', 'g', 'coupling', 'X0',
                 'ref_type', 'yaw_type', 'yaw_offset', 'yaw_amp', 'yaw_omega', 'sines', 'steps',
                 'ctype', 'cm', 'ckf', 'ckr', 'cJ', 'cg', 'wn', 'zeta', 'thrust_floor',
-                'max_tilt', 'steady_after', 'settle_band', 'decimation',
+                'max_tilt', 'steady_after', 'settle_band', 'decimation', 'anti_windup',
                 # the layers (SPEC §6.1, §12, §13, §14)
                 'seed', 'wind_mean', 'gusts', 'turb_model', 'w20', 'turb_altitude',
                 'turb_airspeed', 'turb_heading', 'has_wind', 'act_model', 'layout', 'arm',
@@ -687,7 +712,10 @@ COMMON_ATTRS = ('duration', 'Ts', 'substeps', 'm', 'kf', 'kr', 'J', 'g', 'coupli
                 'sens_model', 'sens')
 CTRL_ATTRS = {'astsmc': ('alpha1', 'beta1', 'beta2', 'beta3', 'omega1', 'gamma1', 'chi',
                          'epsilon', 'lambda1_init', 'mu', 'adaptation', 'lambda1_min', 'eta',
-                         'switching_form'),
+                         'switching_form', 'dl_a0', 'dl_l_init', 'dl_alpha', 'dl_margin',
+                         'dl_tau', 'dl_r0', 'dl_gamma', 'dl_l_min', 'dl_l_max', 'dl_r_max',
+                         'br_a0', 'br_l_init', 'br_width', 'br_l_floor', 'br_k_reach',
+                         'br_l_max', 'anti_windup'),
               'stsmc': ('alpha1', 'beta1', 'beta2', 'beta3', 'st_lambda1', 'st_lambda2'),
               'smc': ('alpha1', 'beta1', 'beta2', 'beta3', 'smc_k', 'smc_phi'),
               'pid': ('kp', 'ki', 'kd')}
@@ -753,7 +781,7 @@ def source_columns(key):
         return {parts[1]}
     if key == 'metrics.max_tilt_deg':
         return {'phi', 'theta'}
-    if key == 'metrics.saturation_share':
+    if key in ('metrics.saturation_share', 'metrics.limited_share'):
         return {'u1', 'u2', 'u3', 'u4'}
     if parts[0] in ('lambda1', 'lambda2'):
         return {'s_' + parts[2]}

@@ -376,6 +376,25 @@ class Scenario:
         self.lambda1_min = vec6(_get(c, 'lambda1_min', None), 0.01)
         self.eta = vec6(_get(c, 'eta', None), 0.1)
         self.switching_form = _get(c, 'switching_form', 'integral')
+        dl = _get(c, 'dual_layer', {})   # docs/controller.md#dual-layer
+        self.dl_a0 = vec6(_get(dl, 'a0', None), 2.0)
+        self.dl_l_init = vec6(_get(dl, 'l_init', None), [1, 1, 1, 20, 20, 20])
+        self.dl_alpha = float(_get(dl, 'alpha', 0.9))
+        self.dl_margin = vec6(_get(dl, 'margin', None), [0.05, 0.05, 0.05, 1, 1, 1])
+        self.dl_tau = float(_get(dl, 'tau', 0.1))
+        self.dl_r0 = vec6(_get(dl, 'r0', None), [0.5, 0.5, 0.5, 10, 10, 10])
+        self.dl_gamma = vec6(_get(dl, 'gamma', None), [1, 1, 1, 20, 20, 20])
+        self.dl_l_min = vec6(_get(dl, 'l_min', None), [0.05, 0.05, 0.05, 1, 1, 1])
+        self.dl_l_max = vec6(_get(dl, 'l_max', None), [20, 20, 20, 400, 400, 400])
+        self.dl_r_max = vec6(_get(dl, 'r_max', None), [5, 5, 5, 100, 100, 100])
+        br = _get(c, 'barrier', {})      # docs/controller.md#barrier
+        self.br_a0 = vec6(_get(br, 'a0', None), 2.0)
+        self.br_l_init = vec6(_get(br, 'l_init', None), [1, 1, 1, 20, 20, 20])
+        self.br_width = vec6(_get(br, 'width', None), [0.1, 0.1, 0.1, 0.5, 0.5, 0.5])
+        self.br_l_floor = vec6(_get(br, 'l_floor', None), [1, 1, 1, 20, 20, 20])
+        self.br_k_reach = vec6(_get(br, 'k_reach', None), [10, 10, 10, 200, 200, 200])
+        self.br_l_max = vec6(_get(br, 'l_max', None), [20, 20, 20, 400, 400, 400])
+        self.anti_windup = _get(c, 'anti_windup', 'none')
         self.st_lambda1 = vec6(_get(c, 'lambda1', None), [2, 2, 2, 10, 10, 10])
         self.st_lambda2 = vec6(_get(c, 'lambda2', None), [1, 1, 1, 20, 20, 20])
         self.smc_k = vec6(_get(c, 'k', None), 2.0)
@@ -397,7 +416,8 @@ class Scenario:
         self.decimation = int(_get(o, 'decimation', 1))
         self._layers(d)
         for key, allowed in (('ctype', ('astsmc', 'stsmc', 'smc', 'pid')),
-                             ('adaptation', ('paper', 'shtessel')),
+                             ('adaptation', ('paper', 'shtessel', 'dual_layer', 'barrier')),
+                             ('anti_windup', ('none', 'freeze')),
                              ('switching_form', ('integral', 'literal')),
                              ('ref_type', ('helix', 'lemniscate', 'setpoint'))):
             if getattr(self, key) not in allowed:
@@ -1041,6 +1061,19 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
     shtessel = sc.adaptation == 'shtessel'
     has_s = ctype in ('astsmc', 'stsmc', 'smc')
     has_lam = ctype in ('astsmc', 'stsmc')
+    # the laws that adapt L: lambda2 = L, lambda1 = a0 sqrt(L)
+    lmode = ctype == 'astsmc' and sc.adaptation in ('dual_layer', 'barrier')
+    dual = sc.adaptation == 'dual_layer'
+    a0 = sc.dl_a0 if dual else sc.br_a0
+    Lst = list(sc.dl_l_init if dual else sc.br_l_init)
+    ubar = [0.0] * 6
+    rdl = [0.0] * 6
+    entered = [False] * 6
+    Lk = list(Lst)
+    if lmode:
+        lam1 = [a0[i] * math.sqrt(Lst[i]) for i in range(6)]
+    freeze = sc.anti_windup == 'freeze'
+    n_limited = 0
 
     wind = Wind(sc) if sc.has_wind else None
     rotors = Rotors(sc) if sc.act_model == 'rotors' else None
@@ -1091,6 +1124,17 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
 
         def sw(i):
             si = s[i]
+            if lmode:
+                if dual or not entered[i]:
+                    L = Lst[i]
+                else:
+                    wdt = sc.br_width[i]
+                    L = min(sc.br_l_floor[i] * wdt / (wdt - abs(si)), sc.br_l_max[i]) \
+                        if abs(si) < wdt else sc.br_l_max[i]
+                Lk[i] = L
+                lam2[i] = L
+                lam1[i] = a0[i] * math.sqrt(L)
+                return M[i] * (-lam1[i] * sig(si, 0.5) + zst[i])
             if ctype in ('astsmc', 'stsmc'):
                 if literal and ctype == 'astsmc':
                     return M[i] * (-lam1[i] * sig(si, 0.5) - lam2[i] * zst[i])
@@ -1104,6 +1148,7 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
             return M[i] * (-sc.smc_k[i] * sign(si))
 
         # 2. position loop
+        ev0 = sum(events.values())
         up = [0.0, 0.0, 0.0]
         G = (0.0, 0.0, -g)
         for i in range(3):
@@ -1139,6 +1184,7 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
                 thr = math.copysign(max_tilt, thr)
                 events['max_tilt_theta'] += 1
         raw = (phr, thr)
+        guarded = sum(events.values()) != ev0
         if k == 0:
             fp = [phr, thr]
             fq = [0.0, 0.0]
@@ -1170,9 +1216,11 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
             status, div_t, div_reason = 'diverged', t, 'non-finite input'
             break
         # 4b. allocation (§12): rotor thrust commands; actual thrusts at t_k
+        alloc_sat = False
         if rotors is not None:
             if rotors.saturated(U):
                 n_sat += 1
+                alloc_sat = True
             fcmd = rotors.allocate(U)
             if k == 0:
                 rotors.start(fcmd)
@@ -1213,16 +1261,22 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
             else:
                 X = [X[i] * (1.0 + noise * 0.5 * ((7 * k + 3 * i) % 5 - 2))
                      for i in range(12)]
-        # 7. controller state updates (forward Euler)
+        # 7. controller state updates (forward Euler); anti-windup: a saturated sample
+        # (an eq. (2) guard or the allocation saturated) holds z, the adaptation and the PID
+        # integral when freeze is on (docs/controller.md#anti-windup)
+        limited = guarded or alloc_sat
+        n_limited += 1 if limited else 0
+        hold = freeze and limited
         if ctype == 'pid':
-            for i in range(6):
-                ie[i] += Ts * A[i]
+            if not hold:
+                for i in range(6):
+                    ie[i] += Ts * A[i]
         else:
             for i in range(6):
                 I[i] += Ts * A[i]
-            if ctype in ('astsmc', 'stsmc'):
+            if ctype in ('astsmc', 'stsmc') and not hold:
                 for i in range(6):
-                    if literal and ctype == 'astsmc':
+                    if literal and ctype == 'astsmc' and not lmode:
                         zst[i] += Ts * sign(s[i])
                     else:
                         zst[i] += -Ts * lam2[i] * sign(s[i])
@@ -1231,6 +1285,26 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
                     lam2_max = list(lam2)
                 for i in range(6):
                     lam2_max[i] = max(lam2_max[i], lam2[i])
+                    if lmode:
+                        lam1_max[i] = max(lam1_max[i], lam1[i])
+                        if dual:
+                            if not hold:
+                                L = Lst[i]
+                                delta = L - abs(ubar[i]) / sc.dl_alpha - sc.dl_margin[i]
+                                ubar[i] = ubar[i] + (Ts / sc.dl_tau) * (L * sign(s[i]) - ubar[i])
+                                Ln = L - Ts * (sc.dl_r0[i] + rdl[i]) * sign(delta)
+                                Lst[i] = min(max(Ln, sc.dl_l_min[i]), sc.dl_l_max[i])
+                                rdl[i] = min(rdl[i] + Ts * sc.dl_gamma[i] * abs(delta),
+                                             sc.dl_r_max[i])
+                        elif not entered[i]:
+                            if not hold:
+                                Lst[i] = min(Lst[i] + Ts * sc.br_k_reach[i] * abs(s[i]),
+                                             sc.br_l_max[i])
+                            if abs(s[i]) <= sc.br_width[i] / 2.0:
+                                entered[i] = True
+                        continue
+                    if hold:
+                        continue
                     if shtessel:
                         if lam1[i] > sc.lambda1_min[i]:
                             rate = lam1_rate_base[i] * sign(abs(s[i]) - sc.mu[i])
@@ -1307,7 +1381,17 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
             fh = f_hist[j]
             tv = sum(abs(fh[k + 1] - fh[k]) for k in range(len(fh) - 1))
             met['rotor_chattering']['f%d' % (j + 1)] = tv / simt if simt > 0 else None
-    if ctype == 'astsmc':
+    met['limited_share'] = n_limited / n if n else None
+    if lmode:
+        # dual_layer: a0 sqrt(L_N), L_N; barrier: L_N while reaching, else L_{N-1}
+        lfin = [Lk[i] if (not dual and entered[i]) else Lst[i] for i in range(6)]
+        l1fin = [a0[i] * math.sqrt(lfin[i]) for i in range(6)]
+        met['lambda1_final'] = dict(zip(AXES, l1fin))
+        met['lambda1_max'] = dict(zip(AXES, [max(a, b) for a, b in zip(lam1_max, l1fin)]))
+        met['lambda2_final'] = dict(zip(AXES, lfin))
+        met['lambda2_max'] = dict(zip(AXES, [max(a, b) for a, b in
+                                             zip(lam2_max or lfin, lfin)]))
+    elif ctype == 'astsmc':
         met['lambda1_final'] = dict(zip(AXES, lam1))
         met['lambda1_max'] = dict(zip(AXES, lam1_max))
         lam2_fin = [sc.chi[i] + sc.epsilon[i] ** 2 / 4.0 + lam1[i] * sc.epsilon[i] / 4.0
