@@ -54,6 +54,8 @@ add_library(quadtwist
   src/wind/wind.cpp
   src/actuators/rotors.cpp
   src/sensors/sensors.cpp
+  src/faults/faults.cpp
+  src/io/scenario_faults.cpp
   src/metrics/named.cpp
   src/campaign/campaign.cpp
   src/campaign/flight.cpp

@@ -107,7 +107,15 @@ Rotors::Rotors(const ActuatorParams& p) noexcept
     : p_(p),
       mixer_(p.layout, p.arm, p.yaw_coefficient),
       f_min_(p.thrust_min()),
-      f_max_(p.thrust_max()) {}
+      f_max_(p.thrust_max()),
+      f_cap_(f_max_) {}
+
+void Rotors::set_faults(const Vec4& effectiveness, double thrust_scale) noexcept {
+  effectiveness_ = effectiveness;
+  degraded_ = (effectiveness.array() != 1.0).any();
+  f_cap_ = thrust_scale * f_max_;
+  if (started_) update_actual();  // the thrusts delivered at t_k follow the sample's faults
+}
 
 const Allocation& Rotors::command(const Vec4& u) noexcept {
   const Vec4 raw = mixer_.thrusts(u);
@@ -116,7 +124,11 @@ const Allocation& Rotors::command(const Vec4& u) noexcept {
                       ? clipped(raw, f_min_, f_max_)
                       : allocate_px4(mixer_, u, f_min_, f_max_);
   alloc_.wrench = mixer_.wrench(alloc_.thrust);
-  for (int i = 0; i < 4; ++i) omega_cmd_[i] = std::sqrt(alloc_.thrust[i] / p_.thrust_coefficient);
+  for (int i = 0; i < 4; ++i) {
+    // A thrust limit (a sagging battery) caps the command the motor can follow.
+    const double f = alloc_.thrust[i] > f_cap_ ? f_cap_ : alloc_.thrust[i];
+    omega_cmd_[i] = std::sqrt(f / p_.thrust_coefficient);
+  }
   if (!started_) {  // SPEC §12: no spin-up transient
     omega_ = omega_cmd_;
     started_ = true;
@@ -127,6 +139,7 @@ const Allocation& Rotors::command(const Vec4& u) noexcept {
 
 void Rotors::update_actual() noexcept {
   for (int i = 0; i < 4; ++i) f_act_[i] = p_.thrust_coefficient * omega_[i] * omega_[i];
+  if (degraded_) f_act_ = f_act_.cwiseProduct(effectiveness_);  // a rotor fault
   u_act_ = mixer_.wrench(f_act_);
 }
 

@@ -262,7 +262,7 @@ Campaign parse_campaign(const std::string& text, const std::string& source,
       VaryKey vk;
       vk.path = path;
       vk.base_path = path;
-      if (const auto br = path.find('['); br != std::string::npos) {
+      if (const auto br = detail::element_bracket(path); br != std::string::npos) {
         vk.base_path = path.substr(0, br);
         const std::string idx = path.substr(br + 1);
         if (idx.empty() || idx.back() != ']' ||

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <string>
@@ -16,7 +17,8 @@
 
 namespace quadtwist::detail {
 
-/// Leaves of a resolved scenario: path → node (scalars, null, or lists of scalars).
+/// Leaves of a resolved scenario: path → node (scalars, null, or lists of scalars). The
+/// elements of a list of maps are addressed by index: `faults[0].scale`, `wind.gusts[1].rise`.
 inline void flatten(const YAML::Node& n, const std::string& path,
                     std::map<std::string, YAML::Node>& out) {
   if (n.IsMap()) {
@@ -27,11 +29,32 @@ inline void flatten(const YAML::Node& n, const std::string& path,
     return;
   }
   if (n.IsSequence()) {
+    bool maps = n.size() > 0;
+    for (const auto& e : n) {
+      if (!e.IsScalar()) {
+        if (!e.IsMap()) return;
+      } else {
+        maps = false;
+      }
+    }
+    if (maps) {
+      for (std::size_t i = 0; i < n.size(); ++i) flatten(n[i], fmt::format("{}[{}]", path, i), out);
+      return;
+    }
     for (const auto& e : n) {
       if (!e.IsScalar()) return;
     }
   }
   out[path] = n;
+}
+
+/// Where the element index of `path` starts (`vehicle.inertia[0]`, `controller.beta1[0:3]`),
+/// or npos. Only a trailing `[…]` addresses a vector element; a list index inside the path
+/// (`faults[0].effectiveness`) is part of the key. Campaign `vary` and `tune` parameters
+/// split their paths here, so both reach list elements the same way as `--set`.
+inline std::size_t element_bracket(const std::string& path) {
+  if (path.empty() || path.back() != ']') return std::string::npos;
+  return path.rfind('[');
 }
 
 /// A finite number in a scalar node.
@@ -52,7 +75,7 @@ inline const YAML::Node& numeric_leaf(const Reader& r, const std::string& path,
                                       const std::string& errkey,
                                       const std::map<std::string, YAML::Node>& leaves) {
   const KeyInfo* info = find_key(path);
-  if (info == nullptr || path.find('[') != std::string::npos) {
+  if (info == nullptr || path.find("[i]") != std::string::npos) {
     const std::string near = nearest_key(path, is_numeric_key);
     r.fail(errkey,
            fmt::format("'{}' is not a numeric scenario key{}", path,
@@ -65,6 +88,24 @@ inline const YAML::Node& numeric_leaf(const Reader& r, const std::string& path,
                                                     : fmt::format("a {}", to_string(info->type))));
   }
   const auto it = leaves.find(path);
+  if (const std::size_t close = path.rfind(']'); it == leaves.end() && close != std::string::npos) {
+    // An element of a list of maps: it may be missing, or of another type.
+    const std::string element = path.substr(0, close + 1);
+    const std::string list = element.substr(0, element.rfind('['));
+    std::size_t count = 0;
+    bool exists = false;
+    for (const auto& [k, v] : leaves) {
+      exists = exists || k.starts_with(element + ".");
+      if (k.starts_with(list + "[")) {
+        const std::size_t e = k.find(']', list.size());
+        count = std::max<std::size_t>(count, std::stoul(k.substr(list.size() + 1, e)) + 1);
+      }
+    }
+    if (!exists) {
+      r.fail(errkey, fmt::format("no element {}: the base scenario's '{}' has {} element{}",
+                                 element, list, count, count == 1 ? "" : "s"));
+    }
+  }
   if (it == leaves.end()) {
     r.fail(errkey, fmt::format("'{}' does not apply to the base scenario (only with {}: {})", path,
                                info->when, info->when_values));

@@ -570,6 +570,31 @@ std::string_view controller_colour(std::string_view c) {
   return "#555555";
 }
 
+namespace {
+
+/// docs/realistic-world.md#faults: every figure over t shades the spans in which a fault is
+/// active (t_start ≤ t < t_end), one colour per fault type, behind the curves.
+void shade_faults(std::vector<Figure>& figs, const Scenario& sc) {
+  if (sc.faults.empty()) return;
+  std::string shade;
+  for (const FaultParams& f : sc.faults) {
+    const char* colour = f.type == FaultType::kRotor         ? "#D55E00"
+                         : f.type == FaultType::kThrustLimit ? "#E69F00"
+                                                             : "#56B4E9";
+    const std::string to =
+        f.t_end ? fmt::format("first {}, graph 1", *f.t_end) : std::string("graph 1, graph 1");
+    shade += fmt::format(
+        "set object rect from first {}, graph 0 to {} behind clip fc rgb '{}' "
+        "fs transparent solid 0.15 noborder\n",
+        f.t_start, to, colour);
+  }
+  for (Figure& fig : figs) {
+    if (fig.name != "trajectory3d") fig.body = shade + fig.body;
+  }
+}
+
+}  // namespace
+
 std::vector<fs::path> plot_run(const fs::path& run_dir) {
   const fs::path csv = run_dir / "timeseries.csv";
   if (!fs::exists(csv)) {
@@ -741,6 +766,7 @@ std::vector<fs::path> plot_run(const fs::path& run_dir) {
     figs.push_back({"gains", true, b});
   }
   add_layer_figures(figs, sc, pd, title, col);
+  shade_faults(figs, sc);
   return render(run_dir / "figures", "plot", common_preamble(), figs, &pd.columns);
 }
 

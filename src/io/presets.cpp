@@ -18,6 +18,12 @@ constexpr const char* kPaperWind = "name: paper-wind\n" QUADTWIST_PAPER_WIND_BOD
 constexpr const char* kPaperRealistic = "name: paper-realistic\n" QUADTWIST_PAPER_WIND_BODY
                                         "actuators: {model: rotors}\n"
                                         "sensors: {model: noisy}\n";
+// docs/realistic-world.md#faults: paper-realistic with rotor 2 at 70 % from t = 5 s.
+constexpr const char* kPaperRotorFault =
+    "name: paper-rotor-fault\n" QUADTWIST_PAPER_WIND_BODY
+    "actuators: {model: rotors}\n"
+    "sensors: {model: noisy}\n"
+    "faults: [{type: rotor, rotor: 2, effectiveness: 0.7, t_start: 5.0}]\n";
 #undef QUADTWIST_PAPER_WIND_BODY
 
 }  // namespace
@@ -43,6 +49,10 @@ const std::vector<Preset>& presets() {
        "paper-wind flown through four rotors (PX4 allocation, 50 ms motor lag) and noisy, "
        "delayed sensors",
        kPaperRealistic},
+      {"paper-rotor-fault",
+       "paper-realistic with rotor 2 (front right) delivering 70 % of its thrust from t = 5 s; "
+       "the controller is not told (docs/realistic-world.md#faults)",
+       kPaperRotorFault},
   };
   return kPresets;
 }

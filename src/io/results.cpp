@@ -267,6 +267,34 @@ json axes_json(const Vec6& v) {
 
 json opt(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
 
+/// docs/realistic-world.md#faults: per fault its type, fields and when it was active.
+json faults_json(const Scenario& sc, const RunResult& r) {
+  json out = json::array();
+  for (std::size_t i = 0; i < sc.faults.size(); ++i) {
+    const FaultParams& f = sc.faults[i];
+    json e = {{"type", to_string(f.type)}};
+    switch (f.type) {
+      case FaultType::kRotor:
+        e["rotor"] = f.rotor;
+        e["effectiveness"] = f.effectiveness;
+        break;
+      case FaultType::kThrustLimit:
+        e["scale"] = f.scale;
+        break;
+      case FaultType::kSensorDropout:
+        e["channel"] = to_string(f.channel);
+        break;
+    }
+    e["t_start"] = f.t_start;
+    e["t_end"] = opt(f.t_end);
+    const FaultSpan span = i < r.faults.size() ? r.faults[i] : FaultSpan{};
+    e["active_from"] = opt(span.active_from);
+    e["active_until"] = opt(span.active_until);
+    out.push_back(e);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string scenario_json(const Scenario& sc) {
@@ -349,6 +377,7 @@ std::string summary_json(const Scenario& sc, const RunResult& r, const RunInfo& 
     metrics["lambda2"] = nullptr;
   }
   j["metrics"] = metrics;
+  j["faults"] = faults_json(sc, r);
   j["scenario"] = yaml_to_json(YAML::Load(to_yaml(sc)));
   return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }

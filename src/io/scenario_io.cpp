@@ -15,6 +15,7 @@
 #include "quadtwist/io/presets.hpp"
 #include "quadtwist/io/schema.hpp"
 #include "reader.hpp"
+#include "scenario_faults.hpp"
 #include "scenario_layers.hpp"
 
 namespace quadtwist {
@@ -364,6 +365,99 @@ YAML::Node load_yaml(const std::string& text, const std::string& source) {
   return n;
 }
 
+/// Whether `--set KEY=…` may address `key`: a key or section of the schema, with list
+/// indices (`faults[0].scale`), or a whole element of a list of maps (`faults[0]`).
+bool settable(const std::string& key) {
+  if (find_key(key) != nullptr) return true;
+  if (key.empty() || key.back() != ']') return false;
+  const std::size_t br = key.rfind('[');
+  if (br == std::string::npos || br + 2 >= key.size() ||
+      key.substr(br + 1, key.size() - br - 2).find_first_not_of("0123456789") !=
+          std::string::npos) {
+    return false;
+  }
+  const KeyInfo* list = find_key(key.substr(0, br));
+  return list != nullptr && list->type == KeyType::kList;
+}
+
+/// `a.b[i].c.d` as the path of the list (a, b), the index and the rest (c, d).
+struct ListElement {
+  std::vector<std::string> list_path, rest;
+  std::size_t index = 0;
+  std::string list_key;  // "a.b"
+};
+
+ListElement list_element(const std::vector<std::string>& parts) {
+  ListElement le;
+  bool found = false;
+  for (const std::string& p : parts) {
+    const std::size_t br = p.find('[');
+    if (found) {
+      le.rest.push_back(p);
+    } else if (br != std::string::npos) {
+      le.list_path.push_back(p.substr(0, br));
+      // settable() checked the digits; a huge index is caught as out of range below.
+      const std::string digits = p.substr(br + 1, p.size() - br - 2);
+      le.index = digits.size() > 6 ? std::size_t{1000000} : std::stoul(digits);
+      found = true;
+    } else {
+      le.list_path.push_back(p);
+    }
+  }
+  for (const std::string& p : le.list_path) le.list_key += (le.list_key.empty() ? "" : ".") + p;
+  return le;
+}
+
+/// The list at `le.list_path` of `root` (of the defaults when `root` does not give it),
+/// with element `le.index` set to `value` at `le.rest`. The index may be the list's length:
+/// the element is appended.
+YAML::Node with_element(const YAML::Node& root, const ListElement& le, const YAML::Node& value,
+                        const std::string& source, const std::string& key) {
+  // The node at le.list_path, or nothing (an undefined node) when a map on the way lacks it.
+  auto walk = [&](const YAML::Node& start, YAML::Node& out) {
+    YAML::Node n = start;
+    for (const std::string& p : le.list_path) {
+      const YAML::Node& c = n;
+      if (!c.IsMap() || !c[p]) return false;
+      n.reset(c[p]);
+    }
+    out.reset(n);
+    return true;
+  };
+  YAML::Node list;
+  if (!walk(YAML::Clone(root), list)) {
+    walk(YAML::Load(to_yaml(Scenario{})), list);  // the default list
+  }
+  if (!list || list.IsNull()) list = YAML::Node(YAML::NodeType::Sequence);
+  if (!list.IsSequence()) {
+    throw InputError(source, le.list_key,
+                     fmt::format("expected a list, got {}", describe_node(list)));
+  }
+  if (le.index > list.size()) {
+    throw InputError(
+        source, key,
+        fmt::format("index {} is out of range: '{}' has {} element{} (the next "
+                    "index, {}, appends one)",
+                    le.index, le.list_key, list.size(), list.size() == 1 ? "" : "s", list.size()));
+  }
+  YAML::Node tree = value;
+  for (auto it = le.rest.rbegin(); it != le.rest.rend(); ++it) {
+    YAML::Node m(YAML::NodeType::Map);
+    m[*it] = tree;
+    tree.reset(m);
+  }
+  YAML::Node out(YAML::NodeType::Sequence);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    if (i != le.index) {
+      out.push_back(YAML::Clone(list[i]));
+    } else {  // a whole element replaces it; a field merges into it
+      out.push_back(le.rest.empty() ? YAML::Clone(tree) : merged(list[i], tree));
+    }
+  }
+  if (le.index == list.size()) out.push_back(YAML::Clone(tree));
+  return out;
+}
+
 }  // namespace
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
@@ -403,10 +497,9 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
       rest = rest.substr(dot + 1);
     }
     // SPEC §9: unknown keys are an error; a --set path must be a key (or section) of the
-    // schema. List elements cannot be addressed (`disturbance[0]…` is no key here).
-    if (key.find('[') != std::string::npos || find_key(key) == nullptr) {
-      const std::string near = nearest_key(
-          key, [](const KeyInfo& k) { return k.path.find('[') == std::string_view::npos; });
+    // schema, an element of a list of maps by index (`faults[0].effectiveness`, `faults[1]`).
+    if (!settable(key)) {
+      const std::string near = nearest_key(key);
       throw InputError(fmt::format("{} ({})", source, o.starts_with("--") ? o : "--set " + o), key,
                        near.empty()
                            ? std::string("unknown key (quadtwist show --keys lists every key)")
@@ -416,6 +509,12 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
     std::size_t budget = 100000;
     check_duplicates(v, key, "--set " + o, budget,
                      static_cast<int>(std::min<std::size_t>(parts.size(), 100)));
+    if (key.find('[') != std::string::npos) {
+      // An element of a list: the whole list, with that element changed, replaces the list.
+      ListElement le = list_element(parts);
+      tree = with_element(root, le, tree, "--set " + o, key);
+      parts = le.list_path;
+    }
     for (auto it = parts.rbegin(); it != parts.rend(); ++it) {
       YAML::Node m(YAML::NodeType::Map);
       m[*it] = tree;
@@ -525,6 +624,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
   if (auto v = root["wind"]) read_wind(r, v, sc);
   if (auto v = root["actuators"]) read_actuators(r, v, sc);
   if (auto v = root["sensors"]) read_sensors(r, v, sc);
+  if (auto v = root["faults"]) read_faults(r, v, sc);
   validate_layers(r, sc);
   return sc;
 }
@@ -712,6 +812,7 @@ std::string to_yaml(const Scenario& sc) {
                    num(sc.metrics.hf_cutoff)));
   line(fmt::format("output: {{decimation: {}}}", sc.decimation));
   y += layers_yaml(sc);
+  y += faults_yaml(sc);
   return y;
 }
 

@@ -149,7 +149,7 @@ std::optional<std::string> check_range(const KeyInfo& key, double v, int element
 bool is_numeric_key(const KeyInfo& key) {
   const bool numeric =
       key.type == KeyType::kNumber || key.type == KeyType::kInteger || key.type == KeyType::kVector;
-  return numeric && key.path.find('[') == std::string_view::npos;
+  return numeric;
 }
 
 std::vector<std::string_view> child_keys(std::string_view path, std::string_view selector) {

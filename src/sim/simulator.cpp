@@ -97,6 +97,9 @@ RunResult simulate(const Scenario& sc, RowSink* sink, const ProgressFn* progress
   if (layer.rotors_on) rotors.emplace(sc.actuators);
   std::optional<Sensors> sensors;
   if (layer.sensors_on) sensors.emplace(sc.sensors, ts, sc.seed);
+  std::optional<FaultSchedule> faults;
+  if (!sc.faults.empty()) faults.emplace(sc.faults);
+  Vec12 held = Vec12::Zero();  // what the controller sees during a sensor dropout
   Vec12 x = sc.initial_state.state();
   ControlOutput out;
   FaultInfo fault;
@@ -121,6 +124,16 @@ RunResult simulate(const Scenario& sc, RowSink* sink, const ProgressFn* progress
     if (sensors) {
       sensors->measure(k, x, layer.measured);
       seen = &layer.measured;
+    }
+    if (faults) {  // the faults active at t_k
+      const FaultEffect& fe = faults->begin_sample(t);
+      if (rotors) rotors->set_faults(fe.effectiveness, fe.thrust_scale);
+      if (faults->has_dropouts()) {
+        held = *seen;
+        faults->hold_dropouts(held);
+        if (sensors) layer.measured = held;
+        seen = &held;
+      }
     }
     // 2–4. the controller, on what it sees.
     ctrl->compute(t, *seen, r, out);
@@ -160,6 +173,7 @@ RunResult simulate(const Scenario& sc, RowSink* sink, const ProgressFn* progress
     ctrl->advance(ts);
   }
   res.samples_run = k;
+  if (faults) res.faults = faults->spans();
   if (fault.fault == Fault::kNone) {
     const double t_n = static_cast<double>(n) * ts;
     fault = check_state(x, evaluate_reference(sc.reference, t_n).pos);

@@ -53,7 +53,7 @@ Parameter resolve_path(const Reader& r, const std::string& path, const std::stri
   p.path = path;
   p.key = path;
   bool indexed = false;
-  if (const auto br = path.find('['); br != std::string::npos) {
+  if (const auto br = detail::element_bracket(path); br != std::string::npos) {
     indexed = true;
     p.key = path.substr(0, br);
     const std::string idx = path.substr(br + 1);

@@ -341,13 +341,14 @@ TEST(ScenarioMerge, NameComesFromKeyThenFileStemThenPreset) {
   EXPECT_EQ(load_scenario((dir / "fig8.yaml").string()).source, (dir / "fig8.yaml").string());
 }
 
-TEST(ScenarioMerge, PresetListIsTheSpecsFive) {
-  ASSERT_EQ(presets().size(), 5u);
+TEST(ScenarioMerge, PresetListIsComplete) {
+  ASSERT_EQ(presets().size(), 6u);
   EXPECT_EQ(presets()[0].name, "paper");
   EXPECT_EQ(presets()[1].name, "paper-eq1");
   EXPECT_EQ(presets()[2].name, "paper-deadband");
   EXPECT_EQ(presets()[3].name, "paper-wind");
   EXPECT_EQ(presets()[4].name, "paper-realistic");
+  EXPECT_EQ(presets()[5].name, "paper-rotor-fault");
   EXPECT_TRUE(find_preset("paper-eq1").has_value());
   EXPECT_FALSE(find_preset("paper-eq2").has_value());
   for (const Preset& p : presets()) EXPECT_FALSE(p.description.empty()) << p.name;

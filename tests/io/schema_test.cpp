@@ -64,7 +64,9 @@ std::vector<std::string> variants() {
       "controller: {max_tilt: 0.5, adaptation: shtessel}\n"
       "wind: {gusts: [{}], turbulence: {model: dryden, airspeed: 3, heading: 0.1}}\n"
       "actuators: {model: rotors, layout: plus, allocation: clip}\n"
-      "sensors: {model: noisy}\n");
+      "sensors: {model: noisy}\n"
+      "faults: [{type: thrust_limit, scale: 0.5, t_end: 2},"
+      " {type: sensor_dropout, channel: rates}]\n");
   return v;
 }
 
@@ -135,6 +137,22 @@ std::vector<std::string> sets_for(const KeyInfo& k, const std::string& v) {
   if (const auto br = path.find("[i]."); br != std::string::npos) {
     // A key of a list of maps: the whole list with one element.
     const std::string list = path.substr(0, br), key = path.substr(br + 4);
+    if (list == "faults") {
+      // An element of its type with every required field (rotor faults need rotors).
+      const std::string type = key == "type"                              ? v
+                               : key == "rotor" || key == "effectiveness" ? "rotor"
+                               : key == "scale"                           ? "thrust_limit"
+                                                                          : "sensor_dropout";
+      std::map<std::string, std::string> fields = {{"type", type}};
+      if (type == "rotor") fields.insert({{"rotor", "1"}, {"effectiveness", "1"}});
+      if (type == "thrust_limit") fields.insert({"scale", "1"});
+      if (type == "sensor_dropout") fields.insert({"channel", "position"});
+      fields[key] = v;
+      std::string elem;
+      for (const auto& [f, x] : fields)
+        elem += fmt::format("{}{}: {}", elem.empty() ? "" : ", ", f, x);
+      return {"actuators.model=rotors", fmt::format("faults=[{{{}}}]", elem)};
+    }
     const std::string type =
         list == "disturbance" ? (key == "t_on" || key == "t_off" ? "step" : "sine") : "";
     std::string elem = key == "type" ? "" : fmt::format("{}: {}", key, v);
@@ -293,7 +311,8 @@ TEST(Schema, DeclaredDefaultsAreTheParsedDefaults) {
   std::map<std::string, YAML::Node> defaults;
   for (const char* yaml : {"{}", "reference: {type: lemniscate}", "reference: {type: setpoint}",
                            "reference: {yaw: {type: sine}}", "disturbance: [{type: sine}]",
-                           "disturbance: [{type: step}]", "wind: {gusts: [{}]}"}) {
+                           "disturbance: [{type: step}]", "wind: {gusts: [{}]}",
+                           "faults: [{type: sensor_dropout, channel: rates}]"}) {
     for (auto& [path, node] : resolved(yaml)) {
       // Every variant but the term ones has the paper's sine term, not a term's defaults.
       if (path.starts_with("disturbance") != std::string_view(yaml).starts_with("disturbance"))
@@ -353,7 +372,9 @@ TEST(Schema, ChildKeysFollowTheTypeOfTheSection) {
   EXPECT_EQ(joined("disturbance[0]", "step"), "type, offset, t_on, t_off");
   EXPECT_EQ(joined("", ""),
             "name, description, duration, sample_time, substeps, vehicle, initial_state, "
-            "reference, disturbance, controller, metrics, output, seed, wind, actuators, sensors");
+            "reference, disturbance, controller, metrics, output, seed, wind, actuators, sensors, "
+            "faults");
+  EXPECT_EQ(joined("faults[1]", "rotor"), "type, rotor, effectiveness, t_start, t_end");
 }
 
 TEST(Schema, SetOfAnUnknownKeySuggestsTheNearest) {
@@ -413,8 +434,9 @@ std::string vary_error(const std::string& path, const std::string& dist = "{unif
 TEST(Schema, CampaignVaryResolvesPathsThroughTheSchema) {
   // Every numeric key that the paper preset uses can vary, with its elements.
   for (const KeyInfo& k : scenario_keys()) {
-    if (!is_numeric_key(k) || (k.exclusive && !k.when_values.starts_with("helix") &&
-                               !k.when_values.starts_with("constant"))) {
+    if (!is_numeric_key(k) || k.path.find("[i]") != std::string_view::npos ||
+        (k.exclusive && !k.when_values.starts_with("helix") &&
+         !k.when_values.starts_with("constant"))) {
       continue;
     }
     EXPECT_EQ(vary_error(std::string(k.path), "{choice: [1]}"), "") << k.path;
@@ -430,8 +452,13 @@ TEST(Schema, CampaignVaryResolvesPathsThroughTheSchema) {
   EXPECT_EQ(vary_error("controller.adaptation"),
             "'controller.adaptation' is not numeric (it is one of paper, shtessel)");
   EXPECT_EQ(vary_error("wind.gusts"), "'wind.gusts' is not numeric (it is a list)");
-  // Keys inside lists of maps (terms, gusts) cannot vary: the list is replaced as a whole.
-  EXPECT_NE(vary_error("wind.gusts[0].rise").find("KEY[i]"), std::string::npos);
+  // Keys inside lists of maps (terms, gusts, faults) vary by element index, when the base
+  // scenario has that element (the paper has one disturbance term and no gust).
+  EXPECT_EQ(vary_error("disturbance[0].amplitude[2]", "{choice: [1]}"), "");
+  EXPECT_EQ(vary_error("disturbance[0].omega", "{choice: [1]}"), "");
+  EXPECT_EQ(vary_error("wind.gusts[0].rise"),
+            "no element wind.gusts[0]: the base scenario's 'wind.gusts' has 0 elements");
+  EXPECT_NE(vary_error("wind.gusts[i].rise").find("not a numeric scenario key"), std::string::npos);
   EXPECT_EQ(vary_error("reference.amplitude"),
             "'reference.amplitude' does not apply to the base scenario (only with "
             "reference.type: lemniscate)");

@@ -22,7 +22,8 @@ import quadtwist
 CLI = os.environ.get("QUADTWIST_CLI")
 SOURCE_DIR = pathlib.Path(os.environ.get("QUADTWIST_SOURCE_DIR",
                                          pathlib.Path(__file__).resolve().parents[2]))
-PRESETS = ["paper", "paper-eq1", "paper-deadband", "paper-wind", "paper-realistic"]
+PRESETS = ["paper", "paper-eq1", "paper-deadband", "paper-wind", "paper-realistic",
+           "paper-rotor-fault"]
 
 
 def cli(*args, cwd):
@@ -75,7 +76,7 @@ def load_example():
 
 # Presets and scenarios ---------------------------------------------------------------
 
-def test_presets_lists_the_five_presets(tmp_path):
+def test_presets_lists_every_preset(tmp_path):
     p = quadtwist.presets()
     assert [name for name, _ in p] == PRESETS
     assert all(isinstance(d, str) and d for _, d in p)

@@ -101,6 +101,11 @@ class Rotors {
   /// One substep of length h: ω ← ω_cmd + (ω − ω_cmd) e^(−h/τ); returns U_act for it.
   const Vec4& advance(double h) noexcept;
   [[nodiscard]] const Mixer& mixer() const noexcept { return mixer_; }
+  /// Faults of the current sample (docs/realistic-world.md#faults), set before `command`:
+  /// rotor i delivers effectiveness_i·k_η ω² (the motor spins as commanded), and each
+  /// command after the allocation is capped at thrust_scale·f_max before ω_cmd = √(f/k_η).
+  /// The allocation and its saturation test keep the nominal f_max. Never called: no fault.
+  void set_faults(const Vec4& effectiveness, double thrust_scale) noexcept;
 
  private:
   void update_actual() noexcept;
@@ -109,6 +114,9 @@ class Rotors {
   double f_min_, f_max_;
   double decay_h_ = 0.0, last_h_ = -1.0;
   bool started_ = false;
+  bool degraded_ = false;  // some effectiveness applies
+  Vec4 effectiveness_ = Vec4::Ones();
+  double f_cap_;  // thrust_scale·f_max; f_max when no thrust limit is active
   Allocation alloc_;
   Vec4 omega_ = Vec4::Zero(), omega_cmd_ = Vec4::Zero();
   Vec4 f_act_ = Vec4::Zero(), u_act_ = Vec4::Zero();

@@ -9,8 +9,10 @@
 // (and read into its struct in src/io/scenario_io.cpp or scenario_layers.cpp).
 //
 // Paths. Maps nest with dots (`wind.turbulence.w20`); an element of a list of maps is `[i]`
-// (`disturbance[i].amplitude`, `wind.gusts[i].rise`); a vector key is one key
-// (`vehicle.inertia`), its elements `KEY[j]` are addressed by the callers (campaign `vary`).
+// (`disturbance[i].amplitude`, `wind.gusts[i].rise`), and `--set`, campaign `vary` and tune
+// parameters address an element by its index (`faults[0].effectiveness`); a vector key is one
+// key (`vehicle.inertia`), its elements `KEY[j]` are addressed by the callers (campaign
+// `vary`, tune parameters).
 //
 // Stable API (used by `quadtwist tune` as well): find_key, scenario_keys, nearest_key,
 // check_range, KeyInfo and KeyRange. Their names and meanings do not change.
@@ -107,8 +109,9 @@ struct KeyInfo {
 [[nodiscard]] std::optional<std::string> check_range(const KeyInfo& key, double value,
                                                      int element = -1);
 
-/// Whether a campaign may vary the key: a number, an integer or a vector of numbers, outside
-/// lists of maps, and not the seed (SPEC §15).
+/// Whether a campaign may vary the key: a number, an integer or a vector of numbers (also in
+/// a list of maps, addressed by index: `faults[0].effectiveness`). The seed is refused by
+/// the callers (SPEC §15).
 [[nodiscard]] bool is_numeric_key(const KeyInfo& key);
 
 /// The direct child names of section `path` ("" = the top level) in table order; with

@@ -8,6 +8,7 @@
 #include "quadtwist/actuators/rotors.hpp"
 #include "quadtwist/control/controller.hpp"
 #include "quadtwist/disturbance/disturbance.hpp"
+#include "quadtwist/faults/faults.hpp"
 #include "quadtwist/model/quadrotor.hpp"
 #include "quadtwist/reference/reference.hpp"
 #include "quadtwist/sensors/sensors.hpp"
@@ -61,6 +62,9 @@ struct Scenario {
   WindParams wind;              ///< SPEC §6.1; default: no wind
   ActuatorParams actuators;     ///< SPEC §12; default: ideal (U_k reaches the plant)
   SensorParams sensors;         ///< SPEC §13; default: ideal (the controller sees X_k)
+
+  /// docs/realistic-world.md#faults; default: none.
+  std::vector<FaultParams> faults;
 
   /// N = round(duration / Ts) (SPEC §5).
   [[nodiscard]] std::int64_t samples() const {

@@ -10,6 +10,9 @@
 //   1. X_k, the wind w_k and the measurement Y_k (steps 2–4 use Y_k in place of X_k)
 //   4b. the allocation turns U_k into rotor thrust commands
 //   6. on each substep the motors advance and the plant integrates with U_act and w_k held
+// Faults (docs/realistic-world.md#faults), when the scenario has any: at 1 the active ones
+// are found for t_k; a sensor dropout holds channels of what the controller sees; at 4b a
+// thrust limit caps the rotor commands; at 6 a rotor fault scales what a rotor delivers.
 // Metrics use the true X_k.
 // N = round(duration/Ts) samples, rows k = 0 … N−1; X_N and the gains after the last
 // update go to the summary only. Divergence (SPEC §7): non-finite state or input,
@@ -19,6 +22,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "quadtwist/metrics/metrics.hpp"
 #include "quadtwist/sim/scenario.hpp"
@@ -65,6 +69,7 @@ struct RunResult {
   EventCounts events;
   bool has_surface = true, has_gains = true;
   LayerRow layers;  ///< which layers were on (the values are those of the last sample)
+  std::vector<FaultSpan> faults;  ///< per scenario fault: when it was active (empty: none)
 };
 
 /// Called about every 2^16 RK4 steps with the fraction of samples done and t_k.
