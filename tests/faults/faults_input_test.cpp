@@ -15,6 +15,7 @@
 #include "quadtwist/io/results.hpp"
 #include "quadtwist/io/scenario_io.hpp"
 #include "quadtwist/sim/simulator.hpp"
+#include "quadtwist/tune/tune.hpp"
 #include "test_util.hpp"
 
 namespace quadtwist {
@@ -222,6 +223,28 @@ TEST(FaultInput, CampaignVaryReachesAFaultField) {
       << vary_error("faults[1].effectiveness");
   EXPECT_NE(vary_error("faults[0].scale").find("does not apply"), std::string::npos)
       << vary_error("faults[0].scale");
+}
+
+TEST(FaultInput, TuningParametersReachListElements) {
+  const tune::Tuning t = tune::parse_tuning(
+      "tune:\n  base: paper-rotor-fault\n  controller: stsmc\n  parameters:\n"
+      "    faults[0].effectiveness: [0.3, 1]\n"
+      "    wind.gusts[0].amplitude[1]: [0, 5]\n"
+      "    controller.beta1[0:3]: [0.1, 20]\n"
+      "  objective: {metric: itae_p}\n",
+      "t.yaml", {"duration=1"});
+  ASSERT_EQ(t.tunings.size(), 1u);
+  const tune::ControllerTuning& ct = t.tunings[0];
+  ASSERT_EQ(ct.parameters.size(), 3u);
+  EXPECT_EQ(ct.parameters[0].key, "faults[0].effectiveness");
+  EXPECT_EQ(ct.parameters[0].base, 0.7);
+  EXPECT_EQ(ct.parameters[1].key, "wind.gusts[0].amplitude");
+  EXPECT_EQ(ct.parameters[1].begin, 1);
+  const Scenario sc = tune::tuned_scenario(t, ct, {0.45, 2.5, 3.0});
+  ASSERT_EQ(sc.faults.size(), 1u);
+  EXPECT_EQ(sc.faults[0].effectiveness, 0.45);
+  EXPECT_EQ(sc.wind.gusts[0].amplitude, Vec3(0, 2.5, 0));
+  EXPECT_EQ(sc.controller.beta1[0], 3.0);
 }
 
 }  // namespace
