@@ -72,6 +72,7 @@ target_link_libraries(quadtwist
 target_compile_definitions(quadtwist PUBLIC QUADTWIST_VERSION="${PROJECT_VERSION}")
 # errno is never read: let sqrt inline (results are unchanged, IEEE sqrt is exact).
 target_compile_options(quadtwist PRIVATE -fno-math-errno)
+include(src/html/html.cmake)  # report.html
 
 add_executable(quadtwist_cli app/main.cpp app/compare.cpp app/reproduce.cpp app/reproduce_realistic.cpp
   app/campaign.cpp app/campaign_report.cpp app/reproduce_campaign.cpp

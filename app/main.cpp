@@ -1,6 +1,7 @@
 // quadtwist — the command-line tool: a thin layer over the library.
 //   quadtwist run SCENARIO [--controller TYPE] [--set KEY=VALUE]... [--out DIR]
 //                 [--no-timeseries] [--no-plots]
+//   quadtwist report DIR   (report.html of an output folder, docs/report-html.md)
 //   quadtwist presets | show SCENARIO | show --keys [--format md] | check SCENARIO [--delta V]
 // Exit codes (SPEC §7): 0 ok; 1 a theory condition fails (check); 2 bad input; 3 diverged.
 #include <fmt/format.h>
@@ -19,6 +20,7 @@
 #include "campaign.hpp"
 #include "commands.hpp"
 #include "quadtwist/control/theory.hpp"
+#include "quadtwist/html/report.hpp"
 #include "quadtwist/io/plot.hpp"
 #include "quadtwist/io/presets.hpp"
 #include "quadtwist/io/results.hpp"
@@ -363,6 +365,12 @@ int main(int argc, char** argv) {
   tune->add_flag("--quiet,-q", tun.quiet, "no progress on stderr");
   tune->add_flag("--no-plots", tun.no_plots, "do not draw figures");
 
+  CLI::App* report = app.add_subcommand(
+      "report", "(re)write report.html of an existing output folder (docs/report-html.md)");
+  std::string report_dir;
+  report->add_option("DIR", report_dir, "a run, compare, campaign, tune or reproduce folder")
+      ->required();
+
   CLI::App* list = app.add_subcommand("presets", "list the built-in presets");
   CLI::App* show = app.add_subcommand(
       "show", "print the fully resolved scenario as YAML, or with --keys every scenario key");
@@ -421,6 +429,12 @@ int main(int argc, char** argv) {
         if (!item.empty()) tun.controllers.push_back(item);
       }
       return cmd_tune(tun);
+    }
+    if (*report) {
+      const auto r = quadtwist::html::write_report(report_dir, &std::cerr);
+      fmt::print("wrote {} ({} folder, {:.1f} MB{})\n", r.html.string(), r.kind, r.bytes / 1e6,
+                 r.plotting ? "" : ", no plots");
+      return kExitOk;
     }
     if (*list) {
       for (const Preset& p : presets()) fmt::print("{:<16} {}\n", p.name, p.description);

@@ -28,3 +28,6 @@ add_test(NAME docs.links
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_links.py
                  --root ${PROJECT_SOURCE_DIR} --quadtwist $<TARGET_FILE:quadtwist_cli>)
 set_tests_properties(docs.links PROPERTIES TIMEOUT 300)
+
+# report.html in headless Chromium (tests/html/browser.cmake).
+include(${CMAKE_CURRENT_SOURCE_DIR}/html/browser.cmake)
