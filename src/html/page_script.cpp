@@ -227,7 +227,9 @@ R.command = function (ci, i) { return flightCommand(D.campaigns[ci], i); };
   const cols = c.columns, n = cols.flight ? cols.flight.length : 0;
   const title = 'Campaign' + (c.dir ? ' ' + c.dir : '');
   const s = section('campaign' + ci, title);
-  s.appendChild(el('p', {class: 'hint'}, n + ' flights × controllers. Hover a point for its flight and the ' +
+  const flights = {};
+  for (let i = 0; i < n; ++i) flights[cols.flight[i]] = true;
+  s.appendChild(el('p', {class: 'hint'}, Object.keys(flights).length + ' flights, ' + n + ' runs. Hover a point for its flight and the ' +
     'command that re-runs it (from this folder); click it to copy the command below.'));
   const cmd = el('pre', {class: 'cmd', id: 'cmd-campaign' + ci}, 'click a point');
   const controllers = [];

@@ -162,10 +162,10 @@ def make_folder(kind, q, work):
     d = os.path.join(work, kind)
     series = ["plot-position", "plot-attitude", "plot-thrust", "plot-torques", "plot-sliding"]
     if kind == "run":
-        run([q, "run", "paper-realistic", "--set", "duration=3", "--out", d, "--no-plots"])
+        run([q, "run", "paper-realistic", "--set", "duration=2", "--out", d, "--no-plots"])
         return d, series + ["plot-lambda1", "plot-rotors", "plot-wind", "plot-trajectory3d"]
     if kind == "compare":
-        run([q, "compare", "paper-deadband", "--controllers", "astsmc,pid", "--set", "duration=3",
+        run([q, "compare", "paper-deadband", "--controllers", "astsmc,pid", "--set", "duration=2",
              "--out", d, "--no-plots", "-j", "2"])
         return d, series + ["plot-lambda1", "plot-lambda2", "plot-trajectory3d"]
     if kind == "campaign":
