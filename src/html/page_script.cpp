@@ -242,6 +242,7 @@ R.command = function (ci, i) { return flightCommand(D.campaigns[ci], i); };
   const metric = cols.steady_rmse_p ? 'steady_rmse_p' : 'rmse_p';
   const keys = c.drawn.filter(function (k) { return k !== 'sweep' && k !== 'sweep_value'; });
   if (cols.sweep_value) keys.push('sweep_value');
+  if (!keys.length) keys.push('flight');  // nothing drawn (a held-back set without vary)
   keys.forEach(function (k, kj) {
     const traces = [];
     let ymax = 0;

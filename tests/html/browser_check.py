@@ -199,7 +199,7 @@ def rerun_flight(b, q, folder, work):
             continue
         argv = shlex.split(cmd)
         out = os.path.join(work, "rerun")
-        p = subprocess.run([q] + argv[1:] + ["--out", out, "--no-plots", "--no-timeseries"],
+        p = subprocess.run([os.path.abspath(q)] + argv[1:] + ["--out", out, "--no-plots", "--no-timeseries"],
                            cwd=folder, capture_output=True, text=True)
         if p.returncode not in (0, 3):
             return [f"the page's command failed ({p.returncode}): {cmd}: {p.stderr.strip()}"]
