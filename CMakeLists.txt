@@ -59,6 +59,12 @@ add_library(quadtwist
   src/campaign/flight.cpp
   src/tune/tune.cpp
   src/tune/optimize.cpp
+  src/study/controller_name.cpp
+  src/study/executor.cpp
+  src/plot/gnuplot.cpp
+  src/study/compare.cpp
+  src/report/comparison.cpp
+  src/study/stats.cpp
 )
 add_library(quadtwist::quadtwist ALIAS quadtwist)
 target_include_directories(quadtwist PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -67,7 +73,7 @@ target_compile_features(quadtwist PUBLIC cxx_std_20)
 # Header-only or build-only dependencies stay out of the installed package's interface.
 target_link_libraries(quadtwist
   PUBLIC Eigen3::Eigen fmt::fmt
-  PRIVATE yaml-cpp NLopt::nlopt $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+  PRIVATE yaml-cpp NLopt::nlopt TBB::tbb $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
           $<BUILD_INTERFACE:quadtwist_warnings>)
 target_compile_definitions(quadtwist PUBLIC QUADTWIST_VERSION="${PROJECT_VERSION}")
 # errno is never read: let sqrt inline (results are unchanged, IEEE sqrt is exact).
@@ -135,6 +141,7 @@ find_dependency(Eigen3 3.4 NO_MODULE)
 find_dependency(fmt)
 find_dependency(yaml-cpp)
 find_dependency(NLopt)
+find_dependency(TBB)
 include("${CMAKE_CURRENT_LIST_DIR}/quadtwistTargets.cmake")
 ]=])
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/quadtwistConfigVersion.cmake

@@ -6,8 +6,6 @@
 #include "campaign.hpp"
 
 #include <fmt/format.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -28,6 +26,7 @@
 #include "quadtwist/campaign/flight.hpp"
 #include "quadtwist/io/results.hpp"
 #include "quadtwist/metrics/named.hpp"
+#include "quadtwist/study/executor.hpp"
 
 #ifdef QUADTWIST_HAVE_MPI
 #include <mpi.h>
@@ -41,11 +40,6 @@ namespace {
 
 std::atomic<bool> g_stop{false};
 extern "C" void on_signal(int) { g_stop.store(true); }
-
-int thread_count(int jobs) {
-  const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  return jobs <= 0 ? hw : std::min(jobs, 4096);
-}
 
 /// The ranks of an MPI run (1 and 0 without MPI or without mpirun).
 struct Ranks {
@@ -201,15 +195,12 @@ std::vector<FlightRecord> run_campaign_in_memory(const campaign::Campaign& c, in
   const auto n = static_cast<std::size_t>(c.flights) * nc;
   std::vector<FlightRecord> out(n);
   Progress progress(static_cast<std::int64_t>(n), 0, quiet, 1);
-  tbb::task_arena arena(thread_count(jobs));
-  arena.execute([&] {
-    tbb::parallel_for(std::size_t{0}, static_cast<std::size_t>(c.flights), [&](std::size_t i) {
-      const campaign::FlightDraw d = campaign::draw_flight(c, static_cast<std::int64_t>(i));
-      for (std::size_t k = 0; k < nc; ++k) {
-        out[i * nc + k] = fly(c, d, c.controllers[k]);
-        progress.tick();
-      }
-    });
+  study::parallel_for(static_cast<std::size_t>(c.flights), jobs, [&](std::size_t i) {
+    const campaign::FlightDraw d = campaign::draw_flight(c, static_cast<std::int64_t>(i));
+    for (std::size_t k = 0; k < nc; ++k) {
+      out[i * nc + k] = fly(c, d, c.controllers[k]);
+      progress.tick();
+    }
   });
   progress.finish();
   return out;
@@ -239,20 +230,18 @@ int cmd_campaign(const CampaignArgs& a) {
     std::atomic<std::int64_t> first_bad{c.flights};
     std::mutex m;
     std::optional<InputError> err;
-    tbb::task_arena arena(thread_count(a.jobs));
-    arena.execute([&] {
-      tbb::parallel_for(std::int64_t{0}, c.flights, [&](std::int64_t i) {
-        if (i > first_bad.load()) return;
-        try {
-          (void)campaign::flight_scenario(c, campaign::draw_flight(c, i), c.controllers[0]);
-        } catch (const InputError& e) {
-          std::lock_guard lock(m);
-          if (i < first_bad.load()) {
-            first_bad = i;
-            err.emplace(e);
-          }
+    study::parallel_for(static_cast<std::size_t>(c.flights), a.jobs, [&](std::size_t k) {
+      const auto i = static_cast<std::int64_t>(k);
+      if (i > first_bad.load()) return;
+      try {
+        (void)campaign::flight_scenario(c, campaign::draw_flight(c, i), c.controllers[0]);
+      } catch (const InputError& e) {
+        std::lock_guard lock(m);
+        if (i < first_bad.load()) {
+          first_bad = i;
+          err.emplace(e);
         }
-      });
+      }
     });
     if (err) throw *err;
   }
@@ -326,23 +315,20 @@ int cmd_campaign(const CampaignArgs& a) {
   std::vector<std::string> mine;  // records finished by this rank in this session
   Progress progress(total, static_cast<std::int64_t>(done.size()) / ranks.size, a.quiet || !root,
                     ranks.size);
-  tbb::task_arena arena(thread_count(a.jobs));
-  arena.execute([&] {
-    tbb::parallel_for(std::size_t{0}, todo.size(), [&](std::size_t t) {
-      const std::int64_t i = todo[t];
-      const campaign::FlightDraw d = campaign::draw_flight(c, i);
-      for (const std::string& ctl : c.controllers) {
-        if (g_stop.load()) return;
-        if (done.count({i, ctl}) > 0) continue;
-        const FlightRecord r = fly(c, d, ctl);
-        const std::string line = record_json(r);
-        std::lock_guard lock(m);
-        std::fputs((line + "\n").c_str(), part);
-        std::fflush(part);
-        mine.push_back(line);
-        progress.tick();
-      }
-    });
+  study::parallel_for(todo.size(), a.jobs, [&](std::size_t t) {
+    const std::int64_t i = todo[t];
+    const campaign::FlightDraw d = campaign::draw_flight(c, i);
+    for (const std::string& ctl : c.controllers) {
+      if (g_stop.load()) return;
+      if (done.count({i, ctl}) > 0) continue;
+      const FlightRecord r = fly(c, d, ctl);
+      const std::string line = record_json(r);
+      std::lock_guard lock(m);
+      std::fputs((line + "\n").c_str(), part);
+      std::fflush(part);
+      mine.push_back(line);
+      progress.tick();
+    }
   });
   progress.finish();
   std::fclose(part);

@@ -9,6 +9,7 @@
 
 #include "quadtwist/campaign/campaign.hpp"
 #include "quadtwist/campaign/flight.hpp"
+#include "quadtwist/study/stats.hpp"
 
 namespace quadtwist::app {
 
@@ -37,15 +38,8 @@ int cmd_campaign(const CampaignArgs& a);
 void write_campaign_outputs(const std::filesystem::path& dir, const campaign::Campaign& c,
                             const std::vector<FlightRecord>& records, bool plots);
 
-/// Per controller, what the report says: success count and Wilson interval, and the
-/// steady-RMSE percentiles over non-diverged flights.
-struct ControllerStats {
-  std::string controller;
-  std::int64_t flights = 0, successes = 0, divergences = 0;
-  campaign::Interval wilson;
-  double rmse_median = 0, rmse_p95 = 0, rmse_max = 0, rmse_mean = 0;
-};
-[[nodiscard]] std::vector<ControllerStats> controller_stats(const campaign::Campaign& c,
-                                                            const std::vector<FlightRecord>& r);
+/// Per controller, what the report says (study/stats.hpp).
+using ControllerStats = study::FlightStats;
+using study::controller_stats;
 
 }  // namespace quadtwist::app

@@ -63,15 +63,7 @@ int bin_of(double x, const std::vector<double>& e) {
   return kBins - 1;
 }
 
-std::string gq(const std::string& s) {
-  std::string out = "'";
-  for (char ch : s) {
-    if (static_cast<unsigned char>(ch) < 0x20) continue;
-    out += ch;
-    if (ch == '\'') out += '\'';
-  }
-  return out + "'";
-}
+std::string gq(const std::string& s) { return plot::quote(s); }
 
 /// Figures with gnuplot; returns the stems drawn (empty when gnuplot is missing or fails).
 std::vector<std::string> draw_figures(const fs::path& dir, const campaign::Campaign& c,
@@ -124,8 +116,7 @@ std::vector<std::string> draw_figures(const fs::path& dir, const campaign::Campa
     for (bool png : {true, false}) one += term(stem, png) + body + "unset output\n";
     const fs::path script = fig / (stem + ".gp");
     write_file_atomic(script, one);
-    const std::string cmd = fmt::format("{} {} >/dev/null 2>&1", *gp, gq(script.string()));
-    if (std::system(cmd.c_str()) == 0) {
+    if (plot::run_gnuplot(*gp, one).ok()) {
       stems.push_back(stem);
     } else {
       failed.push_back(stem);
@@ -218,34 +209,6 @@ std::vector<std::string> draw_figures(const fs::path& dir, const campaign::Campa
 }
 
 }  // namespace
-
-std::vector<ControllerStats> controller_stats(const campaign::Campaign& c,
-                                              const std::vector<FlightRecord>& recs) {
-  std::vector<ControllerStats> out;
-  const std::size_t k = metric_index("steady_rmse_p");
-  for (const std::string& ctl : c.controllers) {
-    ControllerStats s;
-    s.controller = ctl;
-    std::vector<double> rmse;
-    for (const FlightRecord& r : recs) {
-      if (r.controller != ctl) continue;
-      ++s.flights;
-      s.successes += r.success ? 1 : 0;
-      s.divergences += r.ok ? 0 : 1;
-      if (std::isfinite(r.metrics[k])) rmse.push_back(r.metrics[k]);
-    }
-    std::sort(rmse.begin(), rmse.end());
-    s.wilson = campaign::wilson_interval(s.successes, s.flights);
-    s.rmse_median = campaign::percentile_sorted(rmse, 0.5);
-    s.rmse_p95 = campaign::percentile_sorted(rmse, 0.95);
-    s.rmse_max = rmse.empty() ? std::nan("") : rmse.back();
-    double sum = 0;
-    for (double v : rmse) sum += v;
-    s.rmse_mean = rmse.empty() ? std::nan("") : sum / static_cast<double>(rmse.size());
-    out.push_back(s);
-  }
-  return out;
-}
 
 void write_campaign_outputs(const fs::path& dir, const campaign::Campaign& c,
                             const std::vector<FlightRecord>& recs, bool plots) {

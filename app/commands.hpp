@@ -8,7 +8,9 @@
 
 #include "quadtwist/io/scenario_io.hpp"
 #include "quadtwist/metrics/windows.hpp"
+#include "quadtwist/report/comparison.hpp"
 #include "quadtwist/sim/simulator.hpp"
+#include "quadtwist/study/compare.hpp"
 
 namespace quadtwist::app {
 
@@ -20,32 +22,12 @@ inline constexpr int kExitDiverged = 3;
 /// The whole content of a text file ("" if unreadable).
 std::string read_text_file(const std::filesystem::path& p);
 
-/// Bad command-line input: printed on one line, exit 2.
-struct BadInput {
-  std::string message;
-};
+using report::write_comparison;
+using study::RunRecord;
+using study::steady_rmse_norm;
 
-/// One finished run of a comparison or a reproduction.
-struct RunRecord {
-  std::string label;       ///< e.g. "astsmc" or "paper / astsmc"
-  std::string colour_key;  ///< figure colour (default: the controller type)
-  std::string scenario;    ///< scenario name
-  LoadedScenario loaded;   ///< what ran
-  std::filesystem::path dir;
-  RunResult result;
-  WindowStats windows;
-};
-
-/// Runs every record (its `loaded` and `dir` set) on up to `jobs` threads (0 = all cores);
-/// results are the same as a sequential run. Progress goes to stderr.
-void run_all(std::vector<RunRecord>& runs, bool timeseries, int jobs);
-
-/// ‖(rmse_steady_x, _y, _z)‖ or +∞ when diverged / no steady samples.
-double steady_rmse_norm(const RunRecord& r);
-
-/// Writes DIR/comparison.{csv,json,md}.
-void write_comparison(const std::filesystem::path& dir, const std::string& title,
-                      const std::vector<RunRecord>& runs);
+/// study::run_all with one progress line per finished run on stderr.
+void run_with_progress(std::vector<RunRecord>& runs, bool timeseries, int jobs);
 
 /// Draws the comparison figures; a missing gnuplot is one warning line. Returns the
 /// figure stems written (without extension), empty when none.

@@ -26,6 +26,7 @@
 #include "quadtwist/io/scenario_io.hpp"
 #include "quadtwist/io/schema.hpp"
 #include "quadtwist/sim/simulator.hpp"
+#include "quadtwist/study/controller_name.hpp"
 #include "tune.hpp"
 
 namespace fs = std::filesystem;
@@ -50,14 +51,9 @@ std::string safe_dir_name(const std::string& name) {
 LoadedScenario load(const std::string& spec, std::vector<std::string> sets,
                     const std::string& controller) {
   if (!controller.empty()) {
-    if (controller != "astsmc" && controller != "stsmc" && controller != "smc" &&
-        controller != "pid") {
-      throw BadInput{
-          fmt::format("--controller {}: controller.type: unknown controller type '{}' "
-                      "(allowed: astsmc, stsmc, smc, pid)",
-                      controller, controller)};
-    }
-    sets.push_back("controller.type=" + controller);
+    const study::ControllerName n =
+        study::parse_controller_name(controller, "--controller " + controller, "controller.type");
+    for (std::string& s : n.overrides()) sets.push_back(std::move(s));
   }
   return load_scenario(spec, sets);
 }
@@ -160,10 +156,10 @@ std::optional<Vec6> parse_delta(const std::string& text) {
     for (const char* p = end; only_space && *p; ++p)
       only_space = std::isspace(static_cast<unsigned char>(*p));
     if (!only_space || !std::isfinite(v) || v < 0.0) {
-      throw BadInput{
-          fmt::format("--delta {}: expected a non-negative number or 6 of them "
-                      "(x, y, z, phi, theta, psi), got '{}'",
-                      text, part)};
+      throw InputError("--delta " + text, "",
+                       fmt::format("expected a non-negative number or 6 of them "
+                                   "(x, y, z, phi, theta, psi), got '{}'",
+                                   part));
     }
     vals.push_back(v);
     if (comma == std::string::npos) break;
@@ -171,7 +167,8 @@ std::optional<Vec6> parse_delta(const std::string& text) {
   }
   if (vals.size() == 1) return Vec6::Constant(vals[0]);
   if (vals.size() != 6) {
-    throw BadInput{fmt::format("--delta {}: expected 1 or 6 values, got {}", text, vals.size())};
+    throw InputError("--delta " + text, "",
+                     fmt::format("expected 1 or 6 values, got {}", vals.size()));
   }
   Vec6 d;
   for (int i = 0; i < 6; ++i) d[i] = vals[static_cast<std::size_t>(i)];
@@ -429,18 +426,18 @@ int main(int argc, char** argv) {
     if (*show) {
       if (show_keys) {
         if (!scenario.empty() || !sets.empty() || !controller.empty()) {
-          throw BadInput{
-              "show --keys: takes no SCENARIO, --set or --controller (every scenario "
-              "has the same keys)"};
+          throw InputError("show --keys", "",
+                           "takes no SCENARIO, --set or --controller (every scenario "
+                           "has the same keys)");
         }
         const std::string table = keys_table(keys_format);
         fmt::print("{}{}", table, table.ends_with('\n') ? "" : "\n");
         return kExitOk;
       }
       if (scenario.empty()) {
-        throw BadInput{
-            "show: give a SCENARIO (a file, '-' or a preset), or --keys for the "
-            "table of every scenario key"};
+        throw InputError("show", "",
+                         "give a SCENARIO (a file, '-' or a preset), or --keys for the "
+                         "table of every scenario key");
       }
       fmt::print("{}", to_yaml(load(scenario, sets, controller).scenario));
       return kExitOk;
@@ -451,9 +448,6 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   } catch (const PlotError& e) {
     std::cerr << "error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const BadInput& e) {
-    std::cerr << "error: " << e.message << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -160,9 +160,9 @@ int cmd_reproduce(const ReproduceArgs& a) {
   std::error_code ec;
   fs::create_directories(out, ec);
   if (ec || !fs::is_directory(out))
-    throw BadInput{fmt::format("--out {}: cannot create the directory", out.string())};
+    throw InputError("--out " + out.string(), "", "cannot create the directory");
   std::cerr << fmt::format("reproduce: {} runs into {}\n", runs.size(), out.string());
-  run_all(runs, true, a.jobs);
+  run_with_progress(runs, true, a.jobs);
 
   const RunRecord& eq1 = runs[0];
   const RunRecord& paper = runs[1];

@@ -189,9 +189,9 @@ RealisticSection realistic_section(const ReproduceArgs& a, const fs::path& out) 
   }
   std::cerr << fmt::format("reproduce: the realistic world, {} runs and {} ablation runs\n",
                            main.size(), rem.size() + add.size());
-  run_all(main, true, a.jobs);
-  run_all(rem, false, a.jobs);
-  run_all(add, false, a.jobs);
+  run_with_progress(main, true, a.jobs);
+  run_with_progress(rem, false, a.jobs);
+  run_with_progress(add, false, a.jobs);
   const std::size_t nc = ctls.size();
 
   std::string md;

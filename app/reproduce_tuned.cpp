@@ -103,9 +103,9 @@ TunedSection tuned_section(const ReproduceArgs& a, const fs::path& out) {
       const SetStats& x = v == 0 ? d : s;
       md += fmt::format("| {} | {} | {} | {}/{} | {:.1f}–{:.1f} % | {} | {} | {} | {} | {} |\n",
                         tcs[k].ct.controller, v == 0 ? "default" : "tuned", g4(x.objective),
-                        x.successes, x.flights, 100 * x.wilson.low, 100 * x.wilson.high, x.diverged,
-                        g4(x.rmse_median), g4(x.rmse_p95), g4(x.settling_median),
-                        g4(x.chattering_median[0]));
+                        x.successes, x.flights, 100 * x.wilson.low, 100 * x.wilson.high,
+                        x.divergences, g4(x.rmse_median_all), g4(x.rmse_p95_all),
+                        g4(x.settling_median), g4(x.chattering_median[0]));
     }
     std::string vals;
     for (std::size_t p = 0; p < tcs[k].ct.parameters.size(); ++p) {
@@ -116,7 +116,7 @@ TunedSection tuned_section(const ReproduceArgs& a, const fs::path& out) {
                           tcs[k].ct.controller, vals);
     sec.console.push_back(fmt::format(
         "  section 8 {:<7} tuned: validation objective {} (default {}), {} of {} diverged",
-        tcs[k].ct.controller, g4(s.objective), g4(d.objective), s.diverged, s.flights));
+        tcs[k].ct.controller, g4(s.objective), g4(d.objective), s.divergences, s.flights));
   }
   md +=
       "\nMedians over the validation flights; a diverged flight counts as ∞ RMSE and never "
@@ -125,7 +125,7 @@ TunedSection tuned_section(const ReproduceArgs& a, const fs::path& out) {
       values + "\n";
   // The claims, restated for tuned controllers (the same criteria as section 3).
   const bool c2 = ast.settling_median <= 0.95 * smc.settling_median;
-  const bool c3 = ast.rmse_median < smc.rmse_median;
+  const bool c3 = ast.rmse_median_all < smc.rmse_median_all;
   bool c4 = true;
   for (int u = 0; u < 4; ++u) c4 = c4 && 2.0 * ast.chattering_median[u] <= smc.chattering_median[u];
   const std::string c6 = verdict6(ast);
@@ -138,7 +138,7 @@ TunedSection tuned_section(const ReproduceArgs& a, const fs::path& out) {
   md += fmt::format(
       "- Claim 3, more accurate: median steady RMSE ‖e_p‖ {} m against {} m (criterion: "
       "lower). Verdict: **{}**.\n",
-      g4(ast.rmse_median), g4(smc.rmse_median), hv(c3));
+      g4(ast.rmse_median_all), g4(smc.rmse_median_all), hv(c3));
   md += fmt::format(
       "- Claim 4, significantly less chattering: median chattering u1..u4 {} / {} / {} / {} "
       "against {} / {} / {} / {} (criterion: at most half of smc's on every input). Verdict: "

@@ -5,8 +5,6 @@
 #include "tune.hpp"
 
 #include <fmt/format.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -18,6 +16,8 @@
 
 #include "quadtwist/io/run_output.hpp"
 #include "quadtwist/metrics/named.hpp"
+#include "quadtwist/study/executor.hpp"
+#include "quadtwist/study/stats.hpp"
 
 namespace quadtwist::app {
 
@@ -66,18 +66,11 @@ std::size_t metric_index(const std::string& name) {
   return static_cast<std::size_t>(std::find(n.begin(), n.end(), name) - n.begin());
 }
 
-double median_of(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return campaign::percentile_sorted(v, 0.5);
-}
-
 }  // namespace
 
-tune::Executor tbb_executor(int jobs) {
-  auto arena =
-      std::make_shared<tbb::task_arena>(jobs > 0 ? jobs : tbb::this_task_arena::max_concurrency());
-  return [arena](std::size_t n, const std::function<void(std::size_t)>& task) {
-    arena->execute([&] { tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) { task(i); }); });
+tune::Executor study_executor(int jobs) {
+  return [jobs](std::size_t n, const std::function<void(std::size_t)>& task) {
+    study::parallel_for(n, jobs, task);
   };
 }
 
@@ -113,24 +106,8 @@ double records_objective(const tune::Tuning& t, const std::vector<FlightRecord>&
 }
 
 SetStats set_stats(const tune::Tuning& t, const std::vector<FlightRecord>& recs, double duration) {
-  SetStats s;
-  std::vector<double> rmse, settle, ch[4];
-  for (const FlightRecord& r : recs) {
-    ++s.flights;
-    s.successes += r.success ? 1 : 0;
-    s.diverged += r.ok ? 0 : 1;
-    rmse.push_back(r.metrics[metric_index("steady_rmse_p")]);
-    settle.push_back(r.ok ? r.metrics[metric_index("settling_time")] : duration);
-    for (int u = 0; u < 4; ++u)
-      ch[u].push_back(r.metrics[metric_index(fmt::format("chattering_u{}", u + 1))]);
-  }
-  s.wilson = campaign::wilson_interval(s.successes, s.flights);
+  SetStats s = study::flight_stats(recs, "", duration);
   s.objective = records_objective(t, recs, duration);
-  std::sort(rmse.begin(), rmse.end());
-  s.rmse_median = campaign::percentile_sorted(rmse, 0.5);
-  s.rmse_p95 = campaign::percentile_sorted(rmse, 0.95);
-  s.settling_median = median_of(settle);
-  for (int u = 0; u < 4; ++u) s.chattering_median[u] = median_of(ch[u]);
   return s;
 }
 
@@ -139,7 +116,7 @@ TunedController run_tuning(const tune::Tuning& t, const tune::ControllerTuning& 
   TunedController tc;
   tc.ct = ct;
   tc.default_x = tune::base_values(ct);
-  const tune::Executor ex = tbb_executor(jobs);
+  const tune::Executor ex = study_executor(jobs);
   TuneProgress progress(ct.controller, t.optimizer.max_evaluations, quiet);
   const auto t0 = std::chrono::steady_clock::now();
   double best = std::numeric_limits<double>::infinity();
@@ -178,12 +155,9 @@ void measure(const tune::Tuning& t, TunedController& tc, const fs::path& dir, bo
     r.loaded = LoadedScenario{scs[k], t.base_source, r.scenario};
     r.dir = dir / "nominal" / (k == 0 ? "default" : "tuned");
   }
-  tbb::task_arena arena(jobs > 0 ? std::min(jobs, 2) : 2);
-  arena.execute([&] {
-    tbb::parallel_for(0, 2, [&](int k) {
-      RunRecord& r = *recs[k];
-      r.result = run_and_write(r.loaded, r.dir, timeseries, &r.windows);
-    });
+  study::parallel_for(2, jobs, [&](std::size_t k) {
+    RunRecord& r = *recs[k];
+    r.result = run_and_write(r.loaded, r.dir, timeseries, &r.windows);
   });
   tc.nominal_default_objective =
       tune::score(t.objective, tc.nominal_default.result, scs[0].duration).value;

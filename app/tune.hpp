@@ -11,6 +11,7 @@
 
 #include "campaign.hpp"
 #include "commands.hpp"
+#include "quadtwist/study/stats.hpp"
 #include "quadtwist/tune/tune.hpp"
 
 namespace quadtwist::app {
@@ -49,7 +50,7 @@ struct TunedController {
 };
 
 /// Flights on `jobs` oneTBB threads (0 = all cores); tasks write their own slots.
-[[nodiscard]] tune::Executor tbb_executor(int jobs);
+[[nodiscard]] tune::Executor study_executor(int jobs);
 
 /// Runs the optimization of one controller (progress on stderr unless quiet; `stop` ends it
 /// early, keeping the record).
@@ -81,15 +82,9 @@ void write_tune_outputs(const std::filesystem::path& dir, const tune::Tuning& t,
 void write_tuned_comparison(const std::filesystem::path& dir, const tune::Tuning& t,
                             const std::vector<TunedController>& tcs, bool plots, int jobs);
 
-/// Per controller on a set of records: what the tables show.
-struct SetStats {
-  std::int64_t flights = 0, successes = 0, diverged = 0;
-  campaign::Interval wilson;
-  double objective = 0.0;
-  double rmse_median = 0.0, rmse_p95 = 0.0;  ///< steady RMSE ‖e_p‖, +∞ counts for diverged
-  double settling_median = 0.0;              ///< never settled = duration
-  double chattering_median[4] = {0, 0, 0, 0};
-};
+/// Per controller on a set of records: what the tables show (study/stats.hpp), with the
+/// tuning objective aggregated over the set.
+using SetStats = study::FlightStats;
 [[nodiscard]] SetStats set_stats(const tune::Tuning& t, const std::vector<FlightRecord>& r,
                                  double duration);
 

@@ -22,11 +22,7 @@ namespace {
 std::string num(double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string(); }
 std::string g4(double v) { return std::isfinite(v) ? fmt::format("{:.4g}", v) : "∞"; }
 json nn(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-std::string gq(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("''") : std::string(1, c);
-  return q + "'";
-}
+std::string gq(const std::string& s) { return plot::quote(s); }
 
 std::string objective_text(const tune::Tuning& t) {
   std::string s = fmt::format("`{}`", t.objective.metric);
@@ -69,9 +65,7 @@ bool plot_convergence(const fs::path& dir, const TunedController& tc) {
     s += body + "unset output\n";
   }
   write_file_atomic(fig / "convergence.gp", s);
-  const std::string cmd =
-      fmt::format("{} {} >/dev/null 2>&1", *gp, gq((fig / "convergence.gp").string()));
-  if (std::system(cmd.c_str()) != 0) {
+  if (!plot::run_gnuplot(*gp, s).ok()) {
     std::cerr << "warning: gnuplot failed: convergence figure skipped\n";
     return false;
   }
@@ -83,9 +77,9 @@ json stats_json(const SetStats& s) {
           {"flights", s.flights},
           {"successes", s.successes},
           {"wilson_95", {s.wilson.low, s.wilson.high}},
-          {"diverged", s.diverged},
-          {"steady_rmse_p_median", nn(s.rmse_median)},
-          {"steady_rmse_p_p95", nn(s.rmse_p95)},
+          {"diverged", s.divergences},
+          {"steady_rmse_p_median", nn(s.rmse_median_all)},
+          {"steady_rmse_p_p95", nn(s.rmse_p95_all)},
           {"settling_time_median", nn(s.settling_median)},
           {"chattering_median",
            {nn(s.chattering_median[0]), nn(s.chattering_median[1]), nn(s.chattering_median[2]),
@@ -95,8 +89,8 @@ json stats_json(const SetStats& s) {
 std::string stats_row(const std::string& a, const std::string& b, const SetStats& s) {
   return fmt::format("| {} | {} | {} | {}/{} | {:.1f}–{:.1f} % | {} | {} | {} | {} | {} |\n", a, b,
                      g4(s.objective), s.successes, s.flights, 100.0 * s.wilson.low,
-                     100.0 * s.wilson.high, s.diverged, g4(s.rmse_median), g4(s.rmse_p95),
-                     g4(s.settling_median), g4(s.chattering_median[0]));
+                     100.0 * s.wilson.high, s.divergences, g4(s.rmse_median_all),
+                     g4(s.rmse_p95_all), g4(s.settling_median), g4(s.chattering_median[0]));
 }
 
 const char* kStatsHeader =

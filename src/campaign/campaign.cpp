@@ -19,6 +19,7 @@
 #include "quadtwist/io/schema.hpp"
 #include "quadtwist/metrics/named.hpp"
 #include "quadtwist/random/streams.hpp"
+#include "quadtwist/study/controller_name.hpp"
 
 namespace quadtwist::campaign {
 
@@ -238,10 +239,8 @@ Campaign parse_campaign(const std::string& text, const std::string& source,
     for (std::size_t i = 0; i < v.size(); ++i) {
       const std::string key = fmt::format("campaign.controllers[{}]", i);
       const std::string name = r.string(v[i], key);
-      if (name != "astsmc" && name != "stsmc" && name != "smc" && name != "pid") {
-        r.fail(key,
-               fmt::format("unknown controller '{}' (allowed: astsmc, stsmc, smc, pid)", name));
-      }
+      std::string reason;
+      if (!study::parse_controller_name(name, reason)) r.fail(key, reason);
       if (std::find(c.controllers.begin(), c.controllers.end(), name) != c.controllers.end()) {
         r.fail(key, fmt::format("'{}' is listed twice", name));
       }
@@ -428,7 +427,11 @@ Scenario flight_scenario(const Campaign& c, const FlightDraw& d, const std::stri
     }
   }
   sets.push_back(fmt::format("seed={}", d.seed));
-  sets.push_back("controller.type=" + controller);
+  std::string reason;
+  const auto name = study::parse_controller_name(controller, reason);
+  for (const std::string& s :
+       name ? name->overrides() : std::vector<std::string>{"controller.type=" + controller})
+    sets.push_back(s);
   try {
     Scenario sc = parse_scenario(c.base_text, c.base_source, sets);
     sc.name = fmt::format("{}-flight{}-{}", fs::path(c.base).stem().string(), d.flight, controller);

@@ -1,9 +1,6 @@
 #include "quadtwist/io/plot.hpp"
 
-#include <fcntl.h>
 #include <fmt/format.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -18,8 +15,6 @@
 #include "quadtwist/io/results.hpp"
 #include "quadtwist/io/scenario_io.hpp"
 
-extern char** environ;
-
 namespace quadtwist {
 
 namespace fs = std::filesystem;
@@ -30,14 +25,7 @@ constexpr std::string_view kInstallHint =
     "install it with 'apt-get install gnuplot-nox' (or bash scripts/setup.sh), or pass --no-plots";
 
 /// gnuplot single-quoted string: a quote is written twice.
-std::string gq(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) {
-    out += c;
-    if (c == '\'') out += '\'';
-  }
-  return out + "'";
-}
+std::string gq(const std::string& s) { return plot::quote(s); }
 
 /// A figure: its file stem, its size class and the gnuplot commands that draw it.
 struct Figure {
@@ -94,26 +82,10 @@ std::vector<fs::path> render(const fs::path& figures_dir, const std::string& tag
       moves.emplace_back(tmp / file, figures_dir / file);
     }
   }
-  const fs::path script_path = tmp / (tag + ".gp");
-  {
-    std::ofstream out(script_path, std::ios::binary);
-    out << script;
-  }
   const fs::path log = tmp / "gnuplot.log";
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  std::string arg0 = *gnuplot, arg1 = script_path.string();
-  char* argv[] = {arg0.data(), arg1.data(), nullptr};
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, gnuplot->c_str(), &actions, nullptr, argv, environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0)
+  const plot::GnuplotRun run = plot::run_gnuplot(*gnuplot, script, log);
+  if (!run.started)
     throw PlotError(fmt::format("cannot start gnuplot ({}): {}", *gnuplot, kInstallHint));
-  int status = 0;
-  waitpid(pid, &status, 0);
   std::ifstream lf(log);
   std::string first_error, first_line, line;
   while (std::getline(lf, line)) {
@@ -124,7 +96,7 @@ std::vector<fs::path> render(const fs::path& figures_dir, const std::string& tag
     }
   }
   if (first_error.empty()) first_error = first_line;
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+  if (!run.ok()) {
     const std::string msg =
         fmt::format("gnuplot failed on {}: {}", (figures_dir / (tag + ".gp")).string(),
                     first_error.empty() ? "no message" : first_error);
@@ -544,22 +516,6 @@ void add_layer_figures(std::vector<Figure>& figs, const Scenario& sc, const Plot
 }
 
 }  // namespace
-
-std::optional<std::string> find_gnuplot() {
-  if (const char* env = std::getenv("QUADTWIST_GNUPLOT"); env != nullptr && *env != '\0') {
-    if (::access(env, X_OK) == 0) return std::string(env);
-    return std::nullopt;
-  }
-  const char* path = std::getenv("PATH");
-  std::stringstream ss(path != nullptr ? path : "/usr/bin:/bin");
-  std::string dir;
-  while (std::getline(ss, dir, ':')) {
-    if (dir.empty()) continue;
-    const fs::path cand = fs::path(dir) / "gnuplot";
-    if (::access(cand.c_str(), X_OK) == 0) return cand.string();
-  }
-  return std::nullopt;
-}
 
 std::string_view controller_colour(std::string_view c) {
   if (c == "astsmc") return "#0072B2";           // blue

@@ -17,6 +17,7 @@
 #include "quadtwist/io/presets.hpp"
 #include "quadtwist/io/schema.hpp"
 #include "quadtwist/metrics/named.hpp"
+#include "quadtwist/study/controller_name.hpp"
 
 namespace quadtwist::tune {
 
@@ -28,10 +29,18 @@ using detail::Reader;
 
 namespace {
 
-constexpr const char* kControllers[] = {"astsmc", "stsmc", "smc", "pid"};
+/// The scenario overrides a controller name stands for (names are validated on reading).
+std::vector<std::string> controller_sets(const std::string& name) {
+  std::string reason;
+  const auto n = study::parse_controller_name(name, reason);
+  return n ? n->overrides() : std::vector<std::string>{"controller.type=" + name};
+}
 
-bool is_controller(const std::string& c) {
-  return std::find(std::begin(kControllers), std::end(kControllers), c) != std::end(kControllers);
+/// The controller type of a name (`astsmc:shtessel+freeze` → astsmc).
+std::string controller_type(const std::string& name) {
+  std::string reason;
+  const auto n = study::parse_controller_name(name, reason);
+  return n ? n->type : name;
 }
 
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& names) {
@@ -168,7 +177,7 @@ void check_parameter(const Context& cx, const Parameter& p, const std::string& k
   for (const auto& [which, value] : {std::pair{"lower", p.lower}, std::pair{"upper", p.upper}}) {
     std::vector<std::string> sets = cx.t.sets;
     for (const std::string& s : parameter_sets(cx.t, one, {value})) sets.push_back(s);
-    sets.push_back("controller.type=" + controller);
+    for (const std::string& s : controller_sets(controller)) sets.push_back(s);
     try {
       (void)parse_scenario(cx.t.base_text, cx.t.base_source, sets);
     } catch (const InputError& e) {
@@ -222,7 +231,7 @@ std::vector<Parameter> read_parameters(const Context& cx, const YAML::Node& n,
 
 std::vector<Parameter> builtin_parameters(const Context& cx, const std::string& controller) {
   std::vector<Parameter> out;
-  for (const auto& [path, b] : default_parameters(controller)) {
+  for (const auto& [path, b] : default_parameters(controller_type(controller))) {
     const std::string key = fmt::format("built-in parameters of {}: {}", controller, path);
     Parameter p = resolve_path(cx.r, path, key, cx.leaves);
     p.lower = b.first;
@@ -395,7 +404,7 @@ std::vector<double> base_values(const ControllerTuning& ct) {
 Scenario tuned_scenario(const Tuning& t, const ControllerTuning& ct, const std::vector<double>& x) {
   std::vector<std::string> sets = t.sets;
   for (const std::string& s : parameter_sets(t, ct, x)) sets.push_back(s);
-  sets.push_back("controller.type=" + ct.controller);
+  for (const std::string& s : controller_sets(ct.controller)) sets.push_back(s);
   return parse_scenario(t.base_text, t.base_source, sets);
 }
 
@@ -441,12 +450,8 @@ Tuning parse_tuning(const std::string& text, const std::string& source,
   t.controller = std::string(to_string(base.controller.type));
   if (auto v = tn["controller"]) {
     t.controller = r.string(v, "tune.controller");
-    if (!is_controller(t.controller)) {
-      r.fail(
-          "tune.controller",
-          fmt::format("unknown controller '{}' (allowed: astsmc, stsmc, smc, pid){}", t.controller,
-                      did_you_mean(t.controller, {"astsmc", "stsmc", "smc", "pid"})));
-    }
+    std::string reason;
+    if (!study::parse_controller_name(t.controller, reason)) r.fail("tune.controller", reason);
   }
   // Objective.
   const std::vector<std::string>& names = metric_names();
@@ -554,22 +559,15 @@ Tuning parse_tuning(const std::string& text, const std::string& source,
     r.require_map(pf, "tune.parameters_for");
     for (const auto& kv : pf) {
       const std::string c = kv.first.Scalar();
-      if (!is_controller(c)) {
-        r.fail("tune.parameters_for." + c,
-               fmt::format("unknown controller '{}' (allowed: astsmc, stsmc, smc, pid){}", c,
-                           did_you_mean(c, {"astsmc", "stsmc", "smc", "pid"})));
-      }
+      std::string reason;
+      if (!study::parse_controller_name(c, reason)) r.fail("tune.parameters_for." + c, reason);
       per[c] = kv.second;
     }
   }
   std::vector<std::string> wanted = controllers.empty() ? std::vector{t.controller} : controllers;
   for (std::size_t i = 0; i < wanted.size(); ++i) {
     const std::string& c = wanted[i];
-    if (!is_controller(c)) {
-      throw InputError("--controllers", c,
-                       fmt::format("unknown controller '{}' (allowed: astsmc, stsmc, smc, pid){}",
-                                   c, did_you_mean(c, {"astsmc", "stsmc", "smc", "pid"})));
-    }
+    (void)study::parse_controller_name(c, "--controllers", c);
     if (std::find(wanted.begin(), wanted.begin() + static_cast<long>(i), c) !=
         wanted.begin() + static_cast<long>(i)) {
       throw InputError("--controllers", c, fmt::format("'{}' is given twice", c));

@@ -232,6 +232,35 @@ TEST(CampaignCli, FiguresDoNotDependOnJobs) {
   EXPECT_TRUE(contains(fa.at("report.md"), "figures/cdf_steady_rmse.png"));
 }
 
+/// A path as shell text: single-quoted, a quote inside written as '\''.
+std::string shell_quote(const fs::path& p) {
+  std::string s = "'";
+  for (char ch : p.string()) s += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return s + "'";
+}
+
+TEST(CampaignCli, FiguresInAFolderWhoseNameHasAQuote) {
+  // gnuplot used to be started through the shell with gnuplot-style quoting: a `'` in the
+  // output folder's name broke the command and the campaign exited 0 with no figure.
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "no gnuplot";
+  const test::TempDir dir("campaign_quote");
+  const fs::path file = dir / "c.yaml";
+  test::write_text(file,
+                   "campaign:\n  base: paper-deadband\n  flights: 3\n  controllers: [astsmc]\n"
+                   "  vary:\n    vehicle.mass: {uniform: [0.8, 1.2]}\n");
+  const fs::path out = dir / "it's a dir";
+  const auto r = campaign(q(file) + " --out " + shell_quote(out) +
+                          " --quiet --set duration=1 --set metrics.steady_after=0.5");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(contains(r.err, "warning")) << r.err;
+  // The figures a plain folder gets (3 flights of one controller: no box plot there either).
+  EXPECT_FALSE(contains(r.err, "cdf_steady_rmse")) << r.err;
+  for (const char* f : {"cdf_steady_rmse.png", "cdf_steady_rmse.svg", "scatter_vehicle_mass.png",
+                        "success_vehicle_mass.svg"}) {
+    EXPECT_TRUE(fs::is_regular_file(out / "figures" / f)) << f;
+  }
+}
+
 // --- What the outputs say ------------------------------------------------------------------
 
 TEST(CampaignCli, FlightsCsvAgreesWithTheDrawsTheCriteriaAndTheSummary) {

@@ -11,6 +11,8 @@
 #include <string_view>
 #include <vector>
 
+#include "quadtwist/plot/gnuplot.hpp"
+
 namespace quadtwist {
 
 /// gnuplot missing or failing. The message is one line that says what to do.
@@ -20,7 +22,7 @@ class PlotError : public std::runtime_error {
 };
 
 /// The path of the gnuplot executable on PATH (or $QUADTWIST_GNUPLOT), if any.
-[[nodiscard]] std::optional<std::string> find_gnuplot();
+using plot::find_gnuplot;
 
 /// The colour of each controller, the same in every figure.
 [[nodiscard]] std::string_view controller_colour(std::string_view controller);

@@ -40,7 +40,7 @@ pybind11_add_module(quadtwist_python MODULE NO_EXTRAS module.cpp)
 set_target_properties(quadtwist_python PROPERTIES
   OUTPUT_NAME quadtwist
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
-find_package(Threads REQUIRED)  # compare() runs on std::thread
+find_package(Threads REQUIRED)
 target_link_libraries(quadtwist_python PRIVATE quadtwist_pic yaml-cpp Threads::Threads quadtwist_warnings)
 # The static library's symbols stay inside the module.
 target_link_options(quadtwist_python PRIVATE -Wl,--exclude-libs,ALL)

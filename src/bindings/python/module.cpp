@@ -10,11 +10,11 @@
 #include <algorithm>
 #include <atomic>
 #include <exception>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
 #include <string>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -27,6 +27,8 @@
 #include "quadtwist/metrics/named.hpp"
 #include "quadtwist/reference/reference.hpp"
 #include "quadtwist/sim/simulator.hpp"
+#include "quadtwist/study/controller_name.hpp"
+#include "quadtwist/study/executor.hpp"
 
 namespace py = pybind11;
 using namespace quadtwist;
@@ -54,13 +56,6 @@ while simulating.
 
 State order (x, y, z, phi, theta, psi, vx, vy, vz, dphi, dtheta, dpsi); SI units, radians.
 )doc";
-
-constexpr std::string_view kControllerTypes[] = {"astsmc", "stsmc", "smc", "pid"};
-
-bool known_controller(std::string_view c) {
-  return std::find(std::begin(kControllerTypes), std::end(kControllerTypes), c) !=
-         std::end(kControllerTypes);
-}
 
 /// `set`: None, one "KEY=VALUE" string, or a sequence of them.
 std::vector<std::string> to_strings(const py::object& set,
@@ -101,12 +96,9 @@ LoadedScenario load_source(const py::object& source, const py::object& set,
                            const std::optional<std::string>& controller) {
   std::vector<std::string> sets = to_strings(set);
   if (controller) {
-    if (!known_controller(*controller)) {
-      throw InputError(
-          "--controller " + *controller, "controller.type",
-          "unknown controller type '" + *controller + "' (allowed: astsmc, stsmc, smc, pid)");
-    }
-    sets.push_back("controller.type=" + *controller);
+    const study::ControllerName n =
+        study::parse_controller_name(*controller, "--controller " + *controller, "controller.type");
+    for (const std::string& s : n.overrides()) sets.push_back(s);
   }
   if (py::isinstance<py::dict>(source)) {
     LoadedScenario ls;
@@ -308,53 +300,22 @@ Run run_source(const py::object& source, const py::object& set,
   return finish(p);
 }
 
-/// Runs `work(i)` for i in [0, n) on up to `jobs` threads (0 = all cores), the GIL released;
-/// the first exception is rethrown after every thread has ended.
-template <class F>
-void parallel_for(std::size_t n, int jobs, const F& work) {
-  std::vector<std::exception_ptr> errors(n);
+/// The library's executor (study/executor.hpp) with the GIL released.
+void parallel_for(std::size_t n, int jobs, const std::function<void(std::size_t)>& work) {
   py::gil_scoped_release nogil;
-  const unsigned cores = std::max(1U, std::thread::hardware_concurrency());
-  const std::size_t threads = std::min<std::size_t>(
-      n, jobs > 0 ? static_cast<std::size_t>(jobs) : static_cast<std::size_t>(cores));
-  std::atomic<std::size_t> next{0};
-  auto loop = [&] {
-    for (std::size_t i = next++; i < n; i = next++) {
-      try {
-        work(i);
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (std::size_t i = 1; i < threads; ++i) pool.emplace_back(loop);
-  loop();
-  for (auto& th : pool) th.join();
-  for (const auto& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
+  study::parallel_for(n, jobs, work);
 }
 
 py::dict compare(const py::object& source, const py::object& controllers, const py::object& set,
                  bool timeseries, int jobs) {
   std::vector<std::string> names;
   if (controllers.is_none()) {
-    for (std::string_view c : kControllerTypes) names.emplace_back(c);
+    names = study::controller_type_list();
   } else {
     names = to_strings(controllers, "controllers: expected a list of controller types");
   }
   // The checks and messages of `quadtwist compare --controllers`.
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (!known_controller(names[i])) {
-      throw InputError("--controllers", "",
-                       "unknown controller '" + names[i] + "' (allowed: astsmc, stsmc, smc, pid)");
-    }
-    if (std::find(names.begin(), names.begin() + static_cast<std::ptrdiff_t>(i), names[i]) !=
-        names.begin() + static_cast<std::ptrdiff_t>(i)) {
-      throw InputError("--controllers", "", "'" + names[i] + "' is given twice");
-    }
-  }
+  (void)study::parse_controller_names(names, "--controllers", "");
   if (names.empty()) throw InputError("--controllers", "", "give at least one controller");
   std::vector<Prepared> runs;
   runs.reserve(names.size());
