@@ -208,6 +208,17 @@ def test_compare_equals_separate_runs():
     assert list(default) == ["astsmc", "stsmc", "smc", "pid"]
 
 
+def test_compare_takes_controller_names_with_an_adaptation():
+    # A name TYPE:ADAPTATION is the plain type with controller.adaptation set (docs/decisions.md).
+    sets = ["duration=1"]
+    runs = quadtwist.compare("paper-deadband", ["astsmc:paper", "astsmc:shtessel"], set=sets)
+    assert list(runs) == ["astsmc:paper", "astsmc:shtessel"]
+    for name, adaptation in (("astsmc:paper", "paper"), ("astsmc:shtessel", "shtessel")):
+        alone = quadtwist.run("paper-deadband", set=sets + [f"controller.adaptation={adaptation}"])
+        assert runs[name].summary == alone.summary
+    assert runs["astsmc:paper"].summary != runs["astsmc:shtessel"].summary
+
+
 def test_runs_in_python_threads_are_independent():
     sets = ["duration=1"]
     expect = {c: quadtwist.run("paper-realistic", set=sets, controller=c).summary
@@ -334,7 +345,7 @@ def test_bad_input_raises_value_error_with_the_cli_message(tmp_path, source, set
         assert isinstance(e.value, quadtwist.InputError)
 
 
-@pytest.mark.parametrize("controllers", ["astsmc,bogus", "pid,pid"])
+@pytest.mark.parametrize("controllers", ["astsmc,bogus", "pid,pid", "stsmc:paper", "astsmc:bogus"])
 def test_compare_bad_controllers_as_the_cli(tmp_path, controllers):
     p = cli("compare", "paper", "--controllers", controllers, "--no-plots", cwd=tmp_path)
     assert p.returncode == 2
