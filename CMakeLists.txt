@@ -20,7 +20,7 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(TBB REQUIRED)
-# Tuning (SPEC §16): NLopt (Debian libnlopt-cxx-dev; nlopt.hpp wraps the C library).
+# Tuning (docs/tuning.md): NLopt (Debian libnlopt-cxx-dev; nlopt.hpp wraps the C library).
 find_package(NLopt REQUIRED CONFIG)
 
 add_library(quadtwist_warnings INTERFACE)
@@ -86,7 +86,7 @@ add_executable(quadtwist_cli app/main.cpp app/compare.cpp app/reproduce.cpp app/
   app/campaign.cpp app/campaign_report.cpp app/reproduce_campaign.cpp
   app/tune.cpp app/tune_report.cpp app/reproduce_tuned.cpp)
 set_target_properties(quadtwist_cli PROPERTIES OUTPUT_NAME quadtwist)
-# MPI campaigns (SPEC §15): when OpenMPI is found the one binary shares flights among the
+# MPI campaigns (docs/campaigns.md): when OpenMPI is found the one binary shares flights among the
 # ranks of `mpirun -np K quadtwist campaign ...`; without mpirun it runs as before.
 option(QUADTWIST_MPI "Build campaigns with MPI when found" ON)
 if(QUADTWIST_MPI)
@@ -112,7 +112,7 @@ if(QUADTWIST_BUILD_BENCH)
   endif()
 endif()
 
-# SPEC §19: the float law cross-compiled for a Cortex-M4F and tested under QEMU (firmware/);
+# docs/embedded.md: the float law cross-compiled for a Cortex-M4F and tested under QEMU (firmware/);
 # on by default when arm-none-eabi-g++ and qemu-system-arm are installed.
 find_program(QUADTWIST_ARM_CXX arm-none-eabi-g++)
 find_program(QUADTWIST_QEMU_ARM qemu-system-arm)
@@ -164,7 +164,7 @@ if(QUADTWIST_BUILD_TESTS)
   set_tests_properties(install.cmake_consumer PROPERTIES TIMEOUT 300)
 endif()
 
-# SPEC §18: the Python module `quadtwist` (src/bindings/python, docs/python.md); on by
+# docs/python.md: the Python module `quadtwist` (src/bindings/python, docs/python.md); on by
 # default when pybind11 and a Python with numpy and its headers are found.
 include(src/bindings/python/detect.cmake)
 option(QUADTWIST_PYTHON "Build the Python module quadtwist (pybind11)" ${quadtwist_python_default})

@@ -1,8 +1,8 @@
-// quadtwist CLI — `campaign` runner (SPEC §15): flights on oneTBB threads and, when built with
-// MPI and started by mpirun, on several processes; an append-only record of finished
-// flights (flushed, so a kill loses at most the flights in progress); resume; progress;
-// Ctrl-C. The outputs are written from the records sorted by (flight, controller), so they
-// do not depend on threads, processes or the order of completion.
+// quadtwist CLI — `campaign` runner (docs/campaigns.md): flights on oneTBB threads and, when built
+// with MPI and started by mpirun, on several processes; an append-only record of finished flights
+// (flushed, so a kill loses at most the flights in progress); resume; progress; Ctrl-C. The outputs
+// are written from the records sorted by (flight, controller), so they do not depend on threads,
+// processes or the order of completion.
 #include "campaign.hpp"
 
 #include <fmt/format.h>

@@ -1,4 +1,4 @@
-// quadtwist CLI — `campaign`: Monte Carlo campaigns on threads and MPI ranks (SPEC §15).
+// quadtwist CLI — `campaign`: Monte Carlo campaigns on threads and MPI ranks (docs/campaigns.md).
 #pragma once
 
 #include <cstdint>

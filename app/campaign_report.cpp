@@ -1,5 +1,5 @@
-// quadtwist CLI — the outputs of a campaign (SPEC §15): flights.csv, summary.json, report.md,
-// worst/ (resolved scenario files that `quadtwist run` re-runs to the same numbers) and
+// quadtwist CLI — the outputs of a campaign (docs/campaigns.md): flights.csv, summary.json,
+// report.md, worst/ (resolved scenario files that `quadtwist run` re-runs to the same numbers) and
 // figures (metric CDFs, success and RMSE against each varied key, box plots), all from the
 // records sorted by (flight, controller).
 #include <fmt/format.h>

@@ -3,7 +3,8 @@
 //                 [--no-timeseries] [--no-plots]
 //   quadtwist report DIR   (report.html of an output folder, docs/report-html.md)
 //   quadtwist presets | show SCENARIO | show --keys [--format md] | check SCENARIO [--delta V]
-// Exit codes (SPEC §7): 0 ok; 1 a theory condition fails (check); 2 bad input; 3 diverged.
+// Exit codes (docs/metrics.md#outputs-of-a-run): 0 ok; 1 a theory condition fails (check); 2 bad
+// input; 3 diverged.
 #include <fmt/format.h>
 #include <unistd.h>
 

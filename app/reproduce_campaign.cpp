@@ -1,5 +1,5 @@
 // quadtwist CLI — `reproduce`, claim 6: "robust to disturbances and model uncertainty",
-// tested by a Monte Carlo campaign of paper-realistic (SPEC §15): mass and inertia ±20 %,
+// tested by a Monte Carlo campaign of paper-realistic (docs/campaigns.md): mass and inertia ±20 %,
 // the real drag, the turbulence intensity and the start position drawn per flight, every
 // controller on the same draws (the paper's law and the dead band are two campaigns with one
 // seed and one `vary`, so their draws are identical too).

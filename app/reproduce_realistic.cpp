@@ -1,7 +1,7 @@
-// quadtwist CLI — `reproduce`, section 7: the realistic world (wind, rotors, sensors; SPEC §6.1,
-// §12, §13, §17). Every controller flies `paper-wind` and `paper-realistic`; then, to say
-// *why* a controller fails (measured, not guessed), each layer is removed from
-// paper-realistic one at a time, and added alone to the ideal paper-deadband world.
+// quadtwist CLI — `reproduce`, section 7: the realistic world (wind, rotors, sensors;
+// docs/realistic-world.md#wind, §12, §13, §17). Every controller flies `paper-wind` and
+// `paper-realistic`; then, to say *why* a controller fails (measured, not guessed), each layer is
+// removed from paper-realistic one at a time, and added alone to the ideal paper-deadband world.
 #include "reproduce_realistic.hpp"
 
 #include <fmt/format.h>

@@ -1,4 +1,4 @@
-// quadtwist CLI — `reproduce`, section 8 "tuned against tuned" (SPEC §16): astsmc (with the
+// quadtwist CLI — `reproduce`, section 8 "tuned against tuned" (docs/tuning.md): astsmc (with the
 // dead band of paper-realistic), stsmc, smc and pid each tuned by `tune` with the same small
 // budget on the same few realistic flights, then compared on held-back validation flights;
 // the verdicts on claims 2–4 and 6 restated for tuned controllers.

@@ -1,4 +1,4 @@
-// quadtwist CLI — `tune` (SPEC §16): the optimization of each controller on oneTBB threads,
+// quadtwist CLI — `tune` (docs/tuning.md): the optimization of each controller on oneTBB threads,
 // progress, Ctrl-C, and the runs made after it (default against tuned, on the nominal
 // scenario, the evaluation set and the held-back validation set). The files are written by
 // tune_report.cpp.

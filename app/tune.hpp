@@ -1,4 +1,4 @@
-// quadtwist CLI — `tune` (SPEC §16): NLopt over a fixed set of flights, the outputs
+// quadtwist CLI — `tune` (docs/tuning.md): NLopt over a fixed set of flights, the outputs
 // (tuned.yaml, history.csv, convergence figure, before/after comparisons, report.md,
 // summary.json), several controllers with one budget, and what `reproduce` reuses.
 #pragma once

@@ -1,4 +1,4 @@
-// quadtwist CLI — the files of `tune` (SPEC §16): tuned.yaml, history.csv, the convergence
+// quadtwist CLI — the files of `tune` (docs/tuning.md): tuned.yaml, history.csv, the convergence
 // figure, summary.json, report.md, and the before/after comparisons, reusing the comparison
 // (compare) and campaign report writers. Every number is printed round-trip exact.
 #include <fmt/format.h>

@@ -15,7 +15,8 @@
 
 namespace quadtwist::bench {
 
-/// The preset every benchmark uses (SPEC §9: paper with the Shtessel dead-band fix).
+/// The preset every benchmark uses (docs/scenario-reference.md: paper with the Shtessel dead-band
+/// fix).
 inline constexpr const char* kScenario = "paper-deadband";
 
 /// paper-deadband with `controller.type` and `duration` overridden the way the CLI does it

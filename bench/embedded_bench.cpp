@@ -1,4 +1,4 @@
-// quadtwist benchmarks — the embeddable law (SPEC §19) per step on the host, in float and
+// quadtwist benchmarks — the embeddable law (docs/embedded.md) per step on the host, in float and
 // in double (docs/embedded.md):
 //   BM_EmbeddedStep{Float,Double}/<type>   embedded::Cascade<T>::compute + advance, replaying the
 //                               recorded paper-deadband closed loop of that controller with

@@ -1,4 +1,4 @@
-# SPEC §19: the embeddable law (include/quadtwist/embedded/law.hpp) in float on an emulated
+# docs/embedded.md: the embeddable law (include/quadtwist/embedded/law.hpp) in float on an emulated
 # Cortex-M4F. Added by the root CMakeLists.txt when QUADTWIST_BUILD_FIRMWARE is ON.
 #   quadtwist_fw_record   host: records the law's inputs on a double paper-deadband run
 #                         → trajectory_data.hpp (inputs, parameters, the simulator's U)
@@ -32,7 +32,7 @@ add_custom_command(
   DEPENDS quadtwist_fw_record
   COMMENT "Recording the law's inputs on paper-deadband, dual_layer (${QUADTWIST_FW_SAMPLES} samples)")
 
-# Cortex-M4F, single-precision FPU, hard-float ABI; no exceptions, no RTTI (SPEC §19).
+# Cortex-M4F, single-precision FPU, hard-float ABI; no exceptions, no RTTI (docs/embedded.md).
 # -ffp-contract=off: no FMA contraction, so the target performs the host's float operations.
 set(fw_flags -std=c++20 -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard
     -fno-exceptions -fno-rtti -fno-threadsafe-statics -fno-math-errno -ffp-contract=off -Os

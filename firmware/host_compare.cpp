@@ -1,4 +1,4 @@
-// quadtwist test firmware — the host side of the SPEC §19 test. Runs the embeddable law in
+// quadtwist test firmware — the host side of the docs/embedded.md test. Runs the embeddable law in
 // double and in float over the recorded trajectory and compares
 //   1. the double law with the simulator's applied inputs (must be bit-identical: the
 //      recording and the law's one source are right),

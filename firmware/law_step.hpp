@@ -1,6 +1,6 @@
-// quadtwist test firmware — one sample of the float law (SPEC §5 steps 2–4 and 7), in its
-// own translation unit so that its code size and stack use can be read off law_step.o
-// and law_step.su.
+// quadtwist test firmware — one sample of the float law (docs/model.md#discrete-time-execution
+// steps 2–4 and 7), in its own translation unit so that its code size and stack use can be read off
+// law_step.o and law_step.su.
 #pragma once
 
 #include "quadtwist/embedded/law.hpp"

@@ -1,4 +1,4 @@
-// quadtwist test firmware (SPEC §19): the float law on an emulated Cortex-M4F (QEMU
+// quadtwist test firmware (docs/embedded.md): the float law on an emulated Cortex-M4F (QEMU
 // mps2-an386) over a recorded closed-loop trajectory of paper-deadband (or, built with
 // -I dual/, of paper-deadband with adaptation: dual_layer). For each sample it prints
 // "k u1 u2 u3 u4" as the hexadecimal bit patterns of the floats, then the event counts, the

@@ -1,5 +1,5 @@
 // quadtwist test firmware — records the law's inputs on a closed-loop double simulation
-// (SPEC §19) and writes them, the controller parameters and the simulator's applied inputs
+// (docs/embedded.md) and writes them, the controller parameters and the simulator's applied inputs
 // as a C++ header for the firmware and the host comparison.
 //   quadtwist_fw_record OUT.hpp [SCENARIO [SAMPLES [KEY=VALUE...]]]
 //   (defaults: paper-deadband, 4000; KEY=VALUE as `--set` gives them)

@@ -1,4 +1,4 @@
-// quadtwist test firmware — one recorded sample of the law's inputs (SPEC §19) and its
+// quadtwist test firmware — one recorded sample of the law's inputs (docs/embedded.md) and its
 // conversion to the law's scalar. The samples themselves are generated on the host
 // (record.cpp → trajectory_data.hpp) from a double simulation of paper-deadband.
 #pragma once
@@ -7,7 +7,8 @@
 
 namespace quadtwist::fw {
 
-/// Inputs of the law at sample k: t_k, the state X_k and the reference (SPEC §3, §5 step 1).
+/// Inputs of the law at sample k: t_k, the state X_k and the reference
+/// (docs/scenario-reference.md#trajectories, docs/model.md#discrete-time-execution step 1).
 struct Sample {
   double t;
   double x[embedded::kStateSize];

@@ -3,12 +3,12 @@
 set -euo pipefail
 pkgs=(build-essential cmake g++ libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
       libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox libtbb-dev python3
-      librandom123-dev                                     # Philox streams (SPEC §14)
-      libopenmpi-dev openmpi-bin                           # campaigns over MPI (SPEC §15)
-      libnlopt-cxx-dev                                     # tuning (SPEC §16)
-      python3-dev pybind11-dev python3-numpy python3-pytest  # Python module (SPEC §18)
+      librandom123-dev                                     # Philox streams (docs/realistic-world.md#random-numbers)
+      libopenmpi-dev openmpi-bin                           # campaigns over MPI (docs/campaigns.md)
+      libnlopt-cxx-dev                                     # tuning (docs/tuning.md)
+      python3-dev pybind11-dev python3-numpy python3-pytest  # Python module (docs/python.md)
       clang-15 libfuzzer-15-dev                            # fuzzing harnesses
-      gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm  # embedded law (SPEC §19)
+      gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm  # embedded law (docs/embedded.md)
       chromium)                    # report.html is tested in headless Chromium
 # npm installs report.html's plotting library; Debian's npm package unless an npm is already on
 # the PATH (a nodejs package that bundles npm conflicts with Debian's npm).

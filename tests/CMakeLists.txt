@@ -14,8 +14,9 @@ target_compile_definitions(quadtwist_tests PRIVATE
 add_dependencies(quadtwist_tests quadtwist_cli)
 gtest_discover_tests(quadtwist_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
-# Cross-check against an independent implementation of SPEC.md in plain Python (written
-# from the spec alone): every logged row of ~40 scenarios, to 1e-6.
+# Cross-check against an independent implementation of the documented definitions in plain
+# Python (written from docs/ alone, not from the C++): every logged row of ~130 scenarios,
+# to 1e-6.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME crosscheck.independent_spec_reference
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/crosscheck/crosscheck.py

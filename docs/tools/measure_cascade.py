@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Regenerates every number of docs/cascade-finding.md (SPEC §4.3 as this implementation
+"""Regenerates every number of docs/cascade-finding.md (docs/controller.md#astsmc as this implementation
 measures it). Python 3 standard library only.
 
     python3 docs/tools/measure_cascade.py build/quadtwist [WORKDIR]

@@ -129,7 +129,7 @@ const Allocation& Rotors::command(const Vec4& u) noexcept {
     const double f = alloc_.thrust[i] > f_cap_ ? f_cap_ : alloc_.thrust[i];
     omega_cmd_[i] = std::sqrt(f / p_.thrust_coefficient);
   }
-  if (!started_) {  // SPEC §12: no spin-up transient
+  if (!started_) {  // docs/realistic-world.md#rotors-and-motors: no spin-up transient
     omega_ = omega_cmd_;
     started_ = true;
     update_actual();

@@ -274,8 +274,8 @@ Campaign parse_campaign(const std::string& text, const std::string& source,
       if (vk.base_path == "seed") {
         r.fail(key, "each flight's seed is drawn from campaign.seed; it cannot be varied");
       }
-      // SPEC §15: any scalar or vector scenario key (the schema's), its base value from the
-      // resolved base scenario.
+      // docs/campaigns.md: any scalar or vector scenario key (the schema's), its base value from
+      // the resolved base scenario.
       const YAML::Node leaf = detail::numeric_leaf(r, vk.base_path, key, leaves);
       const KeyInfo* info = find_key(vk.base_path);
       double x = 0.0;

@@ -85,7 +85,7 @@ FlightRecord fly(const Campaign& c, const FlightDraw& d, const std::string& cont
   for (const auto& [m, bound] : c.success) {
     if (!(metric_value(r, m, sc.duration) <= bound)) rec.success = false;
   }
-  // SPEC §15: what the files hold is what the outputs use — round-trip through the text.
+  // docs/campaigns.md: what the files hold is what the outputs use — round-trip through the text.
   FlightRecord back;
   (void)parse_record(record_json(rec), back);
   return back;

@@ -2,7 +2,8 @@
 
 namespace quadtwist {
 
-// Eq. (2) of the embeddable law (SPEC §4.2, §19), on Eigen vectors.
+// Eq. (2) of the embeddable law (docs/controller.md#attitude-command, docs/embedded.md), on Eigen
+// vectors.
 AttitudeCommand attitude_command(const Vec3& u_p, double psi_d, double thrust_floor,
                                  double max_tilt, EventCounts& ev) noexcept {
   const double up[3] = {u_p[0], u_p[1], u_p[2]};

@@ -1,5 +1,6 @@
-// The simulator's controllers: the embeddable cascade (embedded/law.hpp, SPEC §19) in
-// double behind the Controller interface (SPEC §4, §5 steps 2–4 and 7).
+// The simulator's controllers: the embeddable cascade (embedded/law.hpp, docs/embedded.md) in
+// double behind the Controller interface (docs/controller.md, docs/model.md#discrete-time-execution
+// steps 2–4 and 7).
 #include "quadtwist/control/controller.hpp"
 
 namespace quadtwist {

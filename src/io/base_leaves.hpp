@@ -1,5 +1,5 @@
-// quadtwist — internal: the numeric keys that campaign `vary` (SPEC §15) and `tune`
-// parameters (SPEC §16) address by dotted path. The schema (quadtwist/io/schema.hpp) says
+// quadtwist — internal: the numeric keys that campaign `vary` (docs/campaigns.md) and `tune`
+// parameters (docs/tuning.md) address by dotted path. The schema (quadtwist/io/schema.hpp) says
 // which paths are keys and which are numeric; the resolved base scenario gives each key's
 // base value. Not installed, not part of the public API.
 #pragma once

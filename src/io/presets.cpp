@@ -4,7 +4,7 @@ namespace quadtwist {
 
 namespace {
 
-// SPEC §17.
+// docs/scenario-reference.md#presets.
 #define QUADTWIST_PAPER_WIND_BODY                                                       \
   "controller: {adaptation: shtessel, mu: 0.05, model: {drag: 0.02, rot_drag: 0.02}}\n" \
   "vehicle: {drag: 0.4, rot_drag: 0.02}\n"                                              \

@@ -1,7 +1,8 @@
 // quadtwist — internal: typed reading of scenario YAML with the key path in every error
-// (SPEC §9). Shared by the scenario sections (scenario_io.cpp, scenario_layers.cpp); not
-// installed, not part of the public API. The `key_*` readers and `check_section` take the
-// allowed keys, shapes, ranges and enum words from the schema (quadtwist/io/schema.hpp).
+// (docs/scenario-reference.md). Shared by the scenario sections (scenario_io.cpp,
+// scenario_layers.cpp); not installed, not part of the public API. The `key_*` readers and
+// `check_section` take the allowed keys, shapes, ranges and enum words from the schema
+// (quadtwist/io/schema.hpp).
 #pragma once
 
 #include <fmt/format.h>

@@ -174,7 +174,7 @@ void CsvSink::on_sample(std::int64_t /*k*/, double t, const Vec12& x, const Cont
   num(c.phi_raw);
   num(c.theta_raw);
   for (int i = 0; i < 3; ++i) num(c.input.force[i]);
-  // The layer groups this file was opened with (SPEC §7).
+  // The layer groups this file was opened with (docs/metrics.md#outputs-of-a-run).
   if (layers_.wind_on) {
     for (int i = 0; i < 3; ++i) num(layers.wind[i]);
   }

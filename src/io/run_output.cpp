@@ -32,7 +32,8 @@ RunResult run_and_write(const LoadedScenario& ls, const fs::path& dir, bool time
     fs::remove(dir / "timeseries.csv", ec);  // never leave a stale series beside a new summary
     r = simulate(ls.scenario, nullptr, progress, extra);
   } else {
-    // Columns of quantities a controller does not have stay empty (SPEC §7).
+    // Columns of quantities a controller does not have stay empty
+    // (docs/metrics.md#outputs-of-a-run).
     const auto probe = make_controller(ls.scenario.controller);
     CsvSink csv(dir / "timeseries.csv", probe->has_surface(), probe->has_gains(),
                 layers_of(ls.scenario));

@@ -57,7 +57,9 @@ void read_vehicle(const Reader& r, const YAML::Node& n, Scenario& sc) {
   r.check_section(n, "vehicle");
   bool drag_given = false;
   const bool rot_given = read_vehicle_params(r, n, "vehicle", sc.vehicle, drag_given);
-  if (!rot_given) sc.vehicle.rot_drag = sc.vehicle.drag;  // SPEC §2: rot_drag follows drag
+  if (!rot_given)
+    sc.vehicle.rot_drag =
+        sc.vehicle.drag;  // docs/model.md#equations-of-motion: rot_drag follows drag
   if (auto v = n["coupling"]) {
     const std::string c = r.key_word(v, "vehicle.coupling");
     sc.coupling = c == "attitude" ? Coupling::kAttitude : Coupling::kNone;
@@ -80,7 +82,8 @@ void read_yaw(const Reader& r, const YAML::Node& n, YawParams& y) {
     const std::string type = r.key_word(t, path + ".type");
     YawParams fresh;
     fresh.type = type == "constant" ? YawType::kConstant : YawType::kSine;
-    if (fresh.type != y.type) y = fresh;  // SPEC §9: a new type starts from its defaults
+    if (fresh.type != y.type)
+      y = fresh;  // docs/scenario-reference.md: a new type starts from its defaults
   }
   // The keys of each yaw type: the schema's `when: reference.yaw.type`.
   if (y.type == YawType::kConstant) {
@@ -131,7 +134,7 @@ void read_reference(const Reader& r, const YAML::Node& n, Scenario& sc) {
 }
 
 void read_disturbance(const Reader& r, const YAML::Node& n, Scenario& sc) {
-  sc.disturbance.clear();  // SPEC §9: lists replace
+  sc.disturbance.clear();  // docs/scenario-reference.md: lists replace
   if (n.IsNull()) return;
   if (!n.IsSequence()) {
     r.fail("disturbance", fmt::format("expected a list of terms, got {}", describe_node(n)));
@@ -326,8 +329,9 @@ void read_controller(const Reader& r, const YAML::Node& n, Scenario& sc, bool& f
 }
 
 void read_model(const Reader& r, const YAML::Node& n, Scenario& sc) {
-  // SPEC §4.1: absent keys take the vehicle's values; rot_drag follows the model's own drag
-  // when only drag is given (SPEC §2's rule applied within the block).
+  // docs/controller.md#sliding-surface: absent keys take the vehicle's values; rot_drag follows the
+  // model's own drag when only drag is given (docs/model.md#equations-of-motion's rule applied
+  // within the block).
   VehicleParams& m = sc.controller.model;
   m = sc.vehicle;
   if (!n) return;
@@ -337,7 +341,7 @@ void read_model(const Reader& r, const YAML::Node& n, Scenario& sc) {
   if (drag_given && !rot_given) m.rot_drag = m.drag;
 }
 
-/// Deep merge: maps merge key by key, everything else replaces (SPEC §9).
+/// Deep merge: maps merge key by key, everything else replaces (docs/scenario-reference.md).
 YAML::Node merged(const YAML::Node& base, const YAML::Node& over) {
   if (!base.IsMap() || !over.IsMap()) return YAML::Clone(over);
   YAML::Node out(YAML::NodeType::Map);
@@ -573,8 +577,9 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
       if (dot == std::string_view::npos) break;
       rest = rest.substr(dot + 1);
     }
-    // SPEC §9: unknown keys are an error; a --set path must be a key (or section) of the
-    // schema, an element of a list of maps by index (`faults[0].effectiveness`, `faults[1]`).
+    // docs/scenario-reference.md: unknown keys are an error; a --set path must be a key (or
+    // section) of the schema, an element of a list of maps by index (`faults[0].effectiveness`,
+    // `faults[1]`).
     if (!settable(key)) {
       const std::string near = nearest_key(key);
       throw InputError(fmt::format("{} ({})", source, o.starts_with("--") ? o : "--set " + o), key,
@@ -597,9 +602,9 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
       m[*it] = tree;
       tree.reset(m);  // rebind (operator= would overwrite the node that `v` shares)
     }
-    // SPEC §9: a new reference (or yaw) type starts from that type's defaults — also when the
-    // new type comes from --set over a file that spells out the old type's keys.
-    // The type comes as `reference.type=T`, or inside a map: `reference={type: T, ...}`.
+    // docs/scenario-reference.md: a new reference (or yaw) type starts from that type's defaults —
+    // also when the new type comes from --set over a file that spells out the old type's keys. The
+    // type comes as `reference.type=T`, or inside a map: `reference={type: T, ...}`.
     const YAML::Node& cv = v;
     std::string new_type;
     bool yaw = false, type_change = false;
@@ -675,7 +680,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
     sc.controller.model = sc.vehicle;
   }
   if (!floor_given) {
-    // SPEC §4.2: default floor 0.1·m·g of the nominal model.
+    // docs/controller.md#attitude-command: default floor 0.1·m·g of the nominal model.
     sc.controller.thrust_floor = 0.1 * sc.controller.model.mass * sc.controller.model.gravity;
     if (!(sc.controller.thrust_floor > 0.0)) {
       r.fail_related("controller.thrust_floor",
@@ -697,7 +702,8 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
     r.check_section(o, "output");
     if (auto v = o["decimation"]) sc.decimation = r.key_int(v, "output.decimation");
   }
-  // The realistic world (SPEC §6.1, §12, §13, §14).
+  // The realistic world (docs/realistic-world.md#wind, docs/realistic-world.md#rotors-and-motors,
+  // docs/realistic-world.md#sensors, docs/realistic-world.md#random-numbers).
   if (auto v = root["seed"]) read_seed(r, v, sc);
   if (auto v = root["wind"]) read_wind(r, v, sc);
   if (auto v = root["actuators"]) read_actuators(r, v, sc);
@@ -851,7 +857,8 @@ std::string to_yaml(const Scenario& sc) {
   line("controller:");
   line(fmt::format("  type: {}", to_string(c.type)));
   line(fmt::format("  model: {{{}}}", vehicle_block(c.model)));
-  // Every key is written, also those of the other controller types (SPEC §9 keeps them), so
+  // Every key is written, also those of the other controller types (docs/scenario-reference.md
+  // keeps them), so
   // `--controller OTHER` on this file runs with the same gains as on the original.
   line("  # sliding-mode family (astsmc, stsmc, smc): surface, eqs. (8)-(9)");
   line("  alpha1: " + num(c.alpha1));

@@ -30,7 +30,8 @@ E read_enum(const Reader& r, const YAML::Node& n, const std::string& key,
 }  // namespace
 
 void read_seed(const Reader& r, const YAML::Node& n, Scenario& sc) {
-  // SPEC §14: an unsigned 64-bit integer. Digits only: no sign, no fraction, no exponent.
+  // docs/realistic-world.md#random-numbers: an unsigned 64-bit integer. Digits only: no sign, no
+  // fraction, no exponent.
   if (!n.IsScalar()) {
     r.fail("seed", fmt::format("expected a non-negative integer, got {}", describe_node(n)));
   }
@@ -52,7 +53,7 @@ void read_wind(const Reader& r, const YAML::Node& n, Scenario& sc) {
   WindParams& w = sc.wind;
   if (auto v = n["mean"]) w.mean = r.key_vec<3>(v, "wind.mean");
   if (auto g = n["gusts"]) {
-    w.gusts.clear();  // SPEC §9: lists replace
+    w.gusts.clear();  // docs/scenario-reference.md: lists replace
     if (!g.IsNull()) {
       if (!g.IsSequence()) {
         r.fail("wind.gusts", fmt::format("expected a list of gusts, got {}", describe_node(g)));
@@ -157,8 +158,9 @@ void validate_layers(const Reader& r, const Scenario& sc) {
                    "rotors need vehicle.coupling: attitude (with coupling: none the plant takes "
                    "the position controller's force, which no rotor can deliver)");
   }
-  // SPEC §13: n_s = 1/(rate·Ts) an integer ≥ 1, n_d = delay/Ts an integer ≥ 0. Checked only
-  // with model: noisy (the ideal sensors ignore them, so any sample_time stays valid).
+  // docs/realistic-world.md#sensors: n_s = 1/(rate·Ts) an integer ≥ 1, n_d = delay/Ts an integer ≥
+  // 0. Checked only with model: noisy (the ideal sensors ignore them, so any sample_time stays
+  // valid).
   if (sc.sensors.model != SensorModel::kNoisy) return;
   const double ts = sc.sample_time;
   struct Ch {

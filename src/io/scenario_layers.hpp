@@ -1,5 +1,6 @@
-// quadtwist — internal: the realistic-world sections of a scenario file (SPEC §6.1 wind,
-// §12 actuators, §13 sensors, §14 seed): reading, cross-key validation and printing.
+// quadtwist — internal: the realistic-world sections of a scenario file
+// (docs/realistic-world.md#wind wind, §12 actuators, §13 sensors, §14 seed): reading, cross-key
+// validation and printing.
 #pragma once
 
 #include <string>

@@ -1,5 +1,5 @@
 // quadtwist — the scenario keys, declared once: lookup, ranges and the printed table
-// (SPEC §9; the table itself is schema_table.inc).
+// (docs/scenario-reference.md; the table itself is schema_table.inc).
 #include "quadtwist/io/schema.hpp"
 
 #include <fmt/format.h>

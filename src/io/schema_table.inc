@@ -1,5 +1,5 @@
 // quadtwist — the table of scenario keys (included once, by src/io/schema.cpp).
-// SPEC §9 (scenario file, the `paper` defaults), §2/§4 (vehicle, controller), §5 (Ts,
+// docs/scenario-reference.md (scenario file, the `paper` defaults), §2/§4 (vehicle, controller), §5 (Ts,
 // substeps), §6.1 (wind), §12 (actuators), §13 (sensors), §14 (seed). Depth first: a
 // section comes before its keys, and the direct children of a section are in the order
 // the parser's "unknown key (allowed: …)" messages list them.
@@ -64,7 +64,7 @@ constexpr KeyInfo term(std::string_view path, std::string_view unit, std::string
 }
 
 // The vehicle parameters, under `vehicle` and (believed by the controller) under
-// `controller.model` (SPEC §4.1: absent keys take the vehicle's values).
+// `controller.model` (docs/controller.md#sliding-surface: absent keys take the vehicle's values).
 constexpr KeyInfo kMass{.path = "vehicle.mass",
                         .unit = "kg",
                         .default_value = "1.0",
@@ -104,7 +104,7 @@ constexpr KeyInfo model_key(KeyInfo k, std::string_view path, std::string_view n
   return k;
 }
 
-/// One sensor channel's key (SPEC §13).
+/// One sensor channel's key (docs/realistic-world.md#sensors).
 constexpr KeyInfo channel(std::string_view path, std::string_view unit, std::string_view def,
                           KeyRange range, std::string_view rule, std::string_view doc) {
   return {.path = path,
@@ -335,7 +335,7 @@ constexpr KeyInfo kKeys[] = {
      .exclusive = true,
      .doc = "step end"},
 
-    // controller (SPEC §4; docs/controller.md) ---------------------------------------------
+    // controller (docs/controller.md; docs/controller.md) ---------------------------------------------
     {.path = "controller",
      .type = KeyType::kSection,
      .doc = "keys of other controller types are accepted and unused"},
@@ -523,14 +523,14 @@ constexpr KeyInfo kKeys[] = {
      .range = kAtLeastOne,
      .doc = "write every n-th sample to timeseries.csv (metrics use every sample)"},
 
-    // seed (SPEC §14) ----------------------------------------------------------------------
+    // seed (docs/realistic-world.md#random-numbers) ----------------------------------------------------------------------
     {.path = "seed",
      .type = KeyType::kSeed,
      .default_value = "1",
      .range = {.lower = 0.0, .upper = 18446744073709551615.0, .text = "0 … 2^64 − 1, digits only"},
      .doc = "every stochastic term draws from it and nothing else"},
 
-    // wind (SPEC §6.1) ---------------------------------------------------------------------
+    // wind (docs/realistic-world.md#wind) ---------------------------------------------------------------------
     {.path = "wind", .type = KeyType::kSection, .default_note = "no wind", .doc = "world frame"},
     {.path = "wind.mean",
      .type = KeyType::kVector,
@@ -607,7 +607,7 @@ constexpr KeyInfo kKeys[] = {
      .when_values = "dryden",
      .doc = "azimuth of the longitudinal axis, from +x toward +y"},
 
-    // actuators (SPEC §12) -----------------------------------------------------------------
+    // actuators (docs/realistic-world.md#rotors-and-motors) -----------------------------------------------------------------
     {.path = "actuators",
      .type = KeyType::kSection,
      .doc = "keys are kept whatever the model"},
@@ -678,7 +678,7 @@ constexpr KeyInfo kKeys[] = {
      .when_values = "rotors",
      .doc = "clip B⁻¹U, or PX4's sequential desaturation (airmode off)"},
 
-    // sensors (SPEC §13) -------------------------------------------------------------------
+    // sensors (docs/realistic-world.md#sensors) -------------------------------------------------------------------
     {.path = "sensors", .type = KeyType::kSection, .doc = "what the controller sees"},
     {.path = "sensors.model",
      .type = KeyType::kEnum,

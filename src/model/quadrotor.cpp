@@ -6,7 +6,7 @@ Vec3 thrust_projection(double u1, double phi, double theta, double psi) noexcept
   const double cf = std::cos(phi), sf = std::sin(phi);
   const double ct = std::cos(theta), st = std::sin(theta);
   const double cp = std::cos(psi), sp = std::sin(psi);
-  // SPEC §2 [decision]: the projection that eq. (2) inverts.
+  // docs/model.md#equations-of-motion [decision]: the projection that eq. (2) inverts.
   return Vec3(u1 * (cf * st * cp + sf * sp), u1 * (cf * st * sp - sf * cp), u1 * cf * ct);
 }
 
@@ -20,7 +20,8 @@ Vec12 state_derivative(const VehicleParams& p, Coupling coupling, const Vec12& x
   const double dphi = x[9], dtheta = x[10], dpsi = x[11];
   // Kinematics: Ṗ = V, Θ̇ = Ω (the paper identifies Euler rates with Ω, eq. 5).
   dx.segment<6>(0) = x.segment<6>(6);
-  // Translation, eq. (1) rows 1–3, drag on the air-relative velocity v − w (SPEC §6.1).
+  // Translation, eq. (1) rows 1–3, drag on the air-relative velocity v − w
+  // (docs/realistic-world.md#wind).
   dx[6] = -p.drag * (x[6] - w[0]) / m + f[0] / m + d[0];
   dx[7] = -p.drag * (x[7] - w[1]) / m + f[1] / m + d[1];
   dx[8] = -p.drag * (x[8] - w[2]) / m + f[2] / m - p.gravity + d[2];

@@ -8,7 +8,8 @@
 namespace quadtwist::random {
 
 Words philox(std::uint64_t seed, std::uint64_t k, Stream stream) noexcept {
-  // SPEC §14: key = the 64-bit seed, counter = (sample index k, stream id).
+  // docs/realistic-world.md#random-numbers: key = the 64-bit seed, counter = (sample index k,
+  // stream id).
   const r123::Philox4x32::ctr_type ctr = {{static_cast<std::uint32_t>(k & 0xffffffffu),
                                            static_cast<std::uint32_t>(k >> 32),
                                            static_cast<std::uint32_t>(stream), 0u}};

@@ -16,7 +16,7 @@ struct FaultInfo {
   int axis = 0;
 };
 
-// SPEC §7: non-finite state, ‖e_p‖ > 1e3 m, or |angle| > 10 rad.
+// docs/metrics.md#outputs-of-a-run: non-finite state, ‖e_p‖ > 1e3 m, or |angle| > 10 rad.
 FaultInfo check_state(const Vec12& x, const Vec3& p_d) noexcept {
   if (!x.allFinite()) return {Fault::kNonFiniteState, 0.0, 0};
   const double ep = (x.head<3>() - p_d).norm();
@@ -89,7 +89,8 @@ RunResult simulate(const Scenario& sc, RowSink* sink, const ProgressFn* progress
   res.has_surface = ctrl->has_surface();
   res.has_gains = ctrl->has_gains();
   MetricsAccumulator acc(ts, sc.metrics.steady_after, sc.metrics.settle_band, sc.metrics.hf_cutoff);
-  // The layers of SPEC §6.1, §12, §13; each is absent (and costs nothing) when off.
+  // The layers of docs/realistic-world.md#wind, docs/realistic-world.md#rotors-and-motors,
+  // docs/realistic-world.md#sensors; each is absent (and costs nothing) when off.
   LayerRow layer = layers_of(sc);
   res.layers = layer;
   WindField wind(sc.wind, ts, sc.seed);

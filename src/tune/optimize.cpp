@@ -1,4 +1,4 @@
-// quadtwist — the tuning objective over a flight set and the NLopt driver (SPEC §16).
+// quadtwist — the tuning objective over a flight set and the NLopt driver (docs/tuning.md).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -111,7 +111,7 @@ FlightOutcome score(const Objective& o, bool ok, double diverged_at, double dura
   out.ok = ok;
   out.parts = std::move(parts);
   if (!out.ok) {
-    // J_f = P·(1 + (T − t_d)/T): the earlier the divergence, the larger (SPEC §16: finite).
+    // J_f = P·(1 + (T − t_d)/T): the earlier the divergence, the larger (docs/tuning.md: finite).
     const double td = std::clamp(diverged_at, 0.0, duration);
     out.diverged_at = diverged_at;
     out.value = kPenalty * (1.0 + (duration > 0.0 ? (duration - td) / duration : 1.0));
@@ -176,7 +176,8 @@ OptimizationResult minimize(const std::vector<Parameter>& params, const std::vec
                             const std::function<void(std::size_t)>& on_eval) {
   OptimizationResult out;
   const auto n = static_cast<unsigned>(params.size());
-  // NLopt's global algorithms draw from its own generator: seed it before every run (SPEC §16).
+  // NLopt's global algorithms draw from its own generator: seed it before every run
+  // (docs/tuning.md).
   nlopt::srand(static_cast<unsigned long>(opt.seed));
   nlopt::opt o(nlopt_algorithm(opt.algorithm), n);
   o.set_lower_bounds(std::vector<double>(n, 0.0));

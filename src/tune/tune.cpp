@@ -1,4 +1,4 @@
-// quadtwist — the tuning file (SPEC §16) and the mapping of parameters to scenario keys.
+// quadtwist — the tuning file (docs/tuning.md) and the mapping of parameters to scenario keys.
 #include "quadtwist/tune/tune.hpp"
 
 #include <fmt/format.h>
@@ -90,7 +90,7 @@ Parameter resolve_path(const Reader& r, const std::string& path, const std::stri
     }
   }
   if (p.key == "seed") r.fail(errkey, "the scenario seed is not a tunable parameter");
-  // SPEC §16: a numeric scenario key of the schema, as campaign `vary` addresses it.
+  // docs/tuning.md: a numeric scenario key of the schema, as campaign `vary` addresses it.
   const YAML::Node leaf = detail::numeric_leaf(r, p.key, errkey, leaves);
   double x = 0.0;
   if (leaf.IsSequence()) {
@@ -255,7 +255,7 @@ std::uint64_t read_seed(const Reader& r, const YAML::Node& v, const std::string&
   }
 }
 
-/// A campaign over the base: flights, seed, vary, success (SPEC §15 draws).
+/// A campaign over the base: flights, seed, vary, success (docs/campaigns.md draws).
 FlightSet make_campaign(const Tuning& t, std::int64_t flights, std::uint64_t seed,
                         const YAML::Node& vary, const YAML::Node& success,
                         const std::string& prefix) {

@@ -8,7 +8,7 @@
 namespace quadtwist {
 
 double gust_shape(double tau, double rise, double hold, double fall) noexcept {
-  // SPEC §6.1: 1-cosine rise, hold, 1-cosine fall.
+  // docs/realistic-world.md#wind: 1-cosine rise, hold, 1-cosine fall.
   constexpr double pi = std::numbers::pi;
   if (tau < 0.0) return 0.0;
   if (tau < rise) return (1.0 - std::cos(pi * tau / rise)) / 2.0;
@@ -21,7 +21,7 @@ double gust_shape(double tau, double rise, double hold, double fall) noexcept {
 DrydenScales dryden_scales(const TurbulenceParams& p, const Vec3& mean) noexcept {
   constexpr double kFt = 0.3048;
   DrydenScales s;
-  // SPEC §6.1: h in ft, clamped below at 10 ft.
+  // docs/realistic-world.md#wind: h in ft, clamped below at 10 ft.
   const double h = std::max(p.altitude / kFt, 10.0);
   const double q = 0.177 + 0.000823 * h;
   s.length_w = h * kFt;
@@ -136,7 +136,7 @@ Vec3 DrydenTurbulence::sample(std::int64_t k) noexcept {
   const double u = x_u_;
   const double v = v_.c1 * v_.xi1 + v_.c2 * v_.xi2;
   const double w = w_.c1 * w_.xi1 + w_.c2 * w_.xi2;
-  // Longitudinal and lateral rotated by the heading into x, y (SPEC §6.1).
+  // Longitudinal and lateral rotated by the heading into x, y (docs/realistic-world.md#wind).
   return Vec3(u * ch_ - v * sh_, u * sh_ + v * ch_, w);
 }
 

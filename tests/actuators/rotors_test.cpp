@@ -1,6 +1,6 @@
-// Rotors (SPEC §12): the effectiveness matrix of both layouts and its inverse, PX4's
-// sequential desaturation (airmode off) on hand-worked cases, the clip allocation, the
-// first-order motor lag and the saturation flag.
+// Rotors (docs/realistic-world.md#rotors-and-motors): the effectiveness matrix of both layouts and
+// its inverse, PX4's sequential desaturation (airmode off) on hand-worked cases, the clip
+// allocation, the first-order motor lag and the saturation flag.
 #include "quadtwist/actuators/rotors.hpp"
 
 #include <gtest/gtest.h>
@@ -209,7 +209,8 @@ TEST(AllocatePx4, ThrustBelowTheBottomIsNeverRaised) {
   // (0.4643, 0.0357, 0.0357, 0.4643). Raising the thrust would fix rotors 2, 3 but the
   // thrust desaturation is reduce-only (airmode off), so the roll desaturation scales the
   // roll instead, until rotors 2, 3 sit at f_min: f = (0.3, 0.2, 0.2, 0.3). The thrust stays
-  // 1 N (not increased); the roll that fits is 0.2 a (SPEC §12: thrust may only be reduced).
+  // 1 N (not increased); the roll that fits is 0.2 a (docs/realistic-world.md#rotors-and-motors:
+  // thrust may only be reduced).
   const Mixer b(RotorLayout::kX, kArm, kC);
   const Vec4 f = allocate_px4(b, Vec4(1.0, 0.1, 0.0, 0.0), 0.2, 5.0);
   expect_vec_near(f, Vec4(0.3, 0.2, 0.2, 0.3), 1e-12, "thrusts");
@@ -254,12 +255,12 @@ TEST(AllocatePx4, RollAndPitchTakePriorityOverYawOnAGrid) {
 }
 
 TEST(AllocatePx4, YawHeadroomCanCostRollThroughTheFinalThrustStep) {
-  // The corner where the priority is not absolute (SPEC §12 as written, and PX4): u = (10,
-  // −0.15, −0.1, −0.6). The yaw desaturation lifts rotor 1 to 0 and leaves rotor 2 at 5.43
-  // (inside the 15 % headroom); the reduce-only thrust step then pushes rotors 1 and 3
-  // below 0, its half step lifts them back part way and the final clip costs roll: the
-  // result is f = (0, 5, 0, 4.1429), U = (9.1429, −0.1, −0.1, −0.18286). (Values traced by
-  // hand and with an independent implementation of the spec's algorithm.)
+  // The corner where the priority is not absolute (docs/realistic-world.md#rotors-and-motors as
+  // written, and PX4): u = (10, −0.15, −0.1, −0.6). The yaw desaturation lifts rotor 1 to 0 and
+  // leaves rotor 2 at 5.43 (inside the 15 % headroom); the reduce-only thrust step then pushes
+  // rotors 1 and 3 below 0, its half step lifts them back part way and the final clip costs roll:
+  // the result is f = (0, 5, 0, 4.1429), U = (9.1429, −0.1, −0.1, −0.18286). (Values traced by hand
+  // and with an independent implementation of the spec's algorithm.)
   const Mixer b(RotorLayout::kX, kArm, kC);
   const Vec4 f = allocate_px4(b, Vec4(10.0, -0.15, -0.1, -0.6), 0.0, 5.0);
   expect_vec_near(f, Vec4(0.0, 5.0, 0.0, 4.142900871289032), 1e-12, "thrusts");

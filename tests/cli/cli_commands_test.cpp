@@ -110,7 +110,7 @@ TEST(CliCheck, PaperBoundsAndWhenTheyAreMet) {
 }
 
 TEST(CliCheck, DeltaOptionSetsTheBound) {
-  // δ = 0: 25/3 = 8.333 on every axis (SPEC §10).
+  // δ = 0: 25/3 = 8.333 on every axis (docs/errata.md).
   const test::CommandResult zero = test::run_cli("check paper --delta 0");
   EXPECT_EQ(zero.exit_code, 0) << zero.err;
   const auto m0 = bound_lines(zero.out);
@@ -143,7 +143,8 @@ TEST(CliCheck, EpsilonFourFailsTheCheck) {
 }
 
 TEST(CliCheck, AlphaAndGainConditionsAreReported) {
-  // A scenario that run accepts but whose gains are not positive (SPEC §8).
+  // A scenario that run accepts but whose gains are not positive
+  // (docs/controller.md#theory-checks).
   const test::CommandResult r = test::run_cli("check paper --set controller.chi=0");
   EXPECT_EQ(r.exit_code, 1) << r.out;
   const test::CommandResult ok = test::run_cli("check paper-deadband");

@@ -1,6 +1,6 @@
-// `quadtwist run` end to end (SPEC §7): exit codes, summary.json, timeseries.csv (columns,
-// decimation, empty columns, exact doubles), --no-timeseries, --set, --controller, stdin,
-// atomic writes.
+// `quadtwist run` end to end (docs/metrics.md#outputs-of-a-run): exit codes, summary.json,
+// timeseries.csv (columns, decimation, empty columns, exact doubles), --no-timeseries, --set,
+// --controller, stdin, atomic writes.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -73,7 +73,7 @@ TEST(CliRun, PaperDivergesNearFifteenPointFourSeconds) {
   EXPECT_FALSE(s.at("divergence").at("reason").get<std::string>().empty());
   EXPECT_EQ(s.at("controller"), "astsmc");
   EXPECT_EQ(s.at("samples"), 20000);
-  // Outputs up to that point are still written (SPEC §7).
+  // Outputs up to that point are still written (docs/metrics.md#outputs-of-a-run).
   ASSERT_TRUE(fs::exists(out / "timeseries.csv"));
   EXPECT_TRUE(fs::exists(out / "scenario.yaml"));
   const test::Csv csv = test::read_csv(out / "timeseries.csv");

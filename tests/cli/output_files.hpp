@@ -123,7 +123,7 @@ inline bool parse_double(const std::string& s, double& v) {
   return end == s.c_str() + s.size();
 }
 
-/// The SPEC §7 required columns, in order.
+/// The docs/metrics.md#outputs-of-a-run required columns, in order.
 inline std::vector<std::string> spec_columns() {
   std::vector<std::string> c = {
       "t",    "x",   "y",   "z",   "phi",   "theta",   "psi",   "vx", "vy", "vz", "dphi", "dtheta",

@@ -32,8 +32,8 @@ ReferenceParams setpoint_ref(const Vec3& pos, double psi) {
   return r;
 }
 
-// SPEC §11 hover: vehicle at the reference, ψ = ψ_d, at rest, no disturbance: u1 = m g and all
-// torques vanish, for every controller.
+// docs/testing.md#test-oracles hover: vehicle at the reference, ψ = ψ_d, at rest, no disturbance:
+// u1 = m g and all torques vanish, for every controller.
 TEST(Controller, HoverOracleEveryType) {
   const Vec3 pos(1.0, -2.0, 3.0);
   const double psi = 0.7;

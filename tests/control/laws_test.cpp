@@ -112,8 +112,8 @@ TEST(SlidingLaw, SurfaceAccelAndIntegral) {
   }
 }
 
-// SPEC §11 (Levant): discrete super-twisting on ṡ = u + d, |ḋ| ≤ L, k1 = 1.5√L, k2 = 1.1L:
-// once on the sliding mode max|s| ∝ Ts² and max|ṡ| ∝ Ts.
+// docs/testing.md#test-oracles (Levant): discrete super-twisting on ṡ = u + d, |ḋ| ≤ L, k1 = 1.5√L,
+// k2 = 1.1L: once on the sliding mode max|s| ∝ Ts² and max|ṡ| ∝ Ts.
 TEST(SlidingLaw, DiscreteSuperTwistingAccuracyScalesWithTs) {
   const double a = 1.0, w = 2.0, lip = a * w;
   const double k1 = 1.5 * std::sqrt(lip), k2 = 1.1 * lip;
@@ -150,8 +150,8 @@ TEST(SlidingLaw, StsmcConvergesInFiniteTimeAndZCancelsDisturbance) {
   EXPECT_LT(st0.max_s, 1e-5);
 }
 
-// SPEC §11: if (s, z, t) solves the unperturbed STA so does (c s, √c z, √c t): the convergence
-// time from c·s0 (z0 = 0) is √c times that from s0.
+// docs/testing.md#test-oracles: if (s, z, t) solves the unperturbed STA so does (c s, √c z, √c t):
+// the convergence time from c·s0 (z0 = 0) is √c times that from s0.
 TEST(SlidingLaw, SuperTwistingHomogeneity) {
   const double ts = 1e-5, s0 = 0.5, rel_band = 1e-5;
   const double base = run_sta(1.5, 1.1, 0.0, 0.0, s0, ts, 12.0, 1e9, rel_band * s0).settle;
@@ -164,9 +164,9 @@ TEST(SlidingLaw, SuperTwistingHomogeneity) {
   }
 }
 
-// SPEC §11 (Bhat–Bernstein): with β3 = 0 and s ≡ 0 the error obeys ë = −β1 sig(e)^α1 −
-// β2 sig(ė)^α2; the settling time from (c e0, c^((1+α1)/2) ė0) is c^((1−α1)/2) times that
-// from (e0, ė0). Integrated finely with RK4 on surface_accel.
+// docs/testing.md#test-oracles (Bhat–Bernstein): with β3 = 0 and s ≡ 0 the error obeys ë = −β1
+// sig(e)^α1 − β2 sig(ė)^α2; the settling time from (c e0, c^((1+α1)/2) ė0) is c^((1−α1)/2) times
+// that from (e0, ė0). Integrated finely with RK4 on surface_accel.
 double bhat_bernstein_settle(double e0, double de0, double alpha1, double scale_e, double scale_v) {
   const double b1 = 1.0, b2 = 2.0, h = 2e-5;
   const auto f = [&](double e, double de) { return -surface_accel(e, de, alpha1, b1, b2, 0.0); };
@@ -299,7 +299,7 @@ TEST(SlidingLaw, IntegralFormUsesLambda2AtEachSample) {
 }
 
 // Literal form: u_sw = −λ1 sig(s)^½ − λ2 w, ẇ = sign(s). With constant λ1 (hence λ2) it equals
-// the integral form; while λ1 adapts, λ2(t) ∫sign(s) ≠ ∫λ2 sign(s) (SPEC §10).
+// the integral form; while λ1 adapts, λ2(t) ∫sign(s) ≠ ∫λ2 sign(s) (docs/errata.md).
 TEST(SlidingLaw, LiteralAndIntegralFormsAgreeOnlyWithConstantGains) {
   const auto make = [](SwitchingForm form, double mu) {
     ControllerParams p = zero_surface(ControllerType::kAstsmc);

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Cross-check the C++ quadtwist against the independent Python reference of SPEC.md.
+"""Cross-check the C++ quadtwist against the independent Python reference of its docs.
 
 For every case: run `QUADTWIST run SCENARIO --out DIR --no-plots [--set ...]`, read
 DIR/timeseries.csv, DIR/scenario.yaml and DIR/summary.json, simulate the resolved
@@ -17,7 +17,7 @@ index, control energy and the final state to 1e-6 relative (positions/angles 1e-
 The resolved scenario.yaml is also checked against an independent resolution of the
 input (preset + --set, or the random scenario file) so loader errors cannot hide.
 
-Layers (SPEC §6.1 wind, §12 rotors, §13 sensors, §14 seeds, §17 presets paper-wind and
+Layers (docs/realistic-world.md#wind wind, docs/realistic-world.md#rotors-and-motors rotors, docs/realistic-world.md#sensors sensors, docs/realistic-world.md#random-numbers seeds, docs/scenario-reference.md#presets presets paper-wind and
 paper-realistic): the reference predicts which extra columns exist (wind_x..z when the
 wind is not identically zero; f1..f4, u*_alloc, u*_act with `actuators.model: rotors`;
 y_x..y_dpsi with `sensors.model: noisy`); a missing or unexpected column is a mismatch.
@@ -58,7 +58,7 @@ ABS_COLS = {'x', 'y', 'z', 'phi', 'theta', 'psi', 'x_d', 'y_d', 'z_d', 'phi_d', 
 ABS_TOL = 1e-6
 REL_TOL = 1e-6
 T_TOL = 1e-9
-# columns SPEC §7 requires (plus the raw-command columns the C++ writes, compared if present)
+# columns docs/metrics.md#outputs-of-a-run requires (plus the raw-command columns the C++ writes, compared if present)
 REQUIRED = R.COLUMNS[:41]
 
 
@@ -84,7 +84,7 @@ def fixed_cases():
     C.append(case('preset paper-deadband, full 20 s', 'paper-deadband', [], quick=False))
     C.append(case('preset paper-eq1, full 20 s', 'paper-eq1', [], quick=False))
     C.append(case('paper, duration=15.445: divergence exactly at X_N', 'paper', [D(15.445)],
-                  note='X_N is checked too (docs/decisions.md #1; SPEC silent)'))
+                  note='X_N is checked too (docs/decisions.md #1; the definitions are silent)'))
     # controllers
     C.append(case('astsmc adaptation=shtessel mu=0.01', 'paper',
                   [D(3), 'controller.adaptation=shtessel', 'controller.mu=0.01']))
@@ -137,7 +137,7 @@ def fixed_cases():
                    'omega: [1,2,3,4,5,6], phase: [0.1,0.2,0.3,0.4,0.5,0.6], '
                    'offset: [0.05,-0.05,0.1,0,0.2,-0.1]}, '
                    '{type: step, offset: 0.2, t_on: 0.7777}]']))
-    C.append(case('no disturbance, hover at the reference (SPEC §11)', 'paper',
+    C.append(case('no disturbance, hover at the reference (docs/testing.md#test-oracles)', 'paper',
                   [D(2), 'disturbance=[]', 'reference.type=setpoint',
                    'reference.position=[0,0,0]', 'reference.yaw={value: 0}']))
     # integration / sampling
@@ -188,15 +188,15 @@ def fixed_cases():
     return C
 
 
-# drag of a real 1 kg quadrotor (SPEC §6.1 note), so that the wind matters; rot_drag kept
+# drag of a real 1 kg quadrotor (docs/realistic-world.md#wind note), so that the wind matters; rot_drag kept
 DRAG = ['vehicle.drag=0.4', 'vehicle.rot_drag=0.02']
 DRYDEN = 'wind.turbulence.model=dryden'
 
 
 def layer_cases():
-    """SPEC §6.1 wind, §12 actuators, §13 sensors, §14 seeds, §17 presets."""
+    """docs/realistic-world.md#wind wind, docs/realistic-world.md#rotors-and-motors actuators, docs/realistic-world.md#sensors sensors, docs/realistic-world.md#random-numbers seeds, docs/scenario-reference.md#presets presets."""
     C = []
-    # --- wind (§6.1)
+    # --- wind (docs/realistic-world.md#wind)
     C.append(case('wind: mean only', 'paper-deadband',
                   [D(3)] + DRAG + ['wind.mean=[2,-1,0.3]']))
     C.append(case('wind: mean, paper drag 0.02 (vehicle barely moved), stsmc', 'paper',
@@ -252,7 +252,7 @@ def layer_cases():
                   [DRYDEN, 'wind.mean=[1,2,0]', 'seed=3',
                    'wind.gusts=[{t_start: 0.5, rise: 0.4, hold: 0.1, fall: 0.4, '
                    'amplitude: [1, 1, 1]}]']))
-    # --- actuators (§12)
+    # --- actuators (docs/realistic-world.md#rotors-and-motors)
     C.append(case('rotors x defaults (px4, lag 0.05 s)', 'paper-deadband',
                   [D(3), 'actuators.model=rotors']))
     C.append(case('rotors plus, px4, lag 0.05', 'paper-deadband',
@@ -303,7 +303,7 @@ def layer_cases():
                    'actuators.speed_max=800']))
     C.append(case('rotors px4, astsmc paper adaptation (mu 0), Ts 0.002 substeps 2', 'paper',
                   [D(3), 'sample_time=0.002', 'substeps=2', 'actuators.model=rotors']))
-    # --- sensors (§13)
+    # --- sensors (docs/realistic-world.md#sensors)
     C.append(case('sensors noisy defaults, seed 1', 'paper-deadband',
                   [D(3), 'sensors.model=noisy']))
     C.append(case('sensors noisy, various rates/delays/std/bias, seed 7', 'paper-deadband',
@@ -335,7 +335,7 @@ def layer_cases():
                    'controller.model={mass: 1.1, drag: 0.2, rot_drag: 0.05}']))
     C.append(case('sensors noisy, coupling none', 'paper-eq1',
                   [D(2), 'controller.type=pid', 'sensors.model=noisy', 'seed=25']))
-    # --- presets (§17) and all layers together
+    # --- presets (docs/scenario-reference.md#presets) and all layers together
     C.append(case('preset paper-wind (4 s)', 'paper-wind', [D(4)]))
     C.append(case('preset paper-wind through the gust (t 8-12 s), 12.5 s', 'paper-wind',
                   [D(12.5)], quick=False))
@@ -740,12 +740,12 @@ NRAND_FULL, NPLAIN_FULL = 30, 10
 NOISE = 1e-13
 SENS_FACTOR = 3.0
 
-# Independent resolution of the input (SPEC §9), to check the C++ loader too: the
+# Independent resolution of the input (docs/scenario-reference.md), to check the C++ loader too: the
 # reference simulates the C++-resolved scenario.yaml, so a key the loader dropped or
 # misread would otherwise go unnoticed.
 PRESETS = {'paper': {}, 'paper-eq1': {'vehicle': {'coupling': 'none'}},
            'paper-deadband': {'controller': {'adaptation': 'shtessel', 'mu': 0.05}}}
-# SPEC §17
+# docs/scenario-reference.md#presets
 PRESETS['paper-wind'] = {
     'controller': {'adaptation': 'shtessel', 'mu': 0.05,
                    'model': {'drag': 0.02, 'rot_drag': 0.02}},
@@ -763,7 +763,7 @@ COMMON_ATTRS = ('duration', 'Ts', 'substeps', 'm', 'kf', 'kr', 'J', 'g', 'coupli
                 'ref_type', 'yaw_type', 'yaw_offset', 'yaw_amp', 'yaw_omega', 'sines', 'steps',
                 'ctype', 'cm', 'ckf', 'ckr', 'cJ', 'cg', 'wn', 'zeta', 'thrust_floor',
                 'max_tilt', 'steady_after', 'settle_band', 'decimation',
-                # the layers (SPEC §6.1, §12, §13, §14)
+                # the layers (docs/realistic-world.md#wind, docs/realistic-world.md#rotors-and-motors, docs/realistic-world.md#sensors, docs/realistic-world.md#random-numbers)
                 'seed', 'wind_mean', 'gusts', 'turb_model', 'w20', 'turb_altitude',
                 'turb_airspeed', 'turb_heading', 'has_wind', 'act_model', 'layout', 'arm',
                 'k_eta', 'c_tau', 'speed_min', 'speed_max', 'motor_tau', 'allocation',

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Unit checks of the layers of spec_reference.py (SPEC §6.1 wind, §12 actuators,
-§13 sensors, §14 randomness) on their own, without the C++.
+"""Unit checks of the layers of spec_reference.py (docs/realistic-world.md#wind wind, docs/realistic-world.md#rotors-and-motors actuators,
+docs/realistic-world.md#sensors sensors, docs/realistic-world.md#random-numbers randomness) on their own, without the C++.
 
     python3 tests/crosscheck/selftest_layers.py [--long]
 
@@ -235,7 +235,7 @@ def test_allocation():
             back = rr.wrench(rr.binv(U))
             check(all(close(x, y, 1e-12, 1e-14) for x, y in zip(back, U)),
                   'B B^-1 = I (%s) %r' % (lay, back))
-    # the spec's X inverse formulas
+    # the documented X-layout inverse formulas
     U = (10.0, 0.1, -0.2, 0.03)
     want = [(U[0] + U[1] / a - U[2] / a + U[3] / c) / 4, (U[0] - U[1] / a - U[2] / a - U[3] / c) / 4,
             (U[0] - U[1] / a + U[2] / a + U[3] / c) / 4, (U[0] + U[1] / a + U[2] / a - U[3] / c) / 4]

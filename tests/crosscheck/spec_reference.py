@@ -1,16 +1,16 @@
 #!/usr/bin/env python3
-"""Independent reference implementation of SPEC.md (quadtwist), Python stdlib only.
+"""Independent reference implementation of quadtwist's documented behaviour, Python stdlib only.
 
-Written from /work/shared/spec/SPEC.md alone (not from the C++ sources), to cross-check
+Written from the definitions in docs/ alone (not from the C++ sources), to cross-check
 the C++ implementation sample by sample (see crosscheck.py next to this file).
 
 Input: a *resolved* scenario YAML as written by `quadtwist run ... --out DIR` to
 DIR/scenario.yaml (or printed by `quadtwist show`).  A tiny parser for the YAML subset
 used there (block maps, block sequences of flow items, flow maps / lists, plain and
-double-quoted scalars, comments) is included; defaults of SPEC §9 are re-applied for any
+double-quoted scalars, comments) is included; defaults of docs/scenario-reference.md are re-applied for any
 key that is absent, so a sparse scenario (or JSON) works too.
 
-Readings taken where the spec is silent, checked against docs/decisions.md only after
+Readings taken where the definitions are silent, checked against docs/decisions.md only after
 the first comparison with the C++: divergence is tested on X_k at step 1 of every sample
 (the failing sample is neither logged nor counted, the controller is not advanced) and
 also on the final X_N; N = round(duration/Ts) rounds half away from zero (my first
@@ -18,8 +18,8 @@ version used Python's round(), half to even); settling time = t_k of the first s
 from which the error stays in band to sample N-1 (0 if always, null if the last sample
 is out); max_tilt clamps the raw eq. (2) angles before the command filter.
 
-The layers of SPEC §6.1 (wind), §12 (actuators), §13 (sensors) and §14 (randomness) were
-added from the spec and the project's random-number conventions alone (not from the C++):
+The layers of docs/realistic-world.md#wind (wind), docs/realistic-world.md#rotors-and-motors (actuators), docs/realistic-world.md#sensors (sensors) and docs/realistic-world.md#random-numbers (randomness) were
+added from the definitions in docs/ and the project's random-number conventions alone (not from the C++):
 Philox4x32-10 (checked against Random123's known-answer vectors), key = the 64-bit seed
 (low word first), counter = (k low, k high, stream id, 0), uniforms (r + 0.5)·2^-32,
 Box–Muller n0..n3 from (u0, u1) and (u2, u3); streams 1-3 turbulence u, v, w, 4-7 sensor
@@ -28,7 +28,7 @@ Turbulence: x_0 / xi_0 drawn from the stationary law at k = 0, then the exact
 discretization at Ts with counter k; h_ft = max(altitude/0.3048, 10); V = airspeed or
 max(|mean| (3-D), 1); heading = given or atan2(mean_y, mean_x) (0 without a horizontal
 mean).  w_k (mean + gusts at t_k + turbulence k) is held over the sample.  Rotors: the
-allocation of U_k (clip | px4 sequential desaturation as the spec's pseudo-code), the
+allocation of U_k (clip | px4 sequential desaturation as the documented pseudo-code), the
 motor lag on omega before each RK4 substep, U_act = B k_eta omega^2 held over it, omega
 starting at the first sample's allocated thrusts; the logged f1..f4 / u*_act are the actual
 values at t_k (before that sample's substeps).  Sensors: Y_k = X_j + b + sigma n_j with
@@ -39,7 +39,7 @@ selftest_layers.py checks these pieces on their own.
 Usage as a script:
     python3 spec_reference.py SCENARIO.yaml [--csv OUT.csv] [--summary OUT.json]
 
-Section numbers (§N) refer to SPEC.md.
+Section references point into docs/.
 """
 import json
 import math
@@ -267,7 +267,7 @@ def parse_yaml(text):
 
 
 # ----------------------------------------------------------------------------------------
-# Scenario resolution (SPEC §9 defaults)
+# Scenario resolution (docs/scenario-reference.md defaults)
 # ----------------------------------------------------------------------------------------
 
 def vec6(v, default):
@@ -288,7 +288,7 @@ def _get(d, key, default):
 
 
 class Scenario:
-    """Scenario with every value resolved (SPEC §9)."""
+    """Scenario with every value resolved (docs/scenario-reference.md)."""
 
     def __init__(self, d):
         d = d or {}
@@ -376,7 +376,7 @@ class Scenario:
         self.lambda1_min = vec6(_get(c, 'lambda1_min', None), 0.01)
         self.eta = vec6(_get(c, 'eta', None), 0.1)
         self.switching_form = _get(c, 'switching_form', 'integral')
-        # §4.7: the adaptations of the integral gain L (astsmc only)
+        # docs/controller.md#adaptive-integral-gain: the adaptations of the integral gain L (astsmc only)
         dl = _get(c, 'dual_layer', {})
         self.dl_a0 = vec6(_get(dl, 'a0', None), 2.0)
         self.dl_l_init = vec6(_get(dl, 'l_init', None), [1, 1, 1, 20, 20, 20])
@@ -395,7 +395,7 @@ class Scenario:
         self.br_l_floor = vec6(_get(br, 'l_floor', None), [1, 1, 1, 20, 20, 20])
         self.br_k_reach = vec6(_get(br, 'k_reach', None), [10, 10, 10, 200, 200, 200])
         self.br_l_max = vec6(_get(br, 'l_max', None), [20, 20, 20, 400, 400, 400])
-        # §4.8
+        # docs/controller.md#anti-windup
         self.anti_windup = _get(c, 'anti_windup', 'none')
         self.st_lambda1 = vec6(_get(c, 'lambda1', None), [2, 2, 2, 10, 10, 10])
         self.st_lambda2 = vec6(_get(c, 'lambda2', None), [1, 1, 1, 20, 20, 20])
@@ -427,7 +427,7 @@ class Scenario:
 
 
     def _layers(self, d):
-        """SPEC §6.1 wind, §12 actuators, §13 sensors, §14 seed (defaults as shown there)."""
+        """docs/realistic-world.md#wind wind, docs/realistic-world.md#rotors-and-motors actuators, docs/realistic-world.md#sensors sensors, docs/realistic-world.md#random-numbers seed (defaults as shown there)."""
         self.seed = int(_get(d, 'seed', 1))
         if not 0 <= self.seed < 2 ** 64:
             raise ValueError('seed: %r' % self.seed)
@@ -471,7 +471,7 @@ class Scenario:
             raise ValueError('actuators.allocation: %r' % self.allocation)
         if self.act_model == 'rotors' and self.coupling != 'attitude':
             raise ValueError('actuators.model rotors needs vehicle.coupling attitude')
-        # §12.1 faults: (type, fields, t_start, t_end) with t_end inf = never
+        # docs/realistic-world.md#faults faults: (type, fields, t_start, t_end) with t_end inf = never
         self.faults = []
         for fl in _get(d, 'faults', []) or []:
             te = fl.get('t_end')
@@ -495,7 +495,7 @@ class Scenario:
                              float(_get(cd, 'rate', rate)), float(_get(cd, 'delay', delay)))
 
 
-# SPEC §13 channel defaults: (std, bias, rate Hz, delay s)
+# docs/realistic-world.md#sensors channel defaults: (std, bias, rate Hz, delay s)
 SENSOR_DEFAULTS = {'position': (0.001, 0.0, 200.0, 0.005),
                    'velocity': (0.01, 0.0, 200.0, 0.005),
                    'attitude': (0.0035, 0.0, 200.0, 0.005),
@@ -508,7 +508,7 @@ def load_scenario(path):
 
 
 # ----------------------------------------------------------------------------------------
-# Helpers (§1)
+# Helpers (docs/conventions.md)
 # ----------------------------------------------------------------------------------------
 
 def sign(v):
@@ -525,7 +525,7 @@ def sig(v, a):
 
 
 # ----------------------------------------------------------------------------------------
-# Reference trajectories (§3): returns (Pd, dPd, ddPd, psi, dpsi, ddpsi)
+# Reference trajectories (docs/scenario-reference.md#trajectories): returns (Pd, dPd, ddPd, psi, dpsi, ddpsi)
 # ----------------------------------------------------------------------------------------
 
 def make_reference(sc):
@@ -571,7 +571,7 @@ def make_reference(sc):
 
 
 # ----------------------------------------------------------------------------------------
-# Disturbance (§6) and plant (§2)
+# Disturbance (docs/model.md#disturbances) and plant (docs/model.md#equations-of-motion)
 # ----------------------------------------------------------------------------------------
 
 def make_disturbance(sc):
@@ -592,7 +592,7 @@ def make_disturbance(sc):
 
 
 # ----------------------------------------------------------------------------------------
-# Randomness (§14): Philox4x32-10 (Random123), the project's Box–Muller
+# Randomness (docs/realistic-world.md#random-numbers): Philox4x32-10 (Random123), the project's Box–Muller
 # ----------------------------------------------------------------------------------------
 
 _PH_M0, _PH_M1 = 0xD2511F53, 0xCD9E8D57
@@ -639,7 +639,7 @@ def normals(seed, k, stream):
 
 
 # ----------------------------------------------------------------------------------------
-# Wind (§6.1): mean + 1-cosine gusts + Dryden turbulence, w_k at t_k
+# Wind (docs/realistic-world.md#wind): mean + 1-cosine gusts + Dryden turbulence, w_k at t_k
 # ----------------------------------------------------------------------------------------
 
 def gust_shape(tau, rise, hold, fall):
@@ -670,7 +670,7 @@ def _series_tail(x, n0):
 
 
 def dryden_qd_brackets(y):
-    """The brackets of the closed-form Q_d (§6.1), y = beta*Ts, x = 2y:
+    """The brackets of the closed-form Q_d (docs/realistic-world.md#wind), y = beta*Ts, x = 2y:
     b1 = 1 - e^(-x)(1 + x + x^2/2) = e^(-x) sum_{n>=3} x^n/n!   (the series for x < 1:
          no cancellation; Q11 = b1/(4 beta^3) is ~ (2/3) y^3 / beta^3 at 1 ms)
     b2 = 1 - e^(-x)(1 - x + x^2/2) = -expm1(-x) + e^(-x)(x - x^2/2)   (leading term 2x; the
@@ -686,7 +686,7 @@ def dryden_qd_brackets(y):
 
 
 class Dryden:
-    """MIL-F-8785C low-altitude Dryden, exact discretization at Ts (§6.1), streams 1-3."""
+    """MIL-F-8785C low-altitude Dryden, exact discretization at Ts (docs/realistic-world.md#wind), streams 1-3."""
 
     def __init__(self, sc):
         Ts = sc.Ts
@@ -794,7 +794,7 @@ class Wind:
 
 
 # ----------------------------------------------------------------------------------------
-# Actuators (§12): allocation (clip | px4 sequential desaturation) and motor lag
+# Actuators (docs/realistic-world.md#rotors-and-motors): allocation (clip | px4 sequential desaturation) and motor lag
 # ----------------------------------------------------------------------------------------
 
 class Rotors:
@@ -889,7 +889,7 @@ class Rotors:
 
     def substep(self, fcmd, h, eff=(1.0, 1.0, 1.0, 1.0)):
         """Advance the motors over a substep of length h; returns U_act for it (a rotor
-        fault of §12.1 scales the delivered thrust by its effectiveness)."""
+        fault of docs/realistic-world.md#faults scales the delivered thrust by its effectiveness)."""
         wc = [math.sqrt(v / self.k_eta) for v in fcmd]
         if self.tau > 0:
             e = math.exp(-h / self.tau)
@@ -900,14 +900,14 @@ class Rotors:
 
 
 # ----------------------------------------------------------------------------------------
-# Sensors (§13)
+# Sensors (docs/realistic-world.md#sensors)
 # ----------------------------------------------------------------------------------------
 
 SENSOR_SLICES = {'position': 0, 'attitude': 3, 'velocity': 6, 'rates': 9}
 
 
 def sensor_index(k, ns, nd):
-    """Index j of the measurement the controller sees at sample k (§13)."""
+    """Index j of the measurement the controller sees at sample k (docs/realistic-world.md#sensors)."""
     return ns * (max(k - nd, 0) // ns)
 
 
@@ -964,7 +964,7 @@ def make_plant(sc, variant=0):
         else:
             ux, uy, uz = upos
         if w is not None:
-            # SPEC §6.1: drag on the air-relative velocity, m v' = -k_f (v - w) + u + m d
+            # docs/realistic-world.md#wind: drag on the air-relative velocity, m v' = -k_f (v - w) + u + m d
             return (vx, vy, vz, p, q, r,
                     -kf * (vx - w[0]) / m + ux / m + d[0],
                     -kf * (vy - w[1]) / m + uy / m + d[1],
@@ -1000,7 +1000,7 @@ def make_plant(sc, variant=0):
 
 
 # ----------------------------------------------------------------------------------------
-# Simulation (§4, §5)
+# Simulation (docs/controller.md, docs/model.md#discrete-time-execution)
 # ----------------------------------------------------------------------------------------
 
 COLUMNS = (['t', 'x', 'y', 'z', 'phi', 'theta', 'psi', 'vx', 'vy', 'vz',
@@ -1020,7 +1020,7 @@ SENSOR_COLUMNS = ['y_' + n for n in STATE_NAMES]
 
 
 def columns_for(sc):
-    """Logged columns: §7's, the raw-command extras, then those of the layers that are on."""
+    """Logged columns: docs/metrics.md#outputs-of-a-run's, the raw-command extras, then those of the layers that are on."""
     cols = list(COLUMNS)
     if sc.has_wind:
         cols += WIND_COLUMNS
@@ -1044,7 +1044,7 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
     (1 + noise*c), c cycling through -1, 0, 1 (noise_pattern 0) or through -1, -0.5,
     0, 0.5, 1 in another order (noise_pattern 1): a deterministic rounding-level
     perturbation (noise ~1e-13) used to tell rounding sensitivity from real differences.
-    check_final: also apply the divergence test to X_N against P_d(t_N) (the spec is
+    check_final: also apply the divergence test to X_N against P_d(t_N) (the docs are
     silent; the C++ does it, docs/decisions.md #1; adopted after the first comparison)."""
     Ts = sc.Ts
     # round half away from zero (C round(); Python's round() would round half to even)
@@ -1077,7 +1077,7 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
     shtessel = sc.adaptation == 'shtessel'
     has_s = ctype in ('astsmc', 'stsmc', 'smc')
     has_lam = ctype in ('astsmc', 'stsmc')
-    # §4.7: dual_layer / barrier adapt one gain L per axis, lambda1 = a0 sqrt(L), lambda2 = L
+    # docs/controller.md#adaptive-integral-gain: dual_layer / barrier adapt one gain L per axis, lambda1 = a0 sqrt(L), lambda2 = L
     adapt = sc.adaptation if ctype == 'astsmc' else None
     dual = adapt == 'dual_layer'
     barrier = adapt == 'barrier'
@@ -1091,7 +1091,7 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
         lam1 = [a0[i] * math.sqrt(Lst[i]) for i in range(6)]
     freeze_on = sc.anti_windup == 'freeze'
     n_limited = 0
-    # §12.1 faults
+    # docs/realistic-world.md#faults faults
     faults = sc.faults
     fault_on = [None] * len(faults)    # t_k it became active
     fault_off = [None] * len(faults)   # t_k it became inactive (after being active)
@@ -1136,7 +1136,7 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
         # the layers of step 1: w_k, Y_k (the controller's steps 2-4 use Y_k)
         w = wind.at_sample(t) if wind is not None else None
         Y = sensors.measure(k, X) if sensors is not None else X
-        # §12.1: which faults are active at t_k
+        # docs/realistic-world.md#faults: which faults are active at t_k
         eff = [1.0] * 4
         scale = None
         drop = set()
@@ -1184,7 +1184,7 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
         def sw(i):
             si = s[i]
             if dual or barrier:
-                # §4.7: L_k (barrier: from s_k once entered), lambda1 = a0 sqrt(L_k)
+                # docs/controller.md#adaptive-integral-gain: L_k (barrier: from s_k once entered), lambda1 = a0 sqrt(L_k)
                 if barrier and not reaching[i]:
                     wdt = sc.br_width[i]
                     if abs(si) < wdt:
@@ -1273,14 +1273,14 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
         if not all(isfinite(v) for v in U):
             status, div_t, div_reason = 'diverged', t, 'non-finite input'
             break
-        # 4b. allocation (§12): rotor thrust commands; actual thrusts at t_k
+        # 4b. allocation (docs/realistic-world.md#rotors-and-motors): rotor thrust commands; actual thrusts at t_k
         if rotors is not None:
             if rotors.saturated(U):
                 n_sat += 1
                 rot_sat = True
             fcmd = rotors.allocate(U)
             falloc = fcmd
-            if scale is not None:   # §12.1 thrust_limit: the motors' ceiling after the allocation
+            if scale is not None:   # docs/realistic-world.md#faults thrust_limit: the motors' ceiling after the allocation
                 fcmd = [min(v, scale * rotors.fmax) for v in fcmd]
             if k == 0:
                 rotors.start(fcmd)
@@ -1321,7 +1321,7 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
             else:
                 X = [X[i] * (1.0 + noise * 0.5 * ((7 * k + 3 * i) % 5 - 2))
                      for i in range(12)]
-        # 7. controller state updates (forward Euler); §4.8: a saturated sample
+        # 7. controller state updates (forward Euler); docs/controller.md#anti-windup: a saturated sample
         limited = sum(events.values()) > ev_before or rot_sat
         if limited:
             n_limited += 1
@@ -1398,7 +1398,7 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
     res.samples = N
     res.samples_run = len(ep_norm)
     res.final_state = X
-    # metrics (§7)
+    # metrics (docs/metrics.md#outputs-of-a-run)
     band = sc.settle_band
     n = len(ep_norm)
 
@@ -1445,7 +1445,7 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
     res.faults = [{'type': fl['type'], 'active_from': fault_on[i], 'active_until': fault_off[i]}
                   for i, fl in enumerate(faults)]
     if ctype == 'astsmc' and (dual or barrier):
-        # §4.7 final gains: a0 sqrt(L_N), L_N; an entered barrier axis: those of sample N-1
+        # docs/controller.md#adaptive-integral-gain final gains: a0 sqrt(L_N), L_N; an entered barrier axis: those of sample N-1
         l1f, l2f = [], []
         for i in range(6):
             if barrier and not reaching[i] and n:

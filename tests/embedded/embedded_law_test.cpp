@@ -1,4 +1,4 @@
-// The embeddable law (SPEC §19): the host adapter is the law, the double instantiation is
+// The embeddable law (docs/embedded.md): the host adapter is the law, the double instantiation is
 // the simulator's, the float one tracks it in closed loop, corner cases stay finite.
 #include <gtest/gtest.h>
 
@@ -22,7 +22,7 @@ namespace {
 
 namespace em = quadtwist::embedded;
 
-// Fixed-size, heap-free, copyable state (SPEC §19).
+// Fixed-size, heap-free, copyable state (docs/embedded.md).
 static_assert(std::is_trivially_copyable_v<em::Cascade<float>>);
 static_assert(std::is_trivially_destructible_v<em::Cascade<float>>);
 static_assert(std::is_nothrow_invocable_v<decltype(&em::Cascade<float>::advance),
@@ -169,8 +169,9 @@ TEST(EmbeddedLaw, FloatSigSpecialCases) {
   EXPECT_EQ(em::alpha2_of(0.5f), 2.0f / 3.0f);
 }
 
-// Closed loop on the host: the SPEC §5 loop of an ideal-sensor, ideal-actuator scenario with
-// any law. `step(t, x, r)` computes and advances the law and returns U_k.
+// Closed loop on the host: the docs/model.md#discrete-time-execution loop of an ideal-sensor,
+// ideal-actuator scenario with any law. `step(t, x, r)` computes and advances the law and returns
+// U_k.
 template <class Step>
 std::vector<Vec12> closed_loop(const Scenario& sc, Step&& step) {
   const DisturbanceModel dist(sc.disturbance);

@@ -1,4 +1,4 @@
-// libFuzzer harness: campaign YAML text → parse_campaign (SPEC §15). Bad input must throw
+// libFuzzer harness: campaign YAML text → parse_campaign (docs/campaigns.md). Bad input must throw
 // InputError; any other exception escapes and crashes the harness (a bug). Every flight's
 // drawn scenario is validated too when the campaign is small (≤ 16 flights × controllers),
 // so the draws and the validation of drawn values are fuzzed without the run time of a

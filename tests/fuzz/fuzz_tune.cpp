@@ -1,4 +1,4 @@
-// libFuzzer harness: tuning YAML text → parse_tuning (SPEC §16). Bad input must throw
+// libFuzzer harness: tuning YAML text → parse_tuning (docs/tuning.md). Bad input must throw
 // InputError; any other exception escapes and crashes the harness (a bug). Parsing a tuning
 // file validates every drawn flight of its evaluation and validation sets, which takes a
 // time linear in `flights` by design; inputs asking for more than 16 flights anywhere are

@@ -1,7 +1,8 @@
-// Validation of the realistic-world keys `seed`, `wind`, `actuators`, `sensors` (SPEC §6.1,
-// §12, §13, §14; exit code 2 of SPEC §7): every bad input throws InputError naming the key,
-// and `quadtwist run` exits 2 with one line naming the file and the key, writing nothing.
-// Also: the accepted boundary values, and `show paper-realistic` round-tripping.
+// Validation of the realistic-world keys `seed`, `wind`, `actuators`, `sensors`
+// (docs/realistic-world.md#wind, §12, §13, §14; exit code 2 of docs/metrics.md#outputs-of-a-run):
+// every bad input throws InputError naming the key, and `quadtwist run` exits 2 with one line
+// naming the file and the key, writing nothing. Also: the accepted boundary values, and `show
+// paper-realistic` round-tripping.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -30,7 +31,7 @@ void PrintTo(const LayerBadCase& c, std::ostream* os) { *os << c.name << ": " <<
 
 // clang-format off
 const LayerBadCase kLayerBadCases[] = {
-    // seed: an unsigned 64-bit integer (SPEC §14).
+    // seed: an unsigned 64-bit integer (docs/realistic-world.md#random-numbers).
     {"SeedNegative", "seed: -1\n", "seed", "non-negative integer"},
     {"SeedFraction", "seed: 1.5\n", "seed", "non-negative integer"},
     {"SeedWord", "seed: abc\n", "seed", "non-negative integer"},
@@ -174,8 +175,9 @@ TEST(LayersValidation, SeedBoundariesAreAccepted) {
   EXPECT_EQ(parse_scenario(to_yaml(big), "again.yaml").seed, big.seed);
 }
 
-// SPEC §7: summary.json holds the fully resolved scenario, so a run can be repeated from it;
-// SPEC §14: the seed is any unsigned 64-bit integer. Seeds ≥ 2^63 must not turn into doubles.
+// docs/metrics.md#outputs-of-a-run: summary.json holds the fully resolved scenario, so a run can be
+// repeated from it; docs/realistic-world.md#random-numbers: the seed is any unsigned 64-bit
+// integer. Seeds ≥ 2^63 must not turn into doubles.
 TEST(LayersValidation, SummaryJsonKeepsEveryBitOfTheSeed) {
   // Regression: yaml_to_json once read integers with std::stoll only, so a seed ≥ 2^63 fell
   // through to std::stod (summary.json printed 9.223372036854776e+18).

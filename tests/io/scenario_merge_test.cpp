@@ -1,6 +1,6 @@
-// Scenario defaults and merging (SPEC §9): `{}` is the `paper` preset, maps merge key by key,
-// lists and scalars replace, a new reference/yaw type starts from that type's defaults,
-// controller keys of another type are accepted, rot_drag follows drag, controller.model
+// Scenario defaults and merging (docs/scenario-reference.md): `{}` is the `paper` preset, maps
+// merge key by key, lists and scalars replace, a new reference/yaw type starts from that type's
+// defaults, controller keys of another type are accepted, rot_drag follows drag, controller.model
 // defaults to the vehicle and the default thrust floor is 0.1·m·g of the nominal model.
 #include <gtest/gtest.h>
 
@@ -23,7 +23,8 @@ Vec6 v6(double a, double b, double c, double d, double e, double f) {
   return (Vec6() << a, b, c, d, e, f).finished();
 }
 
-// Every value of the SPEC §9 listing of the `paper` preset, and the §4.3–4.6 defaults.
+// Every value of the docs/scenario-reference.md listing of the `paper` preset, and the §4.3–4.6
+// defaults.
 void expect_paper_values(const Scenario& sc) {
   EXPECT_EQ(sc.duration, 20.0);
   EXPECT_EQ(sc.sample_time, 0.001);
@@ -354,8 +355,9 @@ TEST(ScenarioMerge, PresetListIsComplete) {
   for (const Preset& p : presets()) EXPECT_FALSE(p.description.empty()) << p.name;
 }
 
-// SPEC §17: paper-wind is paper-deadband plus wind, drag the controller does not know and a
-// seed; paper-realistic adds the rotors and the noisy sensors with the defaults of §12–§13.
+// docs/scenario-reference.md#presets: paper-wind is paper-deadband plus wind, drag the controller
+// does not know and a seed; paper-realistic adds the rotors and the noisy sensors with the defaults
+// of §12–§13.
 TEST(ScenarioMerge, RealisticPresetsAreTheSpecs) {
   const Scenario w = load_scenario("paper-wind").scenario;
   EXPECT_EQ(w.controller.adaptation, Adaptation::kShtessel);
@@ -395,7 +397,8 @@ TEST(ScenarioMerge, RealisticPresetsAreTheSpecs) {
 namespace quadtwist {
 namespace {
 
-// A default-constructed Scenario is the `paper` preset (SPEC §9), disturbance included.
+// A default-constructed Scenario is the `paper` preset (docs/scenario-reference.md), disturbance
+// included.
 TEST(ScenarioDefaults, DefaultStructIsThePaperPreset) {
   Scenario preset = load_scenario("paper").scenario;
   preset.name.clear();

@@ -1,7 +1,7 @@
-// Scenario validation (SPEC §7 exit code 2, §9 "unknown keys are an error"): every rule is
-// checked twice, in the library (parse_scenario throws InputError naming file, key and
-// reason) and through the CLI (`quadtwist run FILE --out DIR` exits 2, prints exactly one
-// line on stderr naming the file, the key and the reason, and writes nothing into DIR).
+// Scenario validation (docs/metrics.md#outputs-of-a-run exit code 2, §9 "unknown keys are an
+// error"): every rule is checked twice, in the library (parse_scenario throws InputError naming
+// file, key and reason) and through the CLI (`quadtwist run FILE --out DIR` exits 2, prints exactly
+// one line on stderr naming the file, the key and the reason, and writes nothing into DIR).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -187,7 +187,7 @@ const BadCase kBadCases[] = {
     {"SettleBandNegative", "metrics: {settle_band: -0.05}\n", "metrics.settle_band", "positive"},
     {"SteadyAfterNegative", "metrics: {steady_after: -1}\n", "metrics.steady_after",
      "non-negative"},
-    // N = round(duration / Ts) must be at least 1 (SPEC §5).
+    // N = round(duration / Ts) must be at least 1 (docs/model.md#discrete-time-execution).
     {"DurationGivesZeroSamples", "duration: 0.0004\n", "duration", "no sample"},
     {"SampleTimeGivesZeroSamples", "duration: 1\nsample_time: 3\n", "duration", "no sample"},
 };
@@ -324,7 +324,8 @@ TEST(ScenarioValidation, BoundaryValuesAreAccepted) {
   EXPECT_EQ(e.controller.thrust_floor, 0.5);
 }
 
-// Theory conditions (SPEC §8) are checked by `check`, not enforced by `run`.
+// Theory conditions (docs/controller.md#theory-checks) are checked by `check`, not enforced by
+// `run`.
 TEST(ScenarioValidation, TheoryOnlyConditionsAreNotInputErrors) {
   EXPECT_NO_THROW((void)parse_scenario("controller: {epsilon: 3}\n", "eps.yaml"));
   EXPECT_NO_THROW((void)parse_scenario("controller: {beta1: 0, omega1: 0, chi: 0}\n", "z.yaml"));
@@ -436,8 +437,8 @@ TEST(ScenarioValidation, SetCausingCrossKeyErrorNamesSet) {
 // output) is rejected and blamed on the file:
 //   quadtwist show paper > s.yaml; quadtwist run s.yaml --set reference.yaw.type=sine
 //   error: s.yaml: reference.yaw.value: unknown key for yaw type sine
-// s.yaml is valid. SPEC §9: changing the type starts from that type's defaults, so the
-// override should either work (the old type's keys dropped) or at least name --set.
+// s.yaml is valid. docs/scenario-reference.md: changing the type starts from that type's defaults,
+// so the override should either work (the old type's keys dropped) or at least name --set.
 TEST(ScenarioValidation, SetChangingTypeOverResolvedFile) {
   const std::string file = to_yaml(load_scenario("paper").scenario);
   for (const std::string set : {"reference.type=lemniscate", "reference.yaw.type=sine"}) {
@@ -459,9 +460,9 @@ TEST(ScenarioValidation, ControllerOptionErrorNamesControllerOption) {
   EXPECT_TRUE(contains(r.err, "--controller")) << r.err;
 }
 
-// SPEC §9 says unknown keys are never ignored; a repeated key is an error (it used to be ignored):
-// "duration: 5\nduration: 6\n" runs with duration 5. The spec does not say what a duplicate
-// key means (YAML 1.2 forbids them), so this is reported as an ambiguity.
+// docs/scenario-reference.md says unknown keys are never ignored; a repeated key is an error (it
+// used to be ignored): "duration: 5\nduration: 6\n" runs with duration 5. The spec does not say
+// what a duplicate key means (YAML 1.2 forbids them), so this is reported as an ambiguity.
 TEST(ScenarioValidation, DuplicateKeyIsAnError) {
   EXPECT_THROW((void)parse_scenario("duration: 5\nduration: 6\n", "dup.yaml"), InputError);
 }

@@ -1,7 +1,7 @@
-// The schema of the scenario keys (quadtwist/io/schema.hpp; SPEC §9) against the parser and
-// the printer: every key the printer writes is in the table and every key in the table is
-// written and accepted; each declared range is enforced at its ends; the declared defaults
-// are the parsed ones; --set of an unknown key suggests the nearest; the key table of
+// The schema of the scenario keys (quadtwist/io/schema.hpp; docs/scenario-reference.md) against the
+// parser and the printer: every key the printer writes is in the table and every key in the table
+// is written and accepted; each declared range is enforced at its ends; the declared defaults are
+// the parsed ones; --set of an unknown key suggests the nearest; the key table of
 // docs/scenario-reference.md is the one `quadtwist show --keys --format md` prints.
 #include "quadtwist/io/schema.hpp"
 

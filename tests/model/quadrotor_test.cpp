@@ -207,7 +207,7 @@ TEST(Quadrotor, AdditiveDisturbanceEntersEachAxis) {
   }
 }
 
-// thrust_projection is R(ψ, θ, φ) · (0, 0, u1) with R = Rz(ψ) Ry(θ) Rx(φ) (SPEC §1–2).
+// thrust_projection is R(ψ, θ, φ) · (0, 0, u1) with R = Rz(ψ) Ry(θ) Rx(φ) (docs/conventions.md–2).
 TEST(Quadrotor, ThrustProjectionIsBodyZAxisOfZyxRotation) {
   const double angles[][3] = {
       {0.0, 0.0, 0.0}, {0.3, -0.2, 1.1}, {-1.0, 0.7, -2.5}, {0.1, 1.4, 3.0}};

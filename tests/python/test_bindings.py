@@ -1,4 +1,4 @@
-"""Tests of the Python module `quadtwist` (SPEC §18), run by CTest as python.bindings.
+"""Tests of the Python module `quadtwist` (docs/python.md), run by CTest as python.bindings.
 
 Environment (CTest sets it): PYTHONPATH holding the built module, QUADTWIST_CLI the
 `quadtwist` binary, QUADTWIST_SOURCE_DIR the source tree.
@@ -388,7 +388,7 @@ def test_example_script_runs(tmp_path):
         assert "matplotlib is not installed" in p.stdout
 
 
-# --- campaign() (SPEC §15 from Python) -------------------------------------------------------
+# --- campaign() (docs/campaigns.md from Python) -------------------------------------------------------
 
 SMOKE = {"campaign": {
     "base": "paper-wind", "flights": 5, "seed": 3, "controllers": ["astsmc", "pid"],

@@ -1,7 +1,7 @@
-// Counter-based random numbers (SPEC §14): Philox4x32-10 known answers, the key/counter
-// convention, the (0, 1) uniforms, the Box–Muller normals, their statistics, the
-// independence of the streams, and a golden table pinning the first numbers of every
-// stream id.
+// Counter-based random numbers (docs/realistic-world.md#random-numbers): Philox4x32-10 known
+// answers, the key/counter convention, the (0, 1) uniforms, the Box–Muller normals, their
+// statistics, the independence of the streams, and a golden table pinning the first numbers of
+// every stream id.
 #include "quadtwist/random/streams.hpp"
 
 #include <Random123/philox.h>
@@ -274,9 +274,9 @@ TEST(Normals, StreamsOutputsCountersAndSeedsAreUncorrelated) {
   EXPECT_LT(std::abs(correlation(by_stream[1], seed2)), bound) << "seed 1 vs seed 2";
 }
 
-// Golden table (SPEC §14: "a golden test pins the first numbers of each stream"). Printed
-// once by DISABLED_PrintGoldenTable (--gtest_also_run_disabled_tests) and pasted here; the
-// 88 rows were cross-checked against an independent Python Philox + Box–Muller.
+// Golden table (docs/realistic-world.md#random-numbers: "a golden test pins the first numbers of
+// each stream"). Printed once by DISABLED_PrintGoldenTable (--gtest_also_run_disabled_tests) and
+// pasted here; the 88 rows were cross-checked against an independent Python Philox + Box–Muller.
 // The words are exact on every platform; the normals go through libm's log/cos/sin, so they
 // are compared to 1e-14 (any change of convention moves them by O(1)).
 struct Golden {

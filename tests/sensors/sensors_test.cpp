@@ -1,4 +1,4 @@
-// Sensors (SPEC §13): sample-and-hold and delay by the index formula
+// Sensors (docs/realistic-world.md#sensors): sample-and-hold and delay by the index formula
 // j = n_s·⌊max(k − n_d, 0)/n_s⌋, the channel → state mapping, white-noise and turn-on-bias
 // statistics, and the bias being drawn once per run.
 #include "quadtwist/sensors/sensors.hpp"
@@ -278,7 +278,8 @@ TEST(Sensors, NoisyMeanConvergesToTheBias) {
 }
 
 TEST(Sensors, TurningTheBiasOnDoesNotChangeTheNoiseNumbers) {
-  // Separate streams (SPEC §14): with a bias, Y − X − b is the same noise as without it.
+  // Separate streams (docs/realistic-world.md#random-numbers): with a bias, Y − X − b is the same
+  // noise as without it.
   SensorParams a;
   a.model = SensorModel::kNoisy;
   a.rates.bias = 0.0;  // the default rates channel has a bias

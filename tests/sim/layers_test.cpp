@@ -1,7 +1,9 @@
-// The realistic-world layers through the simulator (SPEC §5, §6.1, §12, §13, §14):
-// determinism, which columns a seed may change, independence of the noise sources, the
-// layers-off world being the paper's bit for bit, ideal-like rotors matching ideal
-// actuators, a replay of the step order from the logged rows, and the layer metrics.
+// The realistic-world layers through the simulator (docs/model.md#discrete-time-execution,
+// docs/realistic-world.md#wind, docs/realistic-world.md#rotors-and-motors,
+// docs/realistic-world.md#sensors, docs/realistic-world.md#random-numbers): determinism, which
+// columns a seed may change, independence of the noise sources, the layers-off world being the
+// paper's bit for bit, ideal-like rotors matching ideal actuators, a replay of the step order from
+// the logged rows, and the layer metrics.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -91,7 +93,7 @@ TEST(LayersOf, FlagsFollowTheScenario) {
   EXPECT_FALSE(wind.rotors_on || wind.sensors_on);
   const LayerRow all = layers_of(preset("paper-realistic", {}));
   EXPECT_TRUE(all.wind_on && all.rotors_on && all.sensors_on);
-  // Columns: base, then wind, rotors, measured (SPEC §7).
+  // Columns: base, then wind, rotors, measured (docs/metrics.md#outputs-of-a-run).
   const auto cols = timeseries_columns(all);
   const auto base = timeseries_columns();
   ASSERT_EQ(cols.size(), base.size() + 3 + 12 + 12);
@@ -317,9 +319,9 @@ TEST(LayersWiring, MeasuredColumnsAreTheSensorsOfTheTrueState) {
   }
 }
 
-// Replays SPEC §5 with the layers from the logged rows: allocate U_k, advance the motors on
-// each substep, integrate with U_act and w_k held; the next logged state must follow bit
-// for bit. (Two substeps, so the motors advance twice per sample.)
+// Replays docs/model.md#discrete-time-execution with the layers from the logged rows: allocate U_k,
+// advance the motors on each substep, integrate with U_act and w_k held; the next logged state must
+// follow bit for bit. (Two substeps, so the motors advance twice per sample.)
 TEST(LayersWiring, ReplayOfTheStepOrderReproducesTheNextState) {
   const Scenario sc = preset("paper-realistic", {"duration=1.5", "substeps=2"});
   const SimRun r = run(sc);

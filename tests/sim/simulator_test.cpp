@@ -11,7 +11,8 @@
 namespace quadtwist {
 namespace {
 
-// The `paper` preset of SPEC §9, built by hand from the struct defaults plus the disturbance.
+// The `paper` preset of docs/scenario-reference.md, built by hand from the struct defaults plus the
+// disturbance.
 Scenario paper() {
   Scenario sc;
   DisturbanceTerm d;
@@ -52,7 +53,7 @@ TEST(Simulator, HandBuiltPaperScenarioMatchesPreset) {
   EXPECT_EQ(loaded.duration, 20.0);
 }
 
-// SPEC §4.3: the `paper` preset diverges at t ≈ 15.4 s.
+// docs/controller.md#astsmc: the `paper` preset diverges at t ≈ 15.4 s.
 TEST(Simulator, PaperPresetDiverges) {
   const RunResult res = simulate(paper());
   EXPECT_EQ(res.status, RunStatus::kDiverged);
@@ -62,7 +63,7 @@ TEST(Simulator, PaperPresetDiverges) {
   EXPECT_GT(res.events.thrust_floor, 0);  // the floor saturates before divergence
 }
 
-// SPEC §4.3: with coupling none (paper-eq1) the same controller tracks.
+// docs/controller.md#astsmc: with coupling none (paper-eq1) the same controller tracks.
 TEST(Simulator, PaperEq1Tracks) {
   Scenario sc = paper();
   sc.coupling = Coupling::kNone;
@@ -73,11 +74,12 @@ TEST(Simulator, PaperEq1Tracks) {
   EXPECT_LE(*res.metrics.settling_time, 2.7);
   for (int i = 0; i < 3; ++i)
     EXPECT_LT(res.metrics.axes[static_cast<std::size_t>(i)].rmse_steady, 1e-3);
-  // Known defect (SPEC §4.3): with μ = 0, λ1 grows by ω1 √(γ1/2) per second.
+  // Known defect (docs/controller.md#astsmc): with μ = 0, λ1 grows by ω1 √(γ1/2) per second.
   EXPECT_NEAR(res.metrics.lambda1_final[0], 5.0 * 20.0, 0.5);
 }
 
-// SPEC §4.3: adaptation shtessel with μ = 0.05 (paper-deadband) stabilises the cascade.
+// docs/controller.md#astsmc: adaptation shtessel with μ = 0.05 (paper-deadband) stabilises the
+// cascade.
 TEST(Simulator, PaperDeadbandIsStable) {
   Scenario sc = paper();
   sc.controller.adaptation = Adaptation::kShtessel;
@@ -113,8 +115,8 @@ TEST(Simulator, PaperDeadbandIsStable) {
   EXPECT_NEAR(res.metrics.chattering[0], tv / sc.duration, 1e-9 * (1.0 + tv));
 }
 
-// SPEC §5 step order: row k at t_k = k·Ts holds X_k, the gains before the k-th update
-// (row 0: λ1_init), and X_{k+1} is RK4 over [t_k, t_k + Ts] with U_k held.
+// docs/model.md#discrete-time-execution step order: row k at t_k = k·Ts holds X_k, the gains before
+// the k-th update (row 0: λ1_init), and X_{k+1} is RK4 over [t_k, t_k + Ts] with U_k held.
 TEST(Simulator, StepOrderAndZeroOrderHold) {
   Scenario sc = paper();
   sc.duration = 0.5;

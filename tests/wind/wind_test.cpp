@@ -1,4 +1,4 @@
-// Wind (SPEC §6.1): the 1-cosine gust, the MIL-F-8785C Dryden scales, the exact
+// Wind (docs/realistic-world.md#wind): the 1-cosine gust, the MIL-F-8785C Dryden scales, the exact
 // discretization (Q_d), the statistics of the turbulence (variance, PSD, autocorrelation)
 // against the spec's oracles, the heading rotation, the wind field's sum, and the drag on
 // the air-relative velocity (m v̇ = −k_f (v − w) + u + m d).
@@ -266,7 +266,7 @@ double rho_v(double t, double tau) {
 
 // Relative standard deviation of the mean square of N samples at spacing ts of a Gaussian
 // process with autocorrelation ρ: √((2/N) Σ_l ρ(l ts)²). For ts ≪ τ it is √(2τ/T) (u) and
-// √(5τ/(4T)) (v, w), SPEC §6.1.
+// √(5τ/(4T)) (v, w), docs/realistic-world.md#wind.
 template <class Rho>
 double mean_square_scatter(Rho rho, double tau, double ts, double n) {
   double sum = 1.0;

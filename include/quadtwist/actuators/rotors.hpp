@@ -1,4 +1,5 @@
-// quadtwist — four rotors between the controller and the plant (SPEC §12).
+// quadtwist — four rotors between the controller and the plant
+// (docs/realistic-world.md#rotors-and-motors).
 //
 // Body frame x forward, y left, z up; spin signs σ = (+1, −1, +1, −1); c = c_τ.
 // X layout (1 front-left, 2 front-right, 3 rear-right, 4 rear-left), a = arm/√2:
@@ -61,9 +62,9 @@ class Mixer {
   Vec4 vt_, vr_, vp_, vy_;
 };
 
-/// `gain(f, v)` of PX4's desaturation (SPEC §12): over rotors with |v_i| ≥ 0.2·max|v|,
-/// k_i = (f_min − f_i)/v_i where f_i < f_min and (f_max − f_i)/v_i where f_i > f_max;
-/// returns min(0, min k) + max(0, max k).
+/// `gain(f, v)` of PX4's desaturation (docs/realistic-world.md#rotors-and-motors): over rotors with
+/// |v_i| ≥ 0.2·max|v|, k_i = (f_min − f_i)/v_i where f_i < f_min and (f_max − f_i)/v_i where f_i >
+/// f_max; returns min(0, min k) + max(0, max k).
 [[nodiscard]] double desaturation_gain(const Vec4& f, const Vec4& v, double f_min,
                                        double f_max) noexcept;
 
@@ -75,7 +76,7 @@ void desaturate(Vec4& f, const Vec4& v, double f_min, double f_max, bool reduce_
 [[nodiscard]] Vec4 allocate_clip(const Mixer& b, const Vec4& u, double f_min,
                                  double f_max) noexcept;
 
-/// PX4 sequential desaturation, airmode off (SPEC §12):
+/// PX4 sequential desaturation, airmode off (docs/realistic-world.md#rotors-and-motors):
 ///   f = B⁻¹(u1, u2, u3, 0); desat(f, v_T, reduce_only); desat(f, v_R); desat(f, v_P);
 ///   f += v_Y u4; desat(f, v_Y) with f_max raised by 0.15 (f_max − f_min);
 ///   desat(f, v_T, reduce_only); clip.
@@ -92,8 +93,8 @@ struct Allocation {
 class Rotors {
  public:
   explicit Rotors(const ActuatorParams& p) noexcept;
-  /// Step 4b of SPEC §5: allocate U_k, set the speed commands. On the first call the rotor
-  /// speeds start at the commanded ones (no spin-up transient).
+  /// Step 4b of docs/model.md#discrete-time-execution: allocate U_k, set the speed commands. On the
+  /// first call the rotor speeds start at the commanded ones (no spin-up transient).
   const Allocation& command(const Vec4& u) noexcept;
   /// Actual rotor thrusts k_η ω² now, and the wrench B k_η ω² they give.
   [[nodiscard]] const Vec4& thrust() const noexcept { return f_act_; }

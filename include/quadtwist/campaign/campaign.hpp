@@ -1,5 +1,5 @@
-// quadtwist — Monte Carlo campaigns (SPEC §15): the campaign file, the draws of each flight,
-// the flight's scenario, and the statistics of the outcome. The runner (threads, MPI,
+// quadtwist — Monte Carlo campaigns (docs/campaigns.md): the campaign file, the draws of each
+// flight, the flight's scenario, and the statistics of the outcome. The runner (threads, MPI,
 // resume, outputs) is in app/campaign.cpp; everything here is deterministic and pure.
 //
 // Draws. Flight i's value of a varied key (element j of a vector key, j = 0 for a scalar)
@@ -69,7 +69,7 @@ struct Campaign {
   std::string manifest;
 };
 
-/// Reads and validates a campaign file (SPEC §15). `sets` apply to the base scenario.
+/// Reads and validates a campaign file (docs/campaigns.md). `sets` apply to the base scenario.
 /// Every flight's scenario is validated too, before any flight starts. Throws InputError.
 [[nodiscard]] Campaign load_campaign(const std::string& path, const std::vector<std::string>& sets);
 

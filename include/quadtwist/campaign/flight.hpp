@@ -1,4 +1,4 @@
-// quadtwist — one flight of a campaign (SPEC §15): fly flight i's drawn scenario with one
+// quadtwist — one flight of a campaign (docs/campaigns.md): fly flight i's drawn scenario with one
 // controller and keep what the outputs need. The record is the line format of the
 // append-only flights.partial.jsonl; what a flight returns has already been through that
 // text, so a resumed campaign and an uninterrupted one hold the same numbers.

@@ -1,15 +1,15 @@
-// quadtwist — from the position command to the attitude command (eq. 2; SPEC §4.2), and
-// the second-order command filter that differentiates φ_d, θ_d.
+// quadtwist — from the position command to the attitude command (eq. 2;
+// docs/controller.md#attitude-command), and the second-order command filter that differentiates
+// φ_d, θ_d.
 //
-//   u_z ← max(u_z, thrust_floor)                        [decision, SPEC §4.2]
-//   u1  = ‖u_p‖                                          (eq. 2, with the floored u_z)
-//   φ_d = asin( clamp((u_x sin ψ_d − u_y cos ψ_d)/u1, −1, 1) )
-//   θ_d = atan( (u_x cos ψ_d + u_y sin ψ_d) / u_z )
-//   optional |φ_d|, |θ_d| ≤ max_tilt
+//   u_z ← max(u_z, thrust_floor)                        [decision,
+//   docs/controller.md#attitude-command] u1  = ‖u_p‖                                          (eq.
+//   2, with the floored u_z) φ_d = asin( clamp((u_x sin ψ_d − u_y cos ψ_d)/u1, −1, 1) ) θ_d = atan(
+//   (u_x cos ψ_d + u_y sin ψ_d) / u_z ) optional |φ_d|, |θ_d| ≤ max_tilt
 // Command filter per channel, state (p, q):  Θ_d = p, Θ̇_d = q,
 //   Θ̈_d = ωn² (r − p) − 2 ζ ωn q,   p(0) = r(0), q(0) = 0.
 //
-// The law itself is the embeddable one (embedded/law.hpp, SPEC §19); this header adapts it
+// The law itself is the embeddable one (embedded/law.hpp, docs/embedded.md); this header adapts it
 // to the simulator's Eigen types.
 #pragma once
 
@@ -18,7 +18,8 @@
 
 namespace quadtwist {
 
-/// How often eq. (2) had to be guarded (SPEC §4.2 / §7): one count per sample and event.
+/// How often eq. (2) had to be guarded (docs/controller.md#attitude-command,
+/// docs/metrics.md#outputs-of-a-run): one count per sample and event.
 using EventCounts = embedded::EventCounts;
 
 struct AttitudeCommand {
@@ -37,7 +38,7 @@ struct AttitudeCommand {
 using CommandFilterParams = embedded::CommandFilterParams<double>;
 
 /// Two independent second-order filters (φ and θ channels), advanced by forward Euler
-/// (SPEC §5 step 7).
+/// (docs/model.md#discrete-time-execution step 7).
 class CommandFilter {
  public:
   explicit CommandFilter(const CommandFilterParams& p = {}) noexcept : f_(p) {}

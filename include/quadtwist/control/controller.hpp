@@ -1,4 +1,4 @@
-// quadtwist — the cascade controllers (SPEC §4).
+// quadtwist — the cascade controllers (docs/controller.md).
 //
 // Every controller is the paper's Fig. 2 cascade: a position law gives u_p = (u_x, u_y, u_z);
 // eq. (2) (attitude_command.hpp) turns it into u1 and the raw φ_d, θ_d; the command filter
@@ -20,9 +20,9 @@
 //   pid (§4.6):      v = −Kp e − Kd ė − Ki ∫e
 //
 // The step (`compute` then `advance`) is noexcept and allocation-free; states are updated
-// by forward Euler in `advance` (SPEC §5 step 7). The law has one source, the embeddable
-// quadtwist::embedded::Cascade (embedded/law.hpp, SPEC §19); the Controller made here adapts
-// it to the simulator's Eigen types.
+// by forward Euler in `advance` (docs/model.md#discrete-time-execution step 7). The law has one
+// source, the embeddable quadtwist::embedded::Cascade (embedded/law.hpp, docs/embedded.md); the
+// Controller made here adapts it to the simulator's Eigen types.
 #pragma once
 
 #include <memory>
@@ -69,7 +69,8 @@ struct BarrierParams {
 
 [[nodiscard]] std::string_view to_string(ControllerType t) noexcept;
 
-/// Every controller parameter (SPEC §9). Keys of another controller type are kept, unused.
+/// Every controller parameter (docs/scenario-reference.md). Keys of another controller type are
+/// kept, unused.
 struct ControllerParams {
   ControllerType type = ControllerType::kAstsmc;
   VehicleParams model;  ///< nominal parameters the controller believes (default = vehicle)
@@ -103,12 +104,15 @@ struct ControllerParams {
   Vec6 kd = (Vec6() << 4, 4, 4, 20, 20, 20).finished();
   // Attitude-command path (§4.2).
   CommandFilterParams command_filter;
-  double thrust_floor = 0.1 * 1.0 * 9.81;      ///< [N]: 0.1·m·g of the nominal model (SPEC §4.2)
+  double thrust_floor =
+      0.1 * 1.0 *
+      9.81;  ///< [N]: 0.1·m·g of the nominal model (docs/controller.md#attitude-command)
   double max_tilt = 0.0;                       ///< [rad]; 0 = none
   AntiWindup anti_windup = AntiWindup::kNone;  ///< every controller type
 };
 
-/// What a controller produces at sample k, with what the log needs (SPEC §7).
+/// What a controller produces at sample k, with what the log needs
+/// (docs/metrics.md#outputs-of-a-run).
 struct ControlOutput {
   PlantInput input;             ///< u1, (u2, u3, u4), floored (u_x, u_y, u_z)
   double phi_raw = 0.0;         ///< raw φ_d of eq. (2) [rad]
@@ -126,12 +130,13 @@ class Controller {
   virtual ~Controller() = default;
   /// Back to the initial state (integrals, z, λ1, filter, events).
   virtual void reset() noexcept = 0;
-  /// SPEC §5 steps 2–4 at sample time t with measured state x and reference r.
+  /// docs/model.md#discrete-time-execution steps 2–4 at sample time t with measured state x and
+  /// reference r.
   virtual void compute(double t, const Vec12& x, const ReferenceSample& r,
                        ControlOutput& out) noexcept = 0;
-  /// SPEC §5 step 7: forward-Euler update of every controller state with the values of
-  /// the last `compute`; `saturated`: the allocator could not deliver U_k (with anti-windup
-  /// freeze such a sample, or one whose eq. (2) guards engaged, holds the integrators).
+  /// docs/model.md#discrete-time-execution step 7: forward-Euler update of every controller state
+  /// with the values of the last `compute`; `saturated`: the allocator could not deliver U_k (with
+  /// anti-windup freeze such a sample, or one whose eq. (2) guards engaged, holds the integrators).
   virtual void advance(double ts, bool saturated) noexcept = 0;
   void advance(double ts) noexcept { advance(ts, false); }
   /// Whether the thrust floor, the asin clamp or max_tilt engaged in the last `compute`.
@@ -147,7 +152,7 @@ class Controller {
 /// Builds the controller of `p.type`. Parameters must be valid (io validates them).
 [[nodiscard]] std::unique_ptr<Controller> make_controller(const ControllerParams& p);
 
-/// The same parameters as the embeddable law takes them (SPEC §19, embedded/law.hpp).
+/// The same parameters as the embeddable law takes them (docs/embedded.md, embedded/law.hpp).
 [[nodiscard]] embedded::Params<double> to_embedded(const ControllerParams& p) noexcept;
 
 /// Surface acceleration A = β1 sig(e)^α1 + β2 sig(ė)^α2 + β3 e, α2 = 2α1/(1+α1) (eq. 9).

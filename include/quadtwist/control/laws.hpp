@@ -1,10 +1,10 @@
-// quadtwist — the per-axis control laws of the cascade (SPEC §4.1, §4.3–§4.6) on Eigen types.
+// quadtwist — the per-axis control laws of the cascade (docs/controller.md) on Eigen types.
 //
 // A law maps the axis error (e, ė) to an acceleration v (u_i = M_i (q̈_d,i + h_i + v_i),
 // see controller.hpp) and keeps its own state, advanced by forward Euler in `advance`
-// (SPEC §5 step 7). The law is embedded::AxisLaws (embedded/law.hpp, SPEC §19); these two
-// classes present its sliding-mode and PID faces with Vec6 accessors, for tests and tools.
-// Both are plain value types: no allocation, no exceptions.
+// (docs/model.md#discrete-time-execution step 7). The law is embedded::AxisLaws (embedded/law.hpp,
+// docs/embedded.md); these two classes present its sliding-mode and PID faces with Vec6 accessors,
+// for tests and tools. Both are plain value types: no allocation, no exceptions.
 #pragma once
 
 #include "quadtwist/control/controller.hpp"
@@ -19,7 +19,7 @@ namespace detail {
 }
 }  // namespace detail
 
-/// Sliding-mode family (SPEC §4.1, §4.3–§4.5): surface (eq. 8), switching law, adaptation.
+/// Sliding-mode family (docs/controller.md): surface (eq. 8), switching law, adaptation.
 /// `p.type` is astsmc, stsmc or smc.
 class SlidingLaw {
  public:
@@ -27,9 +27,10 @@ class SlidingLaw {
   void reset() noexcept { law_.reset(); }
   /// v_i = −A_i + u_sw,i / M_i at the current sample; caches A, s, λ2 for `advance`.
   double axis(int i, double e, double de) noexcept { return law_.axis(i, e, de); }
-  /// SPEC §5 step 7: I += Ts·A, z += −Ts·λ2·sign(s) (or w += Ts·sign(s)), λ1 += Ts·λ̇1
-  /// (or the L laws' updates); `freeze`: the anti-windup hold of a saturated sample
-  /// (docs/controller.md#anti-windup) — z and the adaptation states stay, I advances.
+  /// docs/model.md#discrete-time-execution step 7: I += Ts·A, z += −Ts·λ2·sign(s) (or w +=
+  /// Ts·sign(s)), λ1 += Ts·λ̇1 (or the L laws' updates); `freeze`: the anti-windup hold of a
+  /// saturated sample (docs/controller.md#anti-windup) — z and the adaptation states stay, I
+  /// advances.
   void advance(double ts, bool freeze = false) noexcept { law_.advance(ts, freeze); }
   [[nodiscard]] Vec6 s() const noexcept { return detail::to_vec6(law_.s()); }
   [[nodiscard]] Vec6 surface_integral() const noexcept {  ///< I
@@ -64,7 +65,7 @@ class SlidingLaw {
   embedded::AxisLaws<double> law_;
 };
 
-/// Cascade PID (SPEC §4.6): v = −Kp e − Kd ė − Ki ∫e; ∫e by forward Euler.
+/// Cascade PID (docs/controller.md#pid): v = −Kp e − Kd ė − Ki ∫e; ∫e by forward Euler.
 class PidLaw {
  public:
   explicit PidLaw(const ControllerParams& p) noexcept : law_(pid_params(p)) {}

@@ -1,4 +1,4 @@
-// quadtwist — the paper's theory conditions (SPEC §8).
+// quadtwist — the paper's theory conditions (docs/controller.md#theory-checks).
 //   0 < α1 < 1 (eq. 9), ε > 4 (eq. 24), β, ω1, γ1, χ > 0, and the eq. (24) lower bound
 //     λ1 > [ε²/4 + (εχ + ε³/4 + ε²/4 + ε/4 + δ²)(ε/4 − 1)] / [(2χ + ε²/4)(ε/4 − 1)]
 //   for a disturbance-derivative bound δ (|ḋ| ≤ δ, Assumption 2). With ε = 5, χ = 1 it is
@@ -43,9 +43,9 @@ struct TheoryReport {
   }
 };
 
-/// Checks `sc` against SPEC §8. `delta` overrides the bound implied by the scenario's
-/// deterministic disturbances (Σ|a·w| over sines; a step makes it unbounded). For astsmc the
-/// scenario is simulated to find when λ1 first exceeds the bound.
+/// Checks `sc` against docs/controller.md#theory-checks. `delta` overrides the bound implied by the
+/// scenario's deterministic disturbances (Σ|a·w| over sines; a step makes it unbounded). For astsmc
+/// the scenario is simulated to find when λ1 first exceeds the bound.
 [[nodiscard]] TheoryReport check_theory(const Scenario& sc, const std::optional<Vec6>& delta);
 
 }  // namespace quadtwist

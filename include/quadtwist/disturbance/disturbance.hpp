@@ -1,8 +1,9 @@
-// quadtwist — deterministic disturbances (SPEC §6): additive accelerations per axis
-// (m/s² on x, y, z; rad/s² on φ, θ, ψ), 6-vectors in the order (x, y, z, φ, θ, ψ).
+// quadtwist — deterministic disturbances (docs/model.md#disturbances): additive accelerations per
+// axis (m/s² on x, y, z; rad/s² on φ, θ, ψ), 6-vectors in the order (x, y, z, φ, θ, ψ).
 //   sine:  d = a sin(w t + p) + b
 //   step:  d = offset  for t_on ≤ t < t_off   (t_off = +∞ when absent)
-// Several terms add. They are evaluated at the RK4 stage times (SPEC §5).
+// Several terms add. They are evaluated at the RK4 stage times
+// (docs/model.md#discrete-time-execution).
 #pragma once
 
 #include <array>
@@ -39,7 +40,7 @@ class DisturbanceModel {
     return d;
   }
   /// Bound on |ḋ| per axis: Σ |a·w| over sines; +∞ on an axis where a step acts
-  /// (SPEC §8; a step has an unbounded derivative).
+  /// (docs/controller.md#theory-checks; a step has an unbounded derivative).
   [[nodiscard]] Vec6 derivative_bound() const noexcept;
   [[nodiscard]] const std::vector<DisturbanceTerm>& terms() const noexcept { return terms_; }
 

@@ -1,27 +1,28 @@
 // quadtwist — the embeddable control law: one source for the simulator (double) and a
-// flight computer (float). SPEC §19.
+// flight computer (float). docs/embedded.md.
 //
 // Everything the cascade of the paper's Fig. 2 computes lives here, templated on the scalar
 // type T: the sliding surface (eqs. 8–9), the equivalent control (eq. 10), the switching
-// laws of astsmc / stsmc / smc and the cascade PID (SPEC §4.3–§4.6), the gain adaptation
+// laws of astsmc / stsmc / smc and the cascade PID (docs/controller.md), the gain adaptation
 // (eq. 13, the Shtessel law, and the dual-layer and barrier laws of adaptation.hpp), the
 // anti-windup freeze (docs/controller.md#anti-windup), eq. (2) with its floor, clamp, tilt limit
-// and event counts (SPEC §4.2), and the second-order command filter (SPEC §4.2). The host-side
-// `quadtwist::Controller` (control/controller.hpp) is a thin adapter that copies Eigen
-// vectors in and out of the plain arrays used here.
+// and event counts (docs/controller.md#attitude-command), and the second-order command filter
+// (docs/controller.md#attitude-command). The host-side `quadtwist::Controller`
+// (control/controller.hpp) is a thin adapter that copies Eigen vectors in and out of the plain
+// arrays used here.
 //
-// Constraints (SPEC §19): header-only; no heap, no exceptions, no RTTI, no I/O; no
+// Constraints (docs/embedded.md): header-only; no heap, no exceptions, no RTTI, no I/O; no
 // dependency but <stdint.h> and the compiler's math builtins (they lower to libm: sqrt,
 // pow, sin, cos, asin, atan), so it builds with arm-none-eabi-g++ and newlib without a C++
 // standard library; every array has a size known at compile time.
 //
 // Floating point: the double instantiation performs the same operations in the same order
-// as the simulator always has (its results are bit-identical to the pre-SPEC §19 code).
+// as the simulator always has (its results are bit-identical to the pre-docs/embedded.md code).
 // Compile with -ffp-contract=off (GCC contracts a·b + c into an FMA by default in C++ where
 // the target has one, e.g. Cortex-M4F) to get the same float results on every target, up to
 // the last-ulp differences of the libm transcendental functions.
 //
-// Use (one sample, SPEC §5 steps 2–4 and 7):
+// Use (one sample, docs/model.md#discrete-time-execution steps 2–4 and 7):
 //   quadtwist::embedded::Cascade<float> law(params);   // once
 //   law.compute(x, ref, out);                          // every Ts: x, setpoint → out
 //   apply(out.input.u1, out.input.torque);             // thrust [N], torques [N·m]
@@ -34,17 +35,17 @@
 namespace quadtwist::embedded {
 
 // ---- parameters ------------------------------------------------------------------------
-enum class ControllerType : uint8_t { kAstsmc, kStsmc, kSmc, kPid };  ///< SPEC §4.3–§4.6
+enum class ControllerType : uint8_t { kAstsmc, kStsmc, kSmc, kPid };  ///< docs/controller.md
 /// The gain law of astsmc (docs/controller.md): eq. (13), its dead-band fix, and the two
 /// laws that adapt the integral gain (adaptation.hpp).
 enum class Adaptation : uint8_t { kPaper, kShtessel, kDualLayer, kBarrier };
-enum class SwitchingForm : uint8_t { kIntegral, kLiteral };  ///< SPEC §4.3
+enum class SwitchingForm : uint8_t { kIntegral, kLiteral };  ///< docs/controller.md#astsmc
 /// docs/controller.md#anti-windup: `kFreeze` holds z (or w), every adaptation state and the
 /// PID ∫e over a saturated sample.
 enum class AntiWindup : uint8_t { kNone, kFreeze };
 
-/// The controller's nominal vehicle model (SPEC §2, §4.1). Units: kg, N·s/m, N·m·s/rad,
-/// kg·m², m/s².
+/// The controller's nominal vehicle model (docs/model.md#equations-of-motion,
+/// docs/controller.md#sliding-surface). Units: kg, N·s/m, N·m·s/rad, kg·m², m/s².
 template <class T>
 struct Vehicle {
   T mass = T(1.0);
@@ -54,15 +55,16 @@ struct Vehicle {
   T gravity = T(9.81);
 };
 
-/// Second-order command filter of φ_d, θ_d (SPEC §4.2).
+/// Second-order command filter of φ_d, θ_d (docs/controller.md#attitude-command).
 template <class T>
 struct CommandFilterParams {
   T omega_n = T(50.0);  ///< ωn [rad/s]
   T zeta = T(1.0);      ///< ζ [-]
 };
 
-/// Every parameter of the law (SPEC §4, §9); per-axis arrays in the order (x, y, z, φ, θ, ψ).
-/// The defaults are the paper's (SPEC §4.3) and the spec's (SPEC §4.4–§4.6).
+/// Every parameter of the law (docs/controller.md, docs/scenario-reference.md); per-axis arrays in
+/// the order (x, y, z, φ, θ, ψ). The defaults are the paper's (docs/controller.md#astsmc) and the
+/// project's (docs/controller.md).
 template <class T>
 struct Params {
   ControllerType type = ControllerType::kAstsmc;
@@ -72,7 +74,7 @@ struct Params {
   T beta1[kNumAxes] = {T(1), T(1), T(1), T(10), T(10), T(10)};
   T beta2[kNumAxes] = {T(2), T(2), T(2), T(20), T(20), T(20)};
   T beta3[kNumAxes] = {T(1), T(1), T(1), T(100), T(100), T(100)};
-  // astsmc (SPEC §4.3).
+  // astsmc (docs/controller.md#astsmc).
   T omega1[kNumAxes] = {T(5), T(5), T(5), T(10), T(10), T(5)};
   T gamma1[kNumAxes] = {T(2), T(2), T(2), T(2), T(2), T(2)};
   T chi[kNumAxes] = {T(1), T(1), T(1), T(1), T(1), T(1)};
@@ -85,17 +87,17 @@ struct Params {
   SwitchingForm switching_form = SwitchingForm::kIntegral;
   DualLayerParams<T> dual_layer;  ///< adaptation kDualLayer
   BarrierParams<T> barrier;       ///< adaptation kBarrier
-  // stsmc (SPEC §4.4).
+  // stsmc (docs/controller.md#stsmc).
   T lambda1[kNumAxes] = {T(2), T(2), T(2), T(10), T(10), T(10)};
   T lambda2[kNumAxes] = {T(1), T(1), T(1), T(20), T(20), T(20)};
-  // smc (SPEC §4.5).
+  // smc (docs/controller.md#smc).
   T k[kNumAxes] = {T(2), T(2), T(2), T(2), T(2), T(2)};
   T boundary_layer[kNumAxes] = {};  ///< Φ; 0 = pure sign
-  // pid (SPEC §4.6).
+  // pid (docs/controller.md#pid).
   T kp[kNumAxes] = {T(6), T(6), T(6), T(100), T(100), T(100)};
   T ki[kNumAxes] = {T(2), T(2), T(2), T(0), T(0), T(0)};
   T kd[kNumAxes] = {T(4), T(4), T(4), T(20), T(20), T(20)};
-  // Attitude command (SPEC §4.2).
+  // Attitude command (docs/controller.md#attitude-command).
   CommandFilterParams<T> command_filter;
   T thrust_floor = T(0.1 * 1.0 * 9.81);        ///< [N], 0.1·m·g of the nominal model
   T max_tilt = T(0);                           ///< [rad]; ≤ 0 or infinite = none
@@ -159,9 +161,11 @@ template <class To, class From>
   return t;
 }
 
-// ---- eq. (2): position command → attitude command (SPEC §4.2) -------------------------
+// ---- eq. (2): position command → attitude command (docs/controller.md#attitude-command)
+// -------------------------
 
-/// How often eq. (2) had to be guarded (SPEC §4.2 / §7): one count per sample and event.
+/// How often eq. (2) had to be guarded (docs/controller.md#attitude-command,
+/// docs/metrics.md#outputs-of-a-run): one count per sample and event.
 struct EventCounts {
   int64_t thrust_floor = 0;    ///< u_z floored
   int64_t asin_clamp = 0;      ///< |asin argument| > 1 clamped
@@ -177,7 +181,8 @@ struct AttitudeCommand {
   T theta = T(0);   ///< raw θ_d [rad]
 };
 
-/// Eq. (2) with the floor, the asin clamp and the optional tilt limit (SPEC §4.2):
+/// Eq. (2) with the floor, the asin clamp and the optional tilt limit
+/// (docs/controller.md#attitude-command):
 ///   u_z ← max(u_z, thrust_floor),  u1 = ‖u_p‖,
 ///   φ_d = asin(clamp((u_x sin ψ_d − u_y cos ψ_d)/u1, −1, 1)),
 ///   θ_d = atan((u_x cos ψ_d + u_y sin ψ_d)/u_z),  |φ_d|, |θ_d| ≤ max_tilt if max_tilt > 0.
@@ -189,7 +194,8 @@ template <class T>
   c.force[0] = u_p[0];
   c.force[1] = u_p[1];
   c.force[2] = u_p[2];
-  if (c.force[2] < thrust_floor) {  // SPEC §4.2 [decision]: floor u_z before eq. (2)
+  if (c.force[2] <
+      thrust_floor) {  // docs/controller.md#attitude-command [decision]: floor u_z before eq. (2)
     c.force[2] = thrust_floor;
     ++ev.thrust_floor;
   }
@@ -216,10 +222,12 @@ template <class T>
   return c;
 }
 
-// ---- command filter (SPEC §4.2) --------------------------------------------------------
+// ---- command filter (docs/controller.md#attitude-command)
+// --------------------------------------------------------
 
 /// Two second-order filters (φ, θ channels), state (p, q): Θ_d = p, Θ̇_d = q,
-/// Θ̈_d = ωn²(r − p) − 2ζωn q, p(0) = r(0), q(0) = 0; forward Euler (SPEC §5 step 7).
+/// Θ̈_d = ωn²(r − p) − 2ζωn q, p(0) = r(0), q(0) = 0; forward Euler
+/// (docs/model.md#discrete-time-execution step 7).
 template <class T>
 class CommandFilter {
  public:
@@ -255,18 +263,20 @@ class CommandFilter {
   bool initialized_ = false;
 };
 
-// ---- per-axis laws (SPEC §4.1, §4.3–§4.6) ----------------------------------------------
+// ---- per-axis laws (docs/controller.md) ----------------------------------------------
 
 /// The per-axis law of every controller type. `axis(i, e, ė)` returns the acceleration v_i
 /// of u_i = M_i (q̈_d,i + h_i + v_i) and caches what `advance` needs:
 ///   sliding family: v = −A(e, ė) + u_sw/M, s = ė + I, İ = A (eqs. 8–9), with
-///     astsmc  u_sw/M = −λ1 sig(s)^½ + z, ż = −λ2 sign(s)   (integral form, SPEC §4.3)
+///     astsmc  u_sw/M = −λ1 sig(s)^½ + z, ż = −λ2 sign(s)   (integral form,
+///     docs/controller.md#astsmc)
 ///             u_sw/M = −λ1 sig(s)^½ − λ2 w, ẇ = sign(s)    (literal form)
 ///             λ̇1 = ω1√(γ1/2) while |s| > μ, else 0 (eq. 13), or the Shtessel law;
 ///             λ2 = χ + ε²/4 + λ1 ε/4
-///     stsmc   u_sw/M = −λ1 sig(s)^½ + z, ż = −λ2 sign(s), constant gains (SPEC §4.4)
-///     smc     u_sw/M = −k sign(s), or −k sat(s/Φ) with Φ > 0 (SPEC §4.5)
-///   pid:      v = −Kp e − Kd ė − Ki ∫e (SPEC §4.6), no surface, no gains.
+///     stsmc   u_sw/M = −λ1 sig(s)^½ + z, ż = −λ2 sign(s), constant gains
+///     (docs/controller.md#stsmc) smc     u_sw/M = −k sign(s), or −k sat(s/Φ) with Φ > 0
+///     (docs/controller.md#smc)
+///   pid:      v = −Kp e − Kd ė − Ki ∫e (docs/controller.md#pid), no surface, no gains.
 template <class T>
 class AxisLaws {
  public:
@@ -289,7 +299,7 @@ class AxisLaws {
       lambda2_[i] = pid ? T(0) : current_lambda2(i);
     }
   }
-  /// v_i at the current sample (i in 0…5, the axis order of SPEC §1).
+  /// v_i at the current sample (i in 0…5, the axis order of docs/conventions.md).
   T axis(int i, T e, T de) noexcept {
     if (p_.type == ControllerType::kPid) {
       a_[i] = e;  // the integrand of ∫e
@@ -314,15 +324,15 @@ class AxisLaws {
         }
         lambda2_[i] = current_lambda2(i);
         sw = p_.switching_form == SwitchingForm::kIntegral
-                 ? -lambda1_[i] * sig_half(s) + z_[i]                 // SPEC §4.3 (default)
+                 ? -lambda1_[i] * sig_half(s) + z_[i]  // docs/controller.md#astsmc (default)
                  : -lambda1_[i] * sig_half(s) - lambda2_[i] * z_[i];  // literal eq. (11), z ≡ w
         break;
       case ControllerType::kStsmc:
-        sw = -lambda1_[i] * sig_half(s) + z_[i];  // SPEC §4.4
+        sw = -lambda1_[i] * sig_half(s) + z_[i];  // docs/controller.md#stsmc
         break;
       case ControllerType::kSmc: {
         const T phi = p_.boundary_layer[i];
-        sw = phi > T(0) ? -p_.k[i] * sat(s / phi) : -p_.k[i] * sign(s);  // SPEC §4.5
+        sw = phi > T(0) ? -p_.k[i] * sat(s / phi) : -p_.k[i] * sign(s);  // docs/controller.md#smc
         break;
       }
       case ControllerType::kPid:
@@ -330,9 +340,9 @@ class AxisLaws {
     }
     return -a_[i] + sw;
   }
-  /// SPEC §5 step 7: I += Ts·A (pid: ∫e += Ts·e), z += −Ts·λ2·sign(s) (or w += Ts·sign(s)),
-  /// λ1 += Ts·λ̇1, or the L laws' updates (adaptation.hpp). With `freeze` (a saturated
-  /// sample under anti-windup freeze, docs/controller.md#anti-windup) z (w), every
+  /// docs/model.md#discrete-time-execution step 7: I += Ts·A (pid: ∫e += Ts·e), z += −Ts·λ2·sign(s)
+  /// (or w += Ts·sign(s)), λ1 += Ts·λ̇1, or the L laws' updates (adaptation.hpp). With `freeze` (a
+  /// saturated sample under anti-windup freeze, docs/controller.md#anti-windup) z (w), every
   /// adaptation state and the PID ∫e stay; I advances; the barrier's phase test still runs.
   void advance(T ts, bool freeze = false) noexcept {
     if (p_.type == ControllerType::kPid) {
@@ -363,10 +373,11 @@ class AxisLaws {
           T rate;
           const T abs_s = math::abs(s_[i]);
           if (p_.adaptation == Adaptation::kPaper) {
-            rate = abs_s > p_.mu[i] ? rate1_[i] : T(0);  // eq. (13), dead band μ (SPEC §4.3)
+            rate = abs_s > p_.mu[i] ? rate1_[i]
+                                    : T(0);  // eq. (13), dead band μ (docs/controller.md#astsmc)
           } else {
             // Shtessel, Taleb, Plestan (2012): λ̇1 = ω1√(γ1/2) sign(|s| − μ) while
-            // λ1 > λ1_min, else η (SPEC §4.3).
+            // λ1 > λ1_min, else η (docs/controller.md#astsmc).
             rate = lambda1_[i] > p_.lambda1_min[i] ? rate1_[i] * sign(abs_s - p_.mu[i]) : p_.eta[i];
           }
           lambda1_[i] += ts * rate;
@@ -439,17 +450,18 @@ class AxisLaws {
   BarrierState<T> barrier_[kNumAxes] = {};
 };
 
-// ---- the Fig. 2 cascade (SPEC §4.1–§4.2, §5 steps 2–4 and 7) --------------------------
+// ---- the Fig. 2 cascade (docs/controller.md, docs/model.md steps 2–4 and 7)
+// --------------------------
 
 /// The reference at one sample: P_d, Ṗ_d, P̈_d [m, m/s, m/s²] and ψ_d, ψ̇_d, ψ̈_d [rad, rad/s,
-/// rad/s²] (SPEC §3).
+/// rad/s²] (docs/scenario-reference.md#trajectories).
 template <class T>
 struct Reference {
   T pos[3] = {}, vel[3] = {}, acc[3] = {};
   T psi = T(0), dpsi = T(0), ddpsi = T(0);
 };
 
-/// The plant input U of one sample (SPEC §1) and the position loop's force.
+/// The plant input U of one sample (docs/conventions.md) and the position loop's force.
 template <class T>
 struct Command {
   T u1 = T(0);       ///< total thrust [N]
@@ -485,9 +497,9 @@ class Cascade {
     guarded_ = false;
   }
 
-  /// SPEC §5 steps 2–4 for the (measured) state x and the reference r. The types are
-  /// Reference<T> and Output<T>, or any with the same members: `x[i]` (i < 12), `r.pos[j]`,
-  /// `r.vel[j]`, `r.acc[j]`, `r.psi`, `r.dpsi`, `r.ddpsi`, and `out.input.u1`,
+  /// docs/model.md#discrete-time-execution steps 2–4 for the (measured) state x and the reference
+  /// r. The types are Reference<T> and Output<T>, or any with the same members: `x[i]` (i < 12),
+  /// `r.pos[j]`, `r.vel[j]`, `r.acc[j]`, `r.psi`, `r.dpsi`, `r.ddpsi`, and `out.input.u1`,
   /// `out.input.torque[j]`, `out.input.force[j]`, `out.phi_raw`, `out.theta_raw`,
   /// `out.desired[i]`, `out.desired_rate[i]`, `out.s[i]`, `out.lambda1[i]`, `out.lambda2[i]`
   /// (the host adapter passes the simulator's Eigen-based types this way, without copies).
@@ -504,7 +516,7 @@ class Cascade {
       const T h = (m.drag / m.mass) * x[6 + i] + (i == 2 ? m.gravity : T(0));
       u_p[i] = m.mass * (r.acc[i] + h + v);
     }
-    // Step 3 — eq. (2) and the command filter (SPEC §4.2).
+    // Step 3 — eq. (2) and the command filter (docs/controller.md#attitude-command).
     const int64_t guards_before = guard_count();
     const AttitudeCommand<T> cmd =
         attitude_command(u_p, r.psi, p.thrust_floor, p.max_tilt, events_);
@@ -551,9 +563,9 @@ class Cascade {
     }
   }
 
-  /// SPEC §5 step 7: forward-Euler update of every state with the values of the last
-  /// `compute`. `saturated` is the caller's knowledge that U_k could not be delivered (its
-  /// allocator's saturation); the law ORs its own eq. (2) guards of the sample. With
+  /// docs/model.md#discrete-time-execution step 7: forward-Euler update of every state with the
+  /// values of the last `compute`. `saturated` is the caller's knowledge that U_k could not be
+  /// delivered (its allocator's saturation); the law ORs its own eq. (2) guards of the sample. With
   /// anti_windup freeze a saturated sample leaves z (w), the adaptation states and the PID
   /// ∫e as they are (docs/controller.md#anti-windup).
   void advance(T ts, bool saturated = false) noexcept {

@@ -8,7 +8,7 @@
 
 namespace quadtwist::embedded {
 
-inline constexpr int kNumAxes = 6;     ///< (x, y, z, φ, θ, ψ) — SPEC §1
+inline constexpr int kNumAxes = 6;     ///< (x, y, z, φ, θ, ψ) — docs/conventions.md
 inline constexpr int kStateSize = 12;  ///< X = (x, y, z, φ, θ, ψ, ẋ, ẏ, ż, φ̇, θ̇, ψ̇)
 
 // ---- scalar math: the compiler's builtins, overloaded on the scalar type ---------------
@@ -35,7 +35,7 @@ inline bool isfinite(T v) noexcept {
 }
 }  // namespace math
 
-/// sign(0) = 0 (SPEC §1).
+/// sign(0) = 0 (docs/conventions.md).
 template <class T>
 [[nodiscard]] inline T sign(T v) noexcept {
   return static_cast<T>((v > T(0)) - (v < T(0)));
@@ -55,7 +55,7 @@ template <class T>
   return math::sqrt(math::abs(v)) * sign(v);
 }
 
-/// sat(v) = clamp(v, −1, 1), the boundary layer of SPEC §4.5.
+/// sat(v) = clamp(v, −1, 1), the boundary layer of docs/controller.md#smc.
 template <class T>
 [[nodiscard]] inline T sat(T v) noexcept {
   return v > T(1) ? T(1) : (v < T(-1) ? T(-1) : v);

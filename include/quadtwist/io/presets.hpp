@@ -1,4 +1,4 @@
-// quadtwist — built-in presets (SPEC §9), compiled into the binary.
+// quadtwist — built-in presets (docs/scenario-reference.md), compiled into the binary.
 #pragma once
 
 #include <optional>

@@ -1,6 +1,6 @@
-// quadtwist — the outputs of a run (SPEC §7): timeseries.csv, summary.json, scenario.yaml.
-// Every file is written under a temporary name and renamed when complete, so a crash or a
-// kill never leaves a partial file that looks complete.
+// quadtwist — the outputs of a run (docs/metrics.md#outputs-of-a-run): timeseries.csv,
+// summary.json, scenario.yaml. Every file is written under a temporary name and renamed when
+// complete, so a crash or a kill never leaves a partial file that looks complete.
 #pragma once
 
 #include <fmt/format.h>
@@ -14,11 +14,11 @@
 
 namespace quadtwist {
 
-/// The SPEC §7 columns, then the extras (raw eq. 2 commands, floored u_p).
+/// The docs/metrics.md#outputs-of-a-run columns, then the extras (raw eq. 2 commands, floored u_p).
 [[nodiscard]] const std::vector<std::string>& timeseries_columns();
 
-/// The base columns, then the groups of the layers that are on (SPEC §7), in this order:
-/// wind_x..wind_z; f1..f4, u1_alloc..u4_alloc, u1_act..u4_act; y_x..y_dpsi.
+/// The base columns, then the groups of the layers that are on (docs/metrics.md#outputs-of-a-run),
+/// in this order: wind_x..wind_z; f1..f4, u1_alloc..u4_alloc, u1_act..u4_act; y_x..y_dpsi.
 [[nodiscard]] std::vector<std::string> timeseries_columns(const LayerRow& layers);
 
 /// Every value of one row, in the order of `timeseries_columns(layers)`; quantities the
@@ -85,7 +85,7 @@ struct RunInfo {
   std::string version;
 };
 
-/// summary.json (SPEC §7) as text.
+/// summary.json (docs/metrics.md#outputs-of-a-run) as text.
 [[nodiscard]] std::string summary_json(const Scenario& sc, const RunResult& r, const RunInfo& info);
 
 /// The resolved scenario as a JSON value (text), for embedding.

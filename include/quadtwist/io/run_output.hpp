@@ -1,5 +1,5 @@
-// quadtwist — one run written to a directory (SPEC §7): DIR/timeseries.csv (optional),
-// DIR/summary.json, DIR/scenario.yaml. Shared by `run`, `compare` and `reproduce`.
+// quadtwist — one run written to a directory (docs/metrics.md#outputs-of-a-run): DIR/timeseries.csv
+// (optional), DIR/summary.json, DIR/scenario.yaml. Shared by `run`, `compare` and `reproduce`.
 #pragma once
 
 #include <filesystem>

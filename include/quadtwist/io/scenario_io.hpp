@@ -1,4 +1,5 @@
-// quadtwist — scenario files (SPEC §9): load, merge over the defaults, validate, print.
+// quadtwist — scenario files (docs/scenario-reference.md): load, merge over the defaults, validate,
+// print.
 //
 // A scenario is one YAML map; every key has a default (the `paper` preset), so `{}` is
 // valid. Maps merge key by key over the defaults; lists and scalars replace. Changing
@@ -38,7 +39,7 @@ struct LoadedScenario {
 [[nodiscard]] Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
                                       const std::vector<std::string>& overrides = {});
 
-/// SCENARIO is a YAML path, "-" for standard input, or a preset name (SPEC §9).
+/// SCENARIO is a YAML path, "-" for standard input, or a preset name (docs/scenario-reference.md).
 [[nodiscard]] LoadedScenario load_scenario(const std::string& spec,
                                            const std::vector<std::string>& overrides = {});
 

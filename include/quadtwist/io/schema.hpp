@@ -1,5 +1,5 @@
-// quadtwist — the scenario keys, declared once (SPEC §9 scenario files, §12 actuators,
-// §13 sensors, §15 campaigns address keys by path).
+// quadtwist — the scenario keys, declared once (docs/scenario-reference.md scenario files, §12
+// actuators, §13 sensors, §15 campaigns address keys by path).
 //
 // Every key a scenario file may hold is one KeyInfo of `scenario_keys()`: its dotted path,
 // type, unit, default, valid range, the condition under which it applies and a one-line
@@ -30,7 +30,8 @@ namespace quadtwist {
 enum class KeyType {
   kNumber,   ///< a finite double (`.nan`, `.inf` rejected)
   kInteger,  ///< a positive integer (substeps, output.decimation)
-  kSeed,     ///< an unsigned 64-bit integer written with digits only (SPEC §14)
+  kSeed,     ///< an unsigned 64-bit integer written with digits only
+             ///< (docs/realistic-world.md#random-numbers)
   kBool,     ///< true | false (no key uses it yet)
   kString,   ///< free text (valid UTF-8)
   kEnum,     ///< one word of KeyInfo::allowed
@@ -78,7 +79,8 @@ struct KeyInfo {
   std::string_view components = {};  ///< kVector: element names for messages
   /// The key applies when the key `when` (a path) has one of `when_values` (" "-separated).
   /// `exclusive`: elsewhere the key is an error (reference, yaw and term types); otherwise it
-  /// is accepted and unused (controller keys of other controller types, SPEC §9).
+  /// is accepted and unused (controller keys of other controller types,
+  /// docs/scenario-reference.md).
   std::string_view when = {};
   std::string_view when_values = {};
   bool exclusive = false;
@@ -111,7 +113,7 @@ struct KeyInfo {
 
 /// Whether a campaign may vary the key: a number, an integer or a vector of numbers (also in
 /// a list of maps, addressed by index: `faults[0].effectiveness`). The seed is refused by
-/// the callers (SPEC §15).
+/// the callers (docs/campaigns.md).
 [[nodiscard]] bool is_numeric_key(const KeyInfo& key);
 
 /// The direct child names of section `path` ("" = the top level) in table order; with

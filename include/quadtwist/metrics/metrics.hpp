@@ -1,17 +1,17 @@
-// quadtwist — run metrics, accumulated online sample by sample (SPEC §7): memory does not
-// grow with the duration.
+// quadtwist — run metrics, accumulated online sample by sample (docs/metrics.md#outputs-of-a-run):
+// memory does not grow with the duration.
 //   RMSE (whole run, t ≥ steady_after), IAE = Σ|e|Ts, ITAE = Σ t|e|Ts, max |e| for
 //   t ≥ steady_after, settling time (first t after which the error stays in the band to the
 //   end; ‖e_p‖ for position, per axis too), chattering index of each input
 //   Σ|u_{k+1} − u_k| / simulated time, control energy Σu²Ts, final and maximum λ1, λ2.
-//   Response speed beyond SPEC §7 (docs/metrics.md): rise time t(‖e_p‖ ≤ 0.1 e0) −
-//   t(‖e_p‖ ≤ 0.9 e0), e0 = ‖e_p(0)‖; and the high-frequency fraction of each input: the
+//   Response speed beyond docs/metrics.md#outputs-of-a-run (docs/metrics.md): rise time t(‖e_p‖ ≤
+//   0.1 e0) − t(‖e_p‖ ≤ 0.9 e0), e0 = ‖e_p(0)‖; and the high-frequency fraction of each input: the
 //   energy of a 2nd-order Butterworth high-pass (bilinear, cut-off `hf_cutoff`, default
 //   50 Hz) of u over the energy of u − mean(u).
-//   With the layers (SPEC §7): the maximum tilt acos(cos φ cos θ) of the true state [deg],
-//   the share of samples whose allocation saturated, and the chattering index of each
-//   actual rotor thrust f1..f4. For every run: the share of samples the anti-windup counts
-//   as saturated (an eq. (2) guard engaged or the allocation saturated), limited_share.
+//   With the layers (docs/metrics.md#outputs-of-a-run): the maximum tilt acos(cos φ cos θ) of the
+//   true state [deg], the share of samples whose allocation saturated, and the chattering index of
+//   each actual rotor thrust f1..f4. For every run: the share of samples the anti-windup counts as
+//   saturated (an eq. (2) guard engaged or the allocation saturated), limited_share.
 // Sums are left Riemann sums over k = 0 … N−1, logged or not.
 #pragma once
 

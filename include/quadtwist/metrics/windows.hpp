@@ -1,6 +1,6 @@
 // quadtwist — per-window statistics of a run's logged rows, for reports: how the
-// chattering, the gains and the tilt evolve (SPEC §4.3 finding). Fed every sample (the
-// simulator's observer), whatever `output.decimation`.
+// chattering, the gains and the tilt evolve (docs/controller.md#astsmc finding). Fed every sample
+// (the simulator's observer), whatever `output.decimation`.
 #pragma once
 
 #include <optional>

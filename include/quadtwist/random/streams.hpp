@@ -1,4 +1,4 @@
-// quadtwist — counter-based random numbers (SPEC §14).
+// quadtwist — counter-based random numbers (docs/realistic-world.md#random-numbers).
 //
 // Generator: Philox4x32-10 (Random123), a stateless function of (key, counter):
 //   key     = (seed mod 2³², ⌊seed / 2³²⌋)            — the scenario's 64-bit `seed`
@@ -18,7 +18,8 @@
 
 namespace quadtwist::random {
 
-/// Fixed stream ids (SPEC §14). Never renumber: golden tests pin them.
+/// Fixed stream ids (docs/realistic-world.md#random-numbers). Never renumber: golden tests pin
+/// them.
 enum class Stream : std::uint32_t {
   kTurbulenceU = 1,    ///< Dryden longitudinal (§6.1): n0 at counter k
   kTurbulenceV = 2,    ///< Dryden lateral: (n0, n1) at counter k

@@ -1,5 +1,5 @@
-// quadtwist — reference trajectories with analytic derivatives (SPEC §3; the paper's
-// Assumption 1: twice differentiable).
+// quadtwist — reference trajectories with analytic derivatives
+// (docs/scenario-reference.md#trajectories; the paper's Assumption 1: twice differentiable).
 //   helix:      x_d = c_x + r cos(w t),  y_d = c_y + r sin(w t),  z_d = z0 + v_z t
 //   lemniscate: x_d = c_x + a sin(w t),  y_d = c_y + (a/2) sin(2 w t),  z_d = z0
 //   setpoint:   P_d = position (constant)

@@ -1,4 +1,4 @@
-// quadtwist — what the controller sees (SPEC §13).
+// quadtwist — what the controller sees (docs/realistic-world.md#sensors).
 //
 // `ideal`: the true state X_k. `noisy`: per channel and axis, the measurement taken at
 // sample j is
@@ -42,7 +42,7 @@ struct SensorParams {
 [[nodiscard]] std::int64_t hold_samples(const SensorChannel& c, double ts) noexcept;
 [[nodiscard]] std::int64_t delay_samples(const SensorChannel& c, double ts) noexcept;
 
-/// j = n_s·⌊max(k − n_d, 0)/n_s⌋ (SPEC §13).
+/// j = n_s·⌊max(k − n_d, 0)/n_s⌋ (docs/realistic-world.md#sensors).
 [[nodiscard]] inline std::int64_t measured_sample(std::int64_t k, std::int64_t n_s,
                                                   std::int64_t n_d) noexcept {
   const std::int64_t kd = k > n_d ? k - n_d : 0;

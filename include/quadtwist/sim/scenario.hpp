@@ -1,4 +1,4 @@
-// quadtwist — a fully resolved scenario (SPEC §9): every value the run uses.
+// quadtwist — a fully resolved scenario (docs/scenario-reference.md): every value the run uses.
 // io/scenario_io.hpp loads, validates and prints it.
 #pragma once
 
@@ -34,7 +34,8 @@ struct MetricsParams {
   double hf_cutoff = 50.0;    ///< [Hz] for the high-frequency input fraction
 };
 
-/// The default disturbance of SPEC §9: one sine term, a = 0.5, w = (0.5, 0.5, 0.5, 1, 1, 1).
+/// The default disturbance of docs/scenario-reference.md: one sine term, a = 0.5, w = (0.5, 0.5,
+/// 0.5, 1, 1, 1).
 [[nodiscard]] inline std::vector<DisturbanceTerm> paper_disturbance() {
   DisturbanceTerm d;
   d.type = DisturbanceType::kSine;
@@ -43,7 +44,7 @@ struct MetricsParams {
   return {d};
 }
 
-/// Default-constructed, it is the `paper` preset (SPEC §9).
+/// Default-constructed, it is the `paper` preset (docs/scenario-reference.md).
 struct Scenario {
   std::string name;            ///< optional label (figures, summaries)
   std::string description;     ///< optional free text
@@ -58,15 +59,18 @@ struct Scenario {
   ControllerParams controller;
   MetricsParams metrics;
   std::int64_t decimation = 1;  ///< log every n-th sample
-  std::uint64_t seed = 1;       ///< every stochastic term draws from it (SPEC §14)
-  WindParams wind;              ///< SPEC §6.1; default: no wind
-  ActuatorParams actuators;     ///< SPEC §12; default: ideal (U_k reaches the plant)
-  SensorParams sensors;         ///< SPEC §13; default: ideal (the controller sees X_k)
+  std::uint64_t seed =
+      1;  ///< every stochastic term draws from it (docs/realistic-world.md#random-numbers)
+  WindParams wind;           ///< docs/realistic-world.md#wind; default: no wind
+  ActuatorParams actuators;  ///< docs/realistic-world.md#rotors-and-motors; default: ideal (U_k
+                             ///< reaches the plant)
+  SensorParams
+      sensors;  ///< docs/realistic-world.md#sensors; default: ideal (the controller sees X_k)
 
   /// docs/realistic-world.md#faults; default: none.
   std::vector<FaultParams> faults;
 
-  /// N = round(duration / Ts) (SPEC §5).
+  /// N = round(duration / Ts) (docs/model.md#discrete-time-execution).
   [[nodiscard]] std::int64_t samples() const {
     return static_cast<std::int64_t>(std::llround(duration / sample_time));
   }

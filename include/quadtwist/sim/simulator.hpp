@@ -1,4 +1,5 @@
-// quadtwist — the closed loop in discrete time (SPEC §5). At sample k, t_k = k·Ts:
+// quadtwist — the closed loop in discrete time (docs/model.md#discrete-time-execution). At sample
+// k, t_k = k·Ts:
 //   1. read X_k; evaluate the reference at t_k          (divergence check on X_k)
 //   2. position loop → u_p
 //   3. eq. (2) → u1, raw φ_d, θ_d; command filter outputs at k
@@ -6,7 +7,8 @@
 //   5. log row k (every `decimation`-th sample; metrics take every sample)
 //   6. integrate the plant over [t_k, t_k + Ts] with U_k held (RK4, `substeps` steps)
 //   7. update every controller state by forward Euler with Ts
-// With the layers of SPEC §6.1, §12 and §13 on, the same order reads:
+// With the layers of docs/realistic-world.md#wind, docs/realistic-world.md#rotors-and-motors,
+// docs/realistic-world.md#sensors on, the same order reads:
 //   1. X_k, the wind w_k and the measurement Y_k (steps 2–4 use Y_k in place of X_k)
 //   4b. the allocation turns U_k into rotor thrust commands
 //   6. on each substep the motors advance and the plant integrates with U_act and w_k held
@@ -15,8 +17,8 @@
 // thrust limit caps the rotor commands; at 6 a rotor fault scales what a rotor delivers.
 // Metrics use the true X_k.
 // N = round(duration/Ts) samples, rows k = 0 … N−1; X_N and the gains after the last
-// update go to the summary only. Divergence (SPEC §7): non-finite state or input,
-// ‖e_p‖ > 1e3 m, or |angle| > 10 rad; the run stops at that sample, which is not logged.
+// update go to the summary only. Divergence (docs/metrics.md#outputs-of-a-run): non-finite state or
+// input, ‖e_p‖ > 1e3 m, or |angle| > 10 rad; the run stops at that sample, which is not logged.
 #pragma once
 
 #include <cstdint>
@@ -29,8 +31,8 @@
 
 namespace quadtwist {
 
-/// The realistic-world quantities of sample k (SPEC §7); each group is meaningful only when
-/// its layer is on.
+/// The realistic-world quantities of sample k (docs/metrics.md#outputs-of-a-run); each group is
+/// meaningful only when its layer is on.
 struct LayerRow {
   bool wind_on = false, rotors_on = false, sensors_on = false;
   Vec3 wind = Vec3::Zero();          ///< w_k [m/s]
@@ -49,7 +51,8 @@ class RowSink {
  public:
   virtual ~RowSink() = default;
   virtual void on_row(std::int64_t k, double t, const Vec12& x, const ControlOutput& c) = 0;
-  /// With the layers (SPEC §7); by default the layer quantities are ignored.
+  /// With the layers (docs/metrics.md#outputs-of-a-run); by default the layer quantities are
+  /// ignored.
   virtual void on_sample(std::int64_t k, double t, const Vec12& x, const ControlOutput& c,
                          const LayerRow& /*layers*/) {
     on_row(k, t, x, c);

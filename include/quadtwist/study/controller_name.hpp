@@ -2,7 +2,7 @@
 // (`run --controller`, `compare --controllers`, campaign and tuning files, `tune
 // --controllers`, Python).
 //
-// A name is `TYPE[:ADAPTATION][+freeze]` (docs/campaigns.md#contenders):
+// A name is `TYPE[:ADAPTATION][+freeze]` (docs/controller.md#law-names):
 //   - TYPE sets `controller.type` (one of the schema's words: astsmc, stsmc, smc, pid);
 //   - `:ADAPTATION` sets `controller.adaptation` and is only allowed for astsmc;
 //   - `+freeze` sets `controller.anti_windup: freeze`;

@@ -1,5 +1,5 @@
-// quadtwist — tuning (SPEC §16): the tuning file, the mapping from the optimizer's variables to
-// scenario keys, the objective over a fixed set of flights, and the NLopt driver. The CLI
+// quadtwist — tuning (docs/tuning.md): the tuning file, the mapping from the optimizer's variables
+// to scenario keys, the objective over a fixed set of flights, and the NLopt driver. The CLI
 // (outputs, progress, Ctrl-C, several controllers) is app/tune.cpp; everything here is
 // deterministic: the same file and optimizer seed give the same evaluations, bit for bit,
 // whatever the executor's thread count.
@@ -11,7 +11,7 @@
 //   linear:  x = lo + y·(hi − lo)
 //   log:     x = lo·(hi/lo)^y            (lo > 0; equal steps in y are equal ratios in x)
 //
-// Objective of one flight f (SPEC §16 metric names, +∞ when the run diverged):
+// Objective of one flight f (docs/tuning.md metric names, +∞ when the run diverged):
 //   J_f = m₀ + Σᵢ wᵢ·mᵢ                   when the run is ok and J_f is finite,
 //         capped at P = 10⁶ (a flight that is not diverged never scores worse than one that is);
 //   J_f = P·(1 + (T − t_d)/T)            when it diverged at t_d of a T-second run
@@ -68,7 +68,7 @@ struct Objective {
 };
 
 /// A fixed set of flights: the base scenario alone (`nominal`) or the flights of a campaign
-/// (SPEC §15 draws: every evaluation flies the identical flights).
+/// (docs/campaigns.md draws: every evaluation flies the identical flights).
 struct FlightSet {
   bool nominal = true;
   campaign::Campaign campaign;  ///< when not nominal: flights, seed, vary (controllers unused)
@@ -106,7 +106,7 @@ struct Tuning {
   Optimizer optimizer;
 };
 
-/// Reads and validates a tuning file (SPEC §16). `sets` apply to the base scenario;
+/// Reads and validates a tuning file (docs/tuning.md). `sets` apply to the base scenario;
 /// `controllers` (may be empty: the file's controller) are the controllers to tune. Throws
 /// InputError naming the file, the key and the reason.
 [[nodiscard]] Tuning parse_tuning(const std::string& text, const std::string& source,

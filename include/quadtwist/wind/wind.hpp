@@ -1,8 +1,10 @@
-// quadtwist — wind in the world frame [m/s] (SPEC §6.1): w = mean + Σ gusts + turbulence.
+// quadtwist — wind in the world frame [m/s] (docs/realistic-world.md#wind): w = mean + Σ gusts +
+// turbulence.
 //
 // Wind acts only through the drag on the air-relative velocity (model/quadrotor.hpp):
 //   m v̇ = −k_f (v − w) + u_xyz + m d.
-// w_k is evaluated at t_k and held over the sample (SPEC §5), like U_k.
+// w_k is evaluated at t_k and held over the sample (docs/model.md#discrete-time-execution), like
+// U_k.
 //
 // 1-cosine gust (MIL-F-8785C shape in time), τ = t − t_start:
 //   g = (1 − cos(π τ/rise))/2 for 0 ≤ τ < rise; 1 while holding (rise ≤ τ < rise + hold);
@@ -58,7 +60,7 @@ struct WindParams {
   }
 };
 
-/// The 1-cosine gust shape g(τ) ∈ [0, 1] (SPEC §6.1).
+/// The 1-cosine gust shape g(τ) ∈ [0, 1] (docs/realistic-world.md#wind).
 [[nodiscard]] double gust_shape(double tau, double rise, double hold, double fall) noexcept;
 
 /// MIL-F-8785C low-altitude scales and intensities, resolved for a run.

@@ -1,4 +1,4 @@
-# quadtwist — the Python module `quadtwist` (SPEC §18; docs/python.md).
+# quadtwist — the Python module `quadtwist` (docs/python.md; docs/python.md).
 # Built into <build>/python/ (PYTHONPATH=<build>/python), installed into
 # <prefix>/${QUADTWIST_PYTHON_INSTALL_DIR}, tested by pytest under CTest (tests/python).
 if(NOT quadtwist_python_found)

@@ -1,4 +1,4 @@
-# quadtwist — finds what the Python module (SPEC §18) needs, without failing the configure:
+# quadtwist — finds what the Python module (docs/python.md) needs, without failing the configure:
 # a Python interpreter with numpy and its development headers, and pybind11 (Debian
 # python3-dev, python3-numpy, pybind11-dev). Sets quadtwist_python_default (ON when all
 # are there), quadtwist_python_found and quadtwist_python_why (what is missing, for the

@@ -1,4 +1,4 @@
-// quadtwist — the Python module (SPEC §18): a thin layer over the library, not over the
+// quadtwist — the Python module (docs/python.md): a thin layer over the library, not over the
 // CLI's text. Scenarios load exactly as on the command line (presets, files, --set,
 // --controller), runs record the time series column by column straight into numpy arrays,
 // and the control law can be stepped from a Python plant. See docs/python.md.
@@ -327,7 +327,7 @@ py::dict compare(const py::object& source, const py::object& controllers, const 
   return out;
 }
 
-/// SPEC §15 from Python: the campaign file (a path, or a dict of the file's YAML: with its
+/// docs/campaigns.md from Python: the campaign file (a path, or a dict of the file's YAML: with its
 /// `campaign:` key or the inner map), every (flight, controller) flown as by
 /// `quadtwist campaign`, the records returned column by column.
 py::dict campaign_run(const py::object& source, const py::object& set, int jobs) {
@@ -417,7 +417,8 @@ py::dict reference_dict(const ReferenceSample& r) {
   return d;
 }
 
-/// The control law of a scenario, stepped by the caller (SPEC §5 steps 2–4 and 7).
+/// The control law of a scenario, stepped by the caller (docs/model.md#discrete-time-execution
+/// steps 2–4 and 7).
 class PyController {
  public:
   PyController(const py::object& source, const py::object& set,
