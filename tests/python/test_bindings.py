@@ -301,6 +301,27 @@ def test_controller_outputs_and_reset():
     assert set(pid.events) == {"thrust_floor", "asin_clamp", "max_tilt_phi", "max_tilt_theta"}
 
 
+def test_controller_advance_saturated_freezes_the_gain_law():
+    # docs/controller.md#anti-windup: with freeze, a sample the caller flags as saturated
+    # leaves z and the adaptive gain L unchanged; without the flag they move.
+    sets = ["controller.adaptation=dual_layer", "controller.anti_windup=freeze"]
+    frozen = quadtwist.Controller("paper-deadband", set=sets)
+    moving = quadtwist.Controller("paper-deadband", set=sets)
+    x = [0.3, -0.2, 0.1] + [0.0] * 9
+    a = frozen.compute(0.0, x, 0.0)
+    moving.compute(0.0, x, 0.0)
+    frozen.advance(saturated=True)
+    moving.advance()
+    b = frozen.compute(0.001, x, 0.0)
+    c = moving.compute(0.001, x, 0.0)
+    assert np.array_equal(a["lambda2"], b["lambda2"])          # L held on every axis
+    assert not np.array_equal(a["lambda2"], c["lambda2"])      # L moved without the flag
+    loose = quadtwist.Controller("paper-deadband", set=sets[:1])   # anti_windup: none
+    loose.compute(0.0, x, 0.0)
+    loose.advance(saturated=True)
+    assert np.array_equal(loose.compute(0.001, x, 0.0)["lambda2"], c["lambda2"])
+
+
 def test_controller_bad_arguments():
     c = quadtwist.Controller("paper-deadband")
     with pytest.raises(ValueError, match="call compute"):

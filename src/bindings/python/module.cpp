@@ -489,9 +489,9 @@ class PyController {
     return d;
   }
 
-  void advance() {
+  void advance(bool saturated) {
     if (!computed_) throw py::value_error("advance(): call compute() first");
-    ctrl_->advance(ls_.scenario.sample_time);
+    ctrl_->advance(ls_.scenario.sample_time, saturated);
     computed_ = false;
   }
 
@@ -592,10 +592,12 @@ which the scenario's reference is evaluated, or None (= t). Returns a dict of nu
 u (u1..u4), force (the floored u_x, u_y, u_z; what coupling: none applies), desired
 (x_d, y_d, z_d, phi_d, theta_d, psi_d), desired_rate, s, lambda1, lambda2 (NaN where the
 controller has none) and the floats phi_raw, theta_raw.)doc")
-      .def("advance", &PyController::advance,
-           "Step 7 of the sample loop: forward-Euler update of every controller state by "
-           "sample_time, "
-           "with the values of the last compute().")
+      .def("advance", &PyController::advance, py::arg("saturated") = false,
+           R"doc(Step 7 of the sample loop: forward-Euler update of every controller state by
+sample_time, with the values of the last compute(). saturated: your allocator could not
+deliver the last u (a rotor command left its limits); with controller.anti_windup: freeze such
+a sample, or one whose eq. (2) guards engaged, leaves the integrators and adaptive gains
+unchanged (docs/controller.md#anti-windup).)doc")
       .def(
           "reference",
           [](const PyController& c, double t) {
