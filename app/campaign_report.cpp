@@ -14,6 +14,7 @@
 #include "quadtwist/io/plot.hpp"
 #include "quadtwist/io/results.hpp"
 #include "quadtwist/metrics/named.hpp"
+#include "quadtwist/study/controller_name.hpp"
 
 namespace quadtwist::app {
 
@@ -330,13 +331,15 @@ void write_campaign_outputs(const fs::path& dir, const campaign::Campaign& c,
   std::error_code ec;
   fs::remove_all(dir / "worst", ec);
   for (const auto& [ctl, list] : worst) {
-    fs::create_directories(dir / "worst" / ctl, ec);
+    // Folder names replace every character outside [A-Za-z0-9_-] (docs/controller.md#law-names).
+    const std::string folder = study::ControllerName::controller_file_name(ctl);
+    fs::create_directories(dir / "worst" / folder, ec);
     for (const FlightRecord* r : list) {
       campaign::FlightDraw d;
       d.flight = r->flight;
       d.seed = r->seed;
       d.values = r->values;
-      write_file_atomic(dir / "worst" / ctl / fmt::format("flight-{}.yaml", r->flight),
+      write_file_atomic(dir / "worst" / folder / fmt::format("flight-{}.yaml", r->flight),
                         to_yaml(campaign::flight_scenario(c, d, ctl)));
     }
   }
@@ -398,7 +401,8 @@ void write_campaign_outputs(const fs::path& dir, const campaign::Campaign& c,
   for (const auto& [ctl, list] : worst) {
     md += fmt::format("- {}:", ctl);
     for (const FlightRecord* r : list) {
-      md += fmt::format(" [flight {}](worst/{}/flight-{}.yaml) ({})", r->flight, ctl, r->flight,
+      md += fmt::format(" [flight {}](worst/{}/flight-{}.yaml) ({})", r->flight,
+                        study::ControllerName::controller_file_name(ctl), r->flight,
                         r->ok ? fmt::format("{:.3g} m", r->metrics[metric_index("steady_rmse_p")])
                               : fmt::format("diverged at {:.2f} s", r->diverged_at));
     }

@@ -70,6 +70,12 @@ std::optional<ControllerName> parse_controller_name(std::string_view text, std::
     n.freeze = true;
     rest.remove_suffix(kFreeze.size());
   }
+  if (const auto plus = rest.find('+'); plus != std::string_view::npos) {
+    // The only suffix is +freeze (docs/controller.md#law-names).
+    reason = fmt::format("'{}': unknown suffix '{}' (allowed: {}, at the end of the name)", n.name,
+                         rest.substr(plus), kFreeze);
+    return std::nullopt;
+  }
   const auto colon = rest.find(':');
   n.type = std::string(rest.substr(0, colon));
   const std::vector<std::string> types = controller_type_list();
