@@ -168,9 +168,9 @@ def self_test():
             "```\n[in a fence](not-checked.md)\n```\n"
             "`[in code](not-checked.md)`\n", encoding="utf-8")
         (root / "docs" / "a.md").write_text(
-            "# A\n\n## The model (eq. 1)\n\n## `u_x` and `u_y`\n\nAs docs/model.md#equations-of-motion says.\n",
+            "# A\n\n## The model (eq. 1)\n\n## `u_x` and `u_y`\n\nAs SPEC §2 says.\n",
             encoding="utf-8")
-        (root / "scenarios" / "s.yaml").write_text("# see docs/controller.md\n{}\n", encoding="utf-8")
+        (root / "scenarios" / "s.yaml").write_text("# see SPEC §4\n{}\n", encoding="utf-8")
         got = check_tree(root)
         expect = ["docs/nope.md", "#no-such-heading", "outside the repository",
                   "README.md:6: mentions SPEC.md", "docs/a.md:7: mentions SPEC §",

@@ -102,8 +102,11 @@ TEST(ControllerName, BadInputNamesTheAllowedWords) {
   EXPECT_NE(unknown.find("(did you mean 'shtessel'?)"), std::string::npos) << unknown;
   EXPECT_NE(reason_of("astsmc:").find("unknown adaptation ''"), std::string::npos);
   // `freeze` is a suffix, not a word of its own.
-  EXPECT_EQ(reason_of("astsmc+frozen").rfind("unknown controller 'astsmc+frozen' (allowed: ", 0),
-            0u);
+  EXPECT_EQ(reason_of("astsmc+frozen"),
+            "'astsmc+frozen': unknown suffix '+frozen' (allowed: +freeze, at the end of the name)");
+  EXPECT_EQ(reason_of("astsmc+freeze:shtessel"),
+            "'astsmc+freeze:shtessel': unknown suffix '+freeze:shtessel' (allowed: +freeze, at "
+            "the end of the name)");
 }
 
 TEST(ControllerName, ThrowingFormsNameFileAndKey) {
