@@ -382,6 +382,9 @@ int cmd_campaign(const CampaignArgs& a) {
     }
     fmt::print("campaign: {} runs; report {}\n", records.size(), (out / "report.md").string());
   }
+  const html::ReportResult page =
+      write_html_safe(out, a.no_html);  // rank 0 only (the others returned)
+  if (!a.quiet) print_html_line(page);
   return kExitOk;
 }
 

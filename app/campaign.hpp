@@ -26,6 +26,7 @@ struct CampaignArgs {
   std::vector<std::string> sets;
   int jobs = 0;
   bool resume = false, quiet = false, no_plots = false;
+  bool no_html = false;
 };
 int cmd_campaign(const CampaignArgs& a);
 

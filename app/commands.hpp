@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "quadtwist/html/report.hpp"
 #include "quadtwist/io/scenario_io.hpp"
 #include "quadtwist/metrics/windows.hpp"
 #include "quadtwist/report/comparison.hpp"
@@ -38,6 +39,15 @@ std::vector<std::string> plot_comparison_safe(const std::filesystem::path& dir,
 /// Draws a run's figures; a missing gnuplot is one warning line. True when drawn.
 bool plot_run_safe(const std::filesystem::path& dir);
 
+/// Writes dir/report.html (docs/report-html.md) unless `no_html`; a failure, or the plotting
+/// library missing (said once per process), is one warning line on stderr, never a lost
+/// result.
+/// Returns the page written (empty `html` when none).
+html::ReportResult write_html_safe(const std::filesystem::path& dir, bool no_html);
+
+/// Prints the console line naming the page (as for the figures) when one was written.
+void print_html_line(const html::ReportResult& page);
+
 /// Draws several runs' figures in parallel (each gnuplot is its own process). True when all drawn.
 bool plot_runs_parallel(const std::vector<RunRecord>& runs, int jobs);
 bool plot_runs_parallel(const std::vector<const RunRecord*>& runs, int jobs);
@@ -48,6 +58,7 @@ struct CompareArgs {
   std::vector<std::string> controllers;
   std::string out;
   bool no_timeseries = false, no_plots = false;
+  bool no_html = false;
   int jobs = 0;
 };
 int cmd_compare(const CompareArgs& a);
@@ -56,6 +67,7 @@ struct ReproduceArgs {
   std::vector<std::string> sets;
   std::string out;
   bool no_plots = false;
+  bool no_html = false;
   int jobs = 0;
   /// Once the figures are drawn, each run's timeseries.csv keeps every n-th row (1 = all).
   int timeseries_every = 100;

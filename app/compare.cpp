@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "quadtwist/html/report.hpp"
 #include "quadtwist/io/plot.hpp"
 #include "quadtwist/io/results.hpp"
 #include "quadtwist/io/run_output.hpp"
@@ -127,6 +128,22 @@ bool plot_runs_parallel(const std::vector<RunRecord>& runs, int jobs) {
   return plot_runs_parallel(p, jobs);
 }
 
+html::ReportResult write_html_safe(const fs::path& dir, bool no_html) {
+  if (no_html) return {};
+  try {
+    return html::write_report(dir, &std::cerr);
+  } catch (const std::exception& e) {
+    std::cerr << "warning: no report.html in " << dir.string() << ": " << e.what() << "\n";
+    return {};
+  }
+}
+
+void print_html_line(const html::ReportResult& page) {
+  if (page.html.empty()) return;
+  fmt::print("  report.html     {} ({})\n", page.html.string(),
+             page.plotting ? "open it in a browser" : "no plots: the plotting library is missing");
+}
+
 bool plot_run_safe(const fs::path& dir) {
   try {
     plot_run(dir);
@@ -161,6 +178,7 @@ int cmd_compare(const CompareArgs& a) {
       "\nwrote {}/{{comparison.csv, comparison.json, comparison.md{}}} and one folder per "
       "controller\n",
       out.string(), a.no_plots || a.no_timeseries ? "" : ", figures/");
+  print_html_line(write_html_safe(out, a.no_html));
   return kExitOk;
 }
 

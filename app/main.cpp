@@ -1,6 +1,6 @@
 // quadtwist — the command-line tool: a thin layer over the library.
 //   quadtwist run SCENARIO [--controller TYPE] [--set KEY=VALUE]... [--out DIR]
-//                 [--no-timeseries] [--no-plots]
+//                 [--no-timeseries] [--no-plots] [--no-html]
 //   quadtwist report DIR   (report.html of an output folder, docs/report-html.md)
 //   quadtwist presets | show SCENARIO | show --keys [--format md] | check SCENARIO [--delta V]
 // Exit codes (docs/metrics.md#outputs-of-a-run): 0 ok; 1 a theory condition fails (check); 2 bad
@@ -97,7 +97,8 @@ void print_summary(const LoadedScenario& ls, const RunResult& r, const fs::path&
 }
 
 int cmd_run(const std::string& spec, const std::vector<std::string>& sets,
-            const std::string& controller, std::string out_dir, bool no_timeseries, bool no_plots) {
+            const std::string& controller, std::string out_dir, bool no_timeseries, bool no_plots,
+            bool no_html) {
   const LoadedScenario ls = load(spec, sets, controller);
   if (out_dir.empty()) out_dir = (fs::path("results") / safe_dir_name(ls.name)).string();
   const fs::path dir(out_dir);
@@ -138,6 +139,8 @@ int cmd_run(const std::string& spec, const std::vector<std::string>& sets,
       fmt::print("  figures         {}/figures/ (PNG and SVG)\n", dir.string());
     }
   }
+  // Also after a divergence (exit 3): the page shows the samples up to it.
+  print_html_line(write_html_safe(dir, no_html));
   return r.status == RunStatus::kOk ? kExitOk : kExitDiverged;
 }
 
@@ -249,7 +252,8 @@ int main(int argc, char** argv) {
 
   std::string scenario, out_dir, controller, delta;
   std::vector<std::string> sets;
-  bool no_timeseries = false, no_plots = false;
+  bool no_timeseries = false, no_plots = false, no_html = false;
+  const char* no_html_doc = "do not write report.html (docs/report-html.md)";
 
   const std::string version = std::string("quadtwist ") + QUADTWIST_VERSION;
   auto add_scenario = [&](CLI::App* sub, bool required = true) {
@@ -267,6 +271,7 @@ int main(int argc, char** argv) {
   run->add_option("--out", out_dir, "output directory (default results/<scenario name>)");
   run->add_flag("--no-timeseries", no_timeseries, "write only summary.json and scenario.yaml");
   run->add_flag("--no-plots", no_plots, "do not draw figures");
+  run->add_flag("--no-html", no_html, no_html_doc);
 
   CLI::App* plot = app.add_subcommand("plot", "redraw a finished run's figures from its files");
   std::string plot_dir;
@@ -289,6 +294,7 @@ int main(int argc, char** argv) {
   compare->add_flag("--no-timeseries", cmp.no_timeseries,
                     "write only summaries and the comparison");
   compare->add_flag("--no-plots", cmp.no_plots, "do not draw figures");
+  compare->add_flag("--no-html", cmp.no_html, no_html_doc);
   compare
       ->add_option("--jobs,-j", cmp.jobs,
                    "threads (default: all cores); results do not depend on it")
@@ -301,6 +307,7 @@ int main(int argc, char** argv) {
   reproduce->add_option("--set", rep.sets, "override a key in every scenario: KEY=VALUE")
       ->type_name("KEY=VALUE");
   reproduce->add_flag("--no-plots", rep.no_plots, "do not draw figures");
+  reproduce->add_flag("--no-html", rep.no_html, no_html_doc);
   reproduce
       ->add_option("--timeseries-every", rep.timeseries_every,
                    "keep every N-th row of each run's timeseries.csv once its figures are "
@@ -342,6 +349,7 @@ int main(int argc, char** argv) {
                      "continue an interrupted campaign in --out (finished flights are kept)");
   campaign->add_flag("--quiet,-q", camp.quiet, "no progress on stderr");
   campaign->add_flag("--no-plots", camp.no_plots, "do not draw figures");
+  campaign->add_flag("--no-html", camp.no_html, no_html_doc);
 
   TuneArgs tun;
   std::string tune_controllers;
@@ -364,6 +372,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{100'000'000}));
   tune->add_flag("--quiet,-q", tun.quiet, "no progress on stderr");
   tune->add_flag("--no-plots", tun.no_plots, "do not draw figures");
+  tune->add_flag("--no-html", tun.no_html, no_html_doc);
 
   CLI::App* report = app.add_subcommand(
       "report", "(re)write report.html of an existing output folder (docs/report-html.md)");
@@ -407,7 +416,7 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*run) return cmd_run(scenario, sets, controller, out_dir, no_timeseries, no_plots);
+    if (*run) return cmd_run(scenario, sets, controller, out_dir, no_timeseries, no_plots, no_html);
     if (*plot) {
       const auto files = quadtwist::plot_run(plot_dir);
       fmt::print("wrote {} figures into {}/figures/\n", files.size(), plot_dir);

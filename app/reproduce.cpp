@@ -584,6 +584,7 @@ int cmd_reproduce(const ReproduceArgs& a) {
              c6.dead_band_verdict);
   for (const std::string& line : realistic.console) fmt::print("{}\n", line);
   for (const std::string& line : tuned.console) fmt::print("{}\n", line);
+  print_html_line(write_html_safe(out, a.no_html));
   return kExitOk;
 }
 

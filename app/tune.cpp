@@ -233,6 +233,7 @@ int cmd_tune(const TuneArgs& a) {
   }
   if (several) write_tuned_comparison(out, t, done, !a.no_plots, a.jobs);
   fmt::print("tune: report {}\n", (out / "report.md").string());
+  print_html_line(write_html_safe(out, a.no_html));
   return kExitOk;
 }
 

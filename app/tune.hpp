@@ -24,6 +24,7 @@ struct TuneArgs {
   int jobs = 0;
   std::int64_t budget = 0;  ///< > 0: replaces tune.optimizer.max_evaluations
   bool quiet = false, no_plots = false;
+  bool no_html = false;
 };
 int cmd_tune(const TuneArgs& a);
 

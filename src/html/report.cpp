@@ -351,9 +351,20 @@ ReportResult write_report(const fs::path& dir_in, std::ostream* warn) {
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     out << html;
-    if (!out) throw InputError(tmp.string(), "", "cannot write");
+    if (!out) {
+      out.close();
+      std::error_code ignored;
+      fs::remove(tmp, ignored);
+      throw InputError(tmp.string(), "", "cannot write");
+    }
   }
-  fs::rename(tmp, result.html);
+  std::error_code rename_ec;
+  fs::rename(tmp, result.html, rename_ec);
+  if (rename_ec) {  // e.g. a directory named report.html: no temporary left behind
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw InputError(result.html.string(), "", "cannot write: " + rename_ec.message());
+  }
   result.bytes = html.size();
   return result;
 }

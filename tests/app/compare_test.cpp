@@ -16,7 +16,8 @@ json load_json(const fs::path& p) { return json::parse(read_text(p)); }
 TEST(Compare, ParallelAndSequentialAreBitIdentical) {
   const fs::path d = fresh_dir("compare_par");
   const std::string common =
-      "compare paper-deadband --controllers astsmc,stsmc,smc,pid --no-plots --set duration=4";
+      "compare paper-deadband --controllers astsmc,stsmc,smc,pid --no-plots --no-html --set "
+      "duration=4";
   const auto seq = run_cli(common + " --jobs 1 --out '" + (d / "seq").string() + "'");
   const auto par = run_cli(common + " --jobs 2 --out '" + (d / "par").string() + "'");
   ASSERT_EQ(seq.exit_code, 0) << seq.err;
@@ -41,7 +42,7 @@ TEST(Compare, ParallelAndSequentialAreBitIdentical) {
 TEST(Compare, RowsEqualTheIndividualRunsSummaries) {
   const fs::path d = fresh_dir("compare_rows");
   const auto cmp = run_cli(
-      "compare paper-deadband --controllers smc,astsmc --no-plots --no-timeseries "
+      "compare paper-deadband --controllers smc,astsmc --no-plots --no-html --no-timeseries "
       "--set duration=4 --out '" +
       (d / "cmp").string() + "'");
   ASSERT_EQ(cmp.exit_code, 0) << cmp.err;
@@ -51,9 +52,9 @@ TEST(Compare, RowsEqualTheIndividualRunsSummaries) {
   EXPECT_EQ(rows[1]["controller"], "astsmc");
   for (const json& row : rows) {
     const std::string c = row["controller"];
-    const auto single =
-        run_cli("run paper-deadband --controller " + c +
-                " --no-plots --no-timeseries --set duration=4 --out '" + (d / c).string() + "'");
+    const auto single = run_cli("run paper-deadband --controller " + c +
+                                " --no-plots --no-html --no-timeseries --set duration=4 --out '" +
+                                (d / c).string() + "'");
     ASSERT_EQ(single.exit_code, 0) << single.err;
     const json m = load_json(d / c / "summary.json")["metrics"];
     EXPECT_EQ(row["settling_time"], m["settling_time"]);
@@ -79,8 +80,8 @@ TEST(Compare, RowsEqualTheIndividualRunsSummaries) {
 TEST(Compare, BadControllerListIsBadInput) {
   const fs::path d = fresh_dir("compare_bad");
   for (const char* list : {"astsmc,lqr", "smc,smc", ","}) {
-    const auto r = run_cli(std::string("compare paper --no-plots --controllers '") + list +
-                           "' --out '" + (d / "x").string() + "'");
+    const auto r = run_cli(std::string("compare paper --no-plots --no-html --controllers '") +
+                           list + "' --out '" + (d / "x").string() + "'");
     EXPECT_EQ(r.exit_code, 2) << list;
     EXPECT_NE(r.err.find("--controllers"), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;

@@ -25,8 +25,8 @@ Reproduction reproduce(const std::string& name, const std::string& sets) {
   r.dir = d / "rep";
   // A small robustness campaign (claim 6) keeps the suite fast; the default is 200 flights.
   // A small tuning budget too (section 8, tuned against tuned); the default is 20.
-  r.cli = run_cli("reproduce --no-plots --flights 12 --tune-budget 4 " + sets + " --out '" +
-                  r.dir.string() + "'");
+  r.cli = run_cli("reproduce --no-plots --no-html --flights 12 --tune-budget 4 " + sets +
+                  " --out '" + r.dir.string() + "'");
   r.report = read_text(r.dir / "report.md");
   return r;
 }

@@ -154,8 +154,8 @@ int wait_exit(const Child& c) {
 }
 
 std::vector<std::string> campaign_args(const fs::path& file, const fs::path& out) {
-  return {"campaign", file.string(), "--out", out.string(), "--jobs", "1",
-          "--quiet",  "--no-plots",  "--set", kSetsV[0],    "--set",  kSetsV[1]};
+  return {"campaign",   file.string(), "--out", out.string(), "--jobs", "1",      "--quiet",
+          "--no-plots", "--no-html",   "--set", kSetsV[0],    "--set",  kSetsV[1]};
 }
 
 std::string row_key(const test::Csv& csv, std::size_t r) {
@@ -178,10 +178,11 @@ TEST(CampaignCli, JobsOneAndTwoGiveByteIdenticalOutputs) {
   const test::TempDir dir("campaign_jobs");
   const fs::path file = dir / "c.yaml";
   test::write_text(file, campaign_yaml(24));
-  const auto r1 = campaign(q(file) + " --out " + q(dir / "j1") + " --jobs 1 --no-plots " + kSets);
+  const auto r1 =
+      campaign(q(file) + " --out " + q(dir / "j1") + " --jobs 1 --no-plots --no-html " + kSets);
   ASSERT_EQ(r1.exit_code, 0) << r1.err;
-  const auto r2 =
-      campaign(q(file) + " --out " + q(dir / "j2") + " --jobs 2 --quiet --no-plots " + kSets);
+  const auto r2 = campaign(q(file) + " --out " + q(dir / "j2") +
+                           " --jobs 2 --quiet --no-plots --no-html " + kSets);
   ASSERT_EQ(r2.exit_code, 0) << r2.err;
   expect_same_outputs(dir / "j1", dir / "j2");
   // Complete: the record is gone, the worst files are there.
@@ -267,7 +268,8 @@ TEST(CampaignCli, FlightsCsvAgreesWithTheDrawsTheCriteriaAndTheSummary) {
   const test::TempDir dir("campaign_csv");
   const fs::path file = dir / "c.yaml";
   test::write_text(file, campaign_yaml(20));
-  const auto r = campaign(q(file) + " --out " + q(dir / "o") + " --quiet --no-plots " + kSets);
+  const auto r =
+      campaign(q(file) + " --out " + q(dir / "o") + " --quiet --no-plots --no-html " + kSets);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const test::Csv csv = test::read_csv(dir / "o" / "flights.csv");
   const campaign::Campaign c =
@@ -380,7 +382,8 @@ TEST(CampaignCli, WorstFilesRerunToTheirRows) {
   const test::TempDir dir("campaign_worst");
   const fs::path file = dir / "c.yaml";
   test::write_text(file, campaign_yaml(12));
-  const auto r = campaign(q(file) + " --out " + q(dir / "o") + " --quiet --no-plots " + kSets);
+  const auto r =
+      campaign(q(file) + " --out " + q(dir / "o") + " --quiet --no-plots --no-html " + kSets);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const test::Csv csv = test::read_csv(dir / "o" / "flights.csv");
   std::map<std::string, std::size_t> row;
@@ -394,8 +397,8 @@ TEST(CampaignCli, WorstFilesRerunToTheirRows) {
       ASSERT_TRUE(row.count(key)) << key;
       const std::size_t i = row[key];
       const fs::path out = dir / ("run-" + ctl + "-" + stem);
-      const auto rr =
-          test::run_cli("run " + q(e.path()) + " --no-timeseries --no-plots --out " + q(out));
+      const auto rr = test::run_cli("run " + q(e.path()) +
+                                    " --no-timeseries --no-plots --no-html --out " + q(out));
       const json s = test::read_json(out / "summary.json");
       EXPECT_EQ(s.at("controller"), ctl);
       if (csv.rows[i][csv.col("status")] == "diverged") {
@@ -436,7 +439,8 @@ TEST(CampaignCli, KilledMidWriteThenResumedEqualsAnUninterruptedRun) {
   const fs::path file = dir / "c.yaml";
   test::write_text(file, campaign_yaml(60));
   const fs::path ref = dir / "ref", out = dir / "out";
-  const auto r0 = campaign(q(file) + " --out " + q(ref) + " --jobs 1 --quiet --no-plots " + kSets);
+  const auto r0 =
+      campaign(q(file) + " --out " + q(ref) + " --jobs 1 --quiet --no-plots --no-html " + kSets);
   ASSERT_EQ(r0.exit_code, 0) << r0.err;
 
   // 1. SIGKILL after some flights are recorded.
@@ -466,7 +470,8 @@ TEST(CampaignCli, KilledMidWriteThenResumedEqualsAnUninterruptedRun) {
 
   // 2. Refusals leave the record alone.
   {
-    const auto r = campaign(q(file) + " --out " + q(out) + " --jobs 1 --quiet --no-plots " + kSets);
+    const auto r =
+        campaign(q(file) + " --out " + q(out) + " --jobs 1 --quiet --no-plots --no-html " + kSets);
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_TRUE(contains(r.err, "unfinished")) << r.err;
     EXPECT_TRUE(contains(r.err, "--resume")) << r.err;
@@ -484,8 +489,8 @@ TEST(CampaignCli, KilledMidWriteThenResumedEqualsAnUninterruptedRun) {
     test::write_text(changed, ch.yaml);
     // The report names the campaign file, so the changed text goes into the same path.
     const fs::path f = ch.yaml == campaign_yaml(60) ? file : changed;
-    const auto r =
-        campaign(q(f) + " --out " + q(out) + " --resume --jobs 1 --quiet --no-plots " + ch.sets);
+    const auto r = campaign(q(f) + " --out " + q(out) +
+                            " --resume --jobs 1 --quiet --no-plots --no-html " + ch.sets);
     EXPECT_EQ(r.exit_code, 2) << ch.names << ": " << r.err;
     EXPECT_TRUE(contains(r.err, "changed")) << r.err;
     EXPECT_TRUE(contains(r.err, ch.names)) << r.err;
@@ -510,7 +515,8 @@ TEST(CampaignCli, KilledMidWriteThenResumedEqualsAnUninterruptedRun) {
   // The resume skips exactly the whole records (the torn and the glued lines are flown again).
   const std::size_t whole = whole_records(part);
   EXPECT_GE(whole, 12u);
-  const auto r = campaign(q(file) + " --out " + q(out) + " --resume --jobs 1 --no-plots " + kSets);
+  const auto r =
+      campaign(q(file) + " --out " + q(out) + " --resume --jobs 1 --no-plots --no-html " + kSets);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(contains(r.err, "(" + std::to_string(whole) + " already done)")) << r.err;
   expect_same_outputs(ref, out);
@@ -522,7 +528,8 @@ TEST(CampaignCli, CtrlCExits130WithAResumeHintAndTheResumeCompletesIdentically) 
   const fs::path file = dir / "c.yaml";
   test::write_text(file, campaign_yaml(40));
   const fs::path ref = dir / "ref", out = dir / "out";
-  const auto r0 = campaign(q(file) + " --out " + q(ref) + " --jobs 2 --quiet --no-plots " + kSets);
+  const auto r0 =
+      campaign(q(file) + " --out " + q(ref) + " --jobs 2 --quiet --no-plots --no-html " + kSets);
   ASSERT_EQ(r0.exit_code, 0) << r0.err;
   const fs::path part = out / "flights.partial.jsonl";
   {
@@ -542,7 +549,8 @@ TEST(CampaignCli, CtrlCExits130WithAResumeHintAndTheResumeCompletesIdentically) 
   EXPECT_FALSE(fs::exists(out / "flights.csv"));
   const std::size_t whole = whole_records(part);
   EXPECT_GE(whole, 5u);
-  const auto r = campaign(q(file) + " --out " + q(out) + " --resume --jobs 1 --no-plots " + kSets);
+  const auto r =
+      campaign(q(file) + " --out " + q(out) + " --resume --jobs 1 --no-plots --no-html " + kSets);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(contains(r.err, "(" + std::to_string(whole) + " already done)")) << r.err;
   expect_same_outputs(ref, out);
@@ -571,13 +579,13 @@ TEST(CampaignCli, MpiRanksGiveTheSameOutputsAsOneThread) {
   const test::TempDir dir("campaign_mpi");
   const fs::path file = dir / "c.yaml";
   test::write_text(file, campaign_yaml(15));
-  const auto r1 =
-      campaign(q(file) + " --out " + q(dir / "j1") + " --jobs 1 --quiet --no-plots " + kSets);
+  const auto r1 = campaign(q(file) + " --out " + q(dir / "j1") +
+                           " --jobs 1 --quiet --no-plots --no-html " + kSets);
   ASSERT_EQ(r1.exit_code, 0) << r1.err;
   const std::string cmd = "mpirun --oversubscribe --allow-run-as-root -np 2 '" +
                           std::string(QUADTWIST_BIN) + "' campaign " + q(file) + " --out " +
-                          q(dir / "mpi") + " --jobs 1 --quiet --no-plots " + kSets + " >" +
-                          q(dir / "mpi.log") + " 2>&1";
+                          q(dir / "mpi") + " --jobs 1 --quiet --no-plots --no-html " + kSets +
+                          " >" + q(dir / "mpi.log") + " 2>&1";
   const int status = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << test::read_text(dir / "mpi.log");
   for (const char* f : {"flights.csv", "summary.json", "report.md"}) {
@@ -675,7 +683,8 @@ TEST(CampaignCli, BadInputIsOneLineNamingTheKeyBeforeAnyFlight) {
     const fs::path file = dir / "bad.yaml";
     const fs::path out = dir / "out";
     test::write_text(file, b.yaml);
-    const auto r = campaign(q(file) + " --out " + q(out) + " --quiet --no-plots " + kSets);
+    const auto r =
+        campaign(q(file) + " --out " + q(out) + " --quiet --no-plots --no-html " + kSets);
     EXPECT_EQ(r.exit_code, 2) << b.what << ": " << r.err;
     EXPECT_EQ(test::count_char(r.err, '\n'), 1u) << b.what << ": " << r.err;
     EXPECT_TRUE(r.err.starts_with("error: ")) << b.what << ": " << r.err;

@@ -25,7 +25,7 @@ using test::q;
 
 test::CommandResult run(const std::string& args, const fs::path& out,
                         const std::string& stdin_text = "") {
-  return test::run_cli("run " + args + " --no-plots --out " + q(out), stdin_text);
+  return test::run_cli("run " + args + " --no-plots --no-html --out " + q(out), stdin_text);
 }
 
 /// Temporaries are named NAME.partial-<pid>-<n> (and figures/.partial-<tag>-<pid>).
@@ -195,8 +195,8 @@ TEST(CliRun, NoTimeseriesWritesOnlySummaryAndScenario) {
   EXPECT_EQ(test::list_dir(out), (std::set<std::string>{"scenario.yaml", "summary.json"}));
   // Also without --no-plots (figures need the time series).
   const auto out2 = dir / "out2";
-  const test::CommandResult r2 =
-      test::run_cli("run paper-deadband --set duration=1 --no-timeseries --out " + q(out2));
+  const test::CommandResult r2 = test::run_cli(
+      "run paper-deadband --set duration=1 --no-timeseries --no-html --out " + q(out2));
   EXPECT_EQ(r2.exit_code, 0) << r2.err;
   EXPECT_EQ(test::list_dir(out2), (std::set<std::string>{"scenario.yaml", "summary.json"}));
 }
@@ -442,9 +442,10 @@ TEST(CliRun, OutputDirectoryThatIsAFileIsBadInput) {
 TEST(CliRun, DefaultOutputDirectoryIsResultsSlashName) {
   const test::TempDir dir("cli_default_out");
   // run_cli runs in the test's working directory; a subshell cd keeps the default inside dir.
-  const std::string cmd = "cd " + q(dir.path()) + " && '" + std::string(QUADTWIST_BIN) +
-                          "' run paper-deadband --set duration=1 --no-plots --no-timeseries "
-                          ">/dev/null 2>&1";
+  const std::string cmd =
+      "cd " + q(dir.path()) + " && '" + std::string(QUADTWIST_BIN) +
+      "' run paper-deadband --set duration=1 --no-plots --no-html --no-timeseries "
+      ">/dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   EXPECT_TRUE(fs::exists(dir / "results" / "paper-deadband" / "summary.json"));
 }

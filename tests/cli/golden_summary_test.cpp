@@ -50,8 +50,8 @@ TEST(GoldenSummary, PaperDeadbandMatchesTheStoredSummary) {
   ASSERT_TRUE(fs::exists(golden_path)) << golden_path;
   const json golden = test::read_json(golden_path);
   const test::TempDir dir("golden_paper_deadband");
-  const test::CommandResult r =
-      test::run_cli("run paper-deadband --no-timeseries --no-plots --out " + test::q(dir / "out"));
+  const test::CommandResult r = test::run_cli(
+      "run paper-deadband --no-timeseries --no-plots --no-html --out " + test::q(dir / "out"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json actual = test::read_json(dir / "out" / "summary.json");
   EXPECT_EQ(actual.at("status"), golden.at("status"));

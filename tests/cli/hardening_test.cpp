@@ -74,7 +74,7 @@ TEST(Hardening, BadInputsAreOneLineExitTwo) {
   for (const Case& c : cases) {
     write(d / (std::string(c.name) + ".yaml"), c.text);
     const auto r = run_cli("run '" + (d / (std::string(c.name) + ".yaml")).string() +
-                           "' --no-plots --out '" + (d / c.name).string() + "'");
+                           "' --no-plots --no-html --out '" + (d / c.name).string() + "'");
     EXPECT_EQ(r.exit_code, 2) << c.name << ": " << r.err;
     EXPECT_EQ(lines(r.err), 1u) << c.name << ": " << r.err;
     EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.name << ": " << r.err;
@@ -83,7 +83,7 @@ TEST(Hardening, BadInputsAreOneLineExitTwo) {
 }
 
 TEST(Hardening, UnwritableOutputDirectoryIsBadInput) {
-  const auto r = run_cli("run paper --no-plots --out /proc/self");
+  const auto r = run_cli("run paper --no-plots --no-html --out /proc/self");
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("not writable"), std::string::npos) << r.err;
 }
@@ -92,7 +92,7 @@ TEST(Hardening, DefaultOutputDirectoryStaysUnderResults) {
   const fs::path d = fresh_dir("harden_name");
   write(d / "s.yaml", "name: \"../../escaped\"\nduration: 0.01\n");
   const std::string cmd =
-      "cd '" + d.string() + "' && '" + QUADTWIST_BIN + "' run s.yaml --no-plots";
+      "cd '" + d.string() + "' && '" + QUADTWIST_BIN + "' run s.yaml --no-plots --no-html";
   ASSERT_EQ(std::system((cmd + " >/dev/null 2>&1").c_str()), 0);
   EXPECT_FALSE(fs::exists(d.parent_path().parent_path() / "escaped"));
   EXPECT_TRUE(fs::exists(d / "results" / "_.._.._escaped" / "summary.json"));
@@ -100,8 +100,9 @@ TEST(Hardening, DefaultOutputDirectoryStaysUnderResults) {
 
 TEST(Hardening, ZeroSampleRunHasNullMetrics) {
   const fs::path d = fresh_dir("harden_zero");
-  const auto r = run_cli("run paper --no-plots --set 'initial_state.position=[2000,0,0]' --out '" +
-                         d.string() + "'");
+  const auto r =
+      run_cli("run paper --no-plots --no-html --set 'initial_state.position=[2000,0,0]' --out '" +
+              d.string() + "'");
   EXPECT_EQ(r.exit_code, 3) << r.err;
   const json s = json::parse(read_text(d / "summary.json"));
   EXPECT_EQ(s["samples_run"], 0);
@@ -113,7 +114,8 @@ TEST(Hardening, ZeroSampleRunHasNullMetrics) {
 TEST(Hardening, HugeJobsIsClamped) {
   const fs::path d = fresh_dir("harden_jobs");
   const auto r = run_cli(
-      "compare paper-deadband --controllers smc,pid --no-plots --no-timeseries --set duration=1 "
+      "compare paper-deadband --controllers smc,pid --no-plots --no-html --no-timeseries --set "
+      "duration=1 "
       "--jobs 4096 --out '" +
       d.string() + "'");
   EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -125,10 +127,12 @@ TEST(Hardening, StaleFiguresAreRemovedOnARerun) {
   ASSERT_EQ(run_cli("run paper-deadband --set duration=0.5 --out '" + d.string() + "'").exit_code,
             0);
   ASSERT_TRUE(fs::exists(d / "figures" / "gains.png"));
-  ASSERT_EQ(run_cli("run paper-deadband --set duration=0.5 --no-plots --controller pid --out '" +
-                    d.string() + "'")
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      run_cli(
+          "run paper-deadband --set duration=0.5 --no-plots --no-html --controller pid --out '" +
+          d.string() + "'")
+          .exit_code,
+      0);
   EXPECT_FALSE(fs::exists(d / "figures"));
 }
 

@@ -127,7 +127,7 @@ TEST(LawsCli, SummaryHasLimitedShareAndFinalGainsOfTheLaw) {
   const TempDir dir("laws_summary");
   const CommandResult r = run_cli(
       "run paper-deadband --set duration=2 --set controller.adaptation=dual_layer "
-      "--set controller.anti_windup=freeze --no-timeseries --no-plots --out " +
+      "--set controller.anti_windup=freeze --no-timeseries --no-plots --no-html --out " +
       q(dir / "out"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json s = read_json(dir / "out" / "summary.json");
@@ -141,8 +141,9 @@ TEST(LawsCli, SummaryHasLimitedShareAndFinalGainsOfTheLaw) {
   EXPECT_EQ(s.at("scenario").at("controller").at("adaptation"), "dual_layer");
   EXPECT_EQ(s.at("scenario").at("controller").at("anti_windup"), "freeze");
   // The resolved scenario re-runs to the same numbers.
-  const CommandResult again = run_cli("run " + q(dir / "out" / "scenario.yaml") +
-                                      " --no-timeseries --no-plots --out " + q(dir / "again"));
+  const CommandResult again =
+      run_cli("run " + q(dir / "out" / "scenario.yaml") +
+              " --no-timeseries --no-plots --no-html --out " + q(dir / "again"));
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_EQ(read_json(dir / "again" / "summary.json").at("metrics"), m);
 }

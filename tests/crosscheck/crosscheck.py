@@ -533,7 +533,7 @@ def read_csv(path):
 
 
 def run_cpp(qt, src, sets, out):
-    cmd = [qt, 'run', src, '--out', out, '--no-plots']
+    cmd = [qt, 'run', src, '--out', out, '--no-plots', '--no-html']
     for s in sets:
         cmd += ['--set', s]
     p = subprocess.run(cmd, capture_output=True, text=True)

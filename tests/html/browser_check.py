@@ -162,27 +162,27 @@ def make_folder(kind, q, work):
     d = os.path.join(work, kind)
     series = ["plot-position", "plot-attitude", "plot-thrust", "plot-torques", "plot-sliding"]
     if kind == "run":
-        run([q, "run", "paper-realistic", "--set", "duration=2", "--out", d, "--no-plots"])
+        run([q, "run", "paper-realistic", "--set", "duration=2", "--out", d, "--no-plots", "--no-html"])
         return d, series + ["plot-lambda1", "plot-rotors", "plot-wind", "plot-trajectory3d"]
     if kind == "compare":
         run([q, "compare", "paper-deadband", "--controllers", "astsmc,pid", "--set", "duration=2",
-             "--out", d, "--no-plots", "-j", "2"])
+             "--out", d, "--no-plots", "--no-html", "-j", "2"])
         return d, series + ["plot-lambda1", "plot-lambda2", "plot-trajectory3d"]
     if kind == "campaign":
         run([q, "campaign", os.path.join(HERE, "data", "tiny-campaign.yaml"), "--set", "duration=5.5",
              "--out", d, "-q",
-             "--no-plots", "-j", "2"])
+             "--no-plots", "--no-html", "-j", "2"])
         # The envelope columns of a sweep campaign (docs/campaigns.md), as a fixture.
         shutil.copy(os.path.join(HERE, "data", "envelope.csv"), os.path.join(d, "envelope.csv"))
         return d, ["plot-campaign0-scatter0", "plot-campaign0-success0", "plot-campaign0-envelope0",
                    "plot-campaign0-envelope-rmse0"]
     if kind == "tune":
         run([q, "tune", os.path.join(HERE, "data", "tiny-tune.yaml"), "--set", "duration=3", "--out", d,
-             "-q", "--no-plots",
+             "-q", "--no-plots", "--no-html",
              "-j", "2"])
         return d, ["plot-tuning-history"]
     if kind == "no-assets":
-        run([q, "run", "paper-deadband", "--set", "duration=1", "--out", d, "--no-plots"])
+        run([q, "run", "paper-deadband", "--set", "duration=1", "--out", d, "--no-plots", "--no-html"])
         return d, []
     sys.exit(f"unknown kind {kind}")
 
@@ -199,7 +199,7 @@ def rerun_flight(b, q, folder, work):
             continue
         argv = shlex.split(cmd)
         out = os.path.join(work, "rerun")
-        p = subprocess.run([os.path.abspath(q)] + argv[1:] + ["--out", out, "--no-plots", "--no-timeseries"],
+        p = subprocess.run([os.path.abspath(q)] + argv[1:] + ["--out", out, "--no-plots", "--no-html", "--no-timeseries"],
                            cwd=folder, capture_output=True, text=True)
         if p.returncode not in (0, 3):
             return [f"the page's command failed ({p.returncode}): {cmd}: {p.stderr.strip()}"]

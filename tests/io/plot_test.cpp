@@ -173,8 +173,8 @@ TEST(FiguresCli, MissingGnuplotIsOneClearLineAndTheRunStillCompletes) {
 
 TEST(FiguresCli, NoPlotsDrawsNothing) {
   const fs::path d = fresh_dir("figures_noplots") / "run";
-  const auto r =
-      run_cli("run paper-deadband --set duration=1 --no-plots --out '" + d.string() + "'");
+  const auto r = run_cli("run paper-deadband --set duration=1 --no-plots --no-html --out '" +
+                         d.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_FALSE(fs::exists(d / "figures"));
 }

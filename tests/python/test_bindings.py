@@ -33,7 +33,7 @@ def cli(*args, cwd):
 
 def cli_run(tmp_path, scenario, sets=(), controller=None):
     out = tmp_path / "out"
-    args = ["run", scenario, "--out", str(out), "--no-plots"]
+    args = ["run", scenario, "--out", str(out), "--no-plots", "--no-html"]
     for s in sets:
         args += ["--set", s]
     if controller:
@@ -369,7 +369,7 @@ def test_bad_input_raises_value_error_with_the_cli_message(tmp_path, source, set
 
 @pytest.mark.parametrize("controllers", ["astsmc,bogus", "pid,pid", "stsmc:paper", "astsmc:bogus"])
 def test_compare_bad_controllers_as_the_cli(tmp_path, controllers):
-    p = cli("compare", "paper", "--controllers", controllers, "--no-plots", cwd=tmp_path)
+    p = cli("compare", "paper", "--controllers", controllers, "--no-plots", "--no-html", cwd=tmp_path)
     assert p.returncode == 2
     with pytest.raises(ValueError) as e:
         quadtwist.compare("paper", controllers.split(","))
@@ -422,7 +422,7 @@ def test_campaign_equals_the_cli_flights_csv(tmp_path):
     f = tmp_path / "c.yaml"
     f.write_text(json.dumps(SMOKE))  # JSON is YAML
     p = cli("campaign", str(f), "--set", "duration=2", "--out", str(tmp_path / "o"),
-            "--quiet", "--no-plots", cwd=tmp_path)
+            "--quiet", "--no-plots", "--no-html", cwd=tmp_path)
     assert p.returncode == 0, p.stderr
     res = quadtwist.campaign(str(f), set=["duration=2"], jobs=2)
     assert res["flights"] == 5 and res["controllers"] == ["astsmc", "pid"]

@@ -404,8 +404,8 @@ TEST(LayersMetrics, MaxTiltSaturationShareAndRotorChattering) {
 TEST(LayersCli, PaperRealisticTwiceGivesIdenticalTimeseries) {
   const test::TempDir dir("layers_cli_twice");
   for (const char* o : {"a", "b"}) {
-    const auto r =
-        test::run_cli("run paper-realistic --set duration=1 --no-plots --out " + test::q(dir / o));
+    const auto r = test::run_cli(
+        "run paper-realistic --set duration=1 --no-plots --no-html --out " + test::q(dir / o));
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   const std::string a = test::read_text(dir / "a" / "timeseries.csv");

@@ -99,7 +99,7 @@ TEST(TuneCli, TunedYamlHoldsTheBestRowAndReRunsToTheReportedObjective) {
   EXPECT_NEAR(j, reported, 1e-12 * std::abs(reported));
   EXPECT_EQ(j, std::stod(rows[best][3]));  // nominal evaluation: the same flight
   const auto rerun = test::run_cli("run " + q(d / "out" / "tuned.yaml") + " --out " +
-                                   q(d / "rerun") + " --no-timeseries --no-plots");
+                                   q(d / "rerun") + " --no-timeseries --no-plots --no-html");
   EXPECT_EQ(rerun.exit_code, 0) << rerun.err;
   const json rs = test::read_json(d / "rerun" / "summary.json");
   EXPECT_EQ(rs["scenario"]["controller"]["kd"][0].get<double>(), tuned.scenario.controller.kd[0]);
@@ -109,7 +109,8 @@ TEST(TuneCli, TunedYamlHoldsTheBestRowAndReRunsToTheReportedObjective) {
 TEST(TuneCli, TheSameSeedGivesTheSameFilesWhateverTheThreads) {
   const test::TempDir d("tune_cli_jobs");
   test::write_text(d / "t.yaml", kCampaign);
-  const std::string sets = " --set duration=2 --set metrics.steady_after=1 --quiet --no-plots";
+  const std::string sets =
+      " --set duration=2 --set metrics.steady_after=1 --quiet --no-plots --no-html";
   const auto a =
       test::run_cli("tune " + q(d / "t.yaml") + " --out " + q(d / "a") + " --jobs 1" + sets);
   const auto b =
@@ -133,7 +134,7 @@ TEST(TuneCli, SeveralControllersGetTheSameBudgetAndAComparison) {
   test::write_text(d / "t.yaml", kCampaign);
   const auto r = test::run_cli("tune " + q(d / "t.yaml") + " --out " + q(d / "o") +
                                " --controllers smc,pid --set duration=2 --set "
-                               "metrics.steady_after=1 --quiet --no-plots");
+                               "metrics.steady_after=1 --quiet --no-plots --no-html");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* c : {"smc", "pid"}) {
     EXPECT_EQ(csv_rows(d / "o" / c / "history.csv").size(), 7u) << c;
@@ -159,8 +160,8 @@ TEST(TuneCli, CtrlCKeepsTheBestSoFarAndExits130) {
   text.replace(text.find("max_evaluations: 6"), 18, "max_evaluations: 100000");
   test::write_text(d / "t.yaml", text);
   const std::string out = (d / "o").string(), file = (d / "t.yaml").string();
-  std::vector<std::string> args = {QUADTWIST_BIN, "tune",       file,    "--out",     out,
-                                   "--quiet",     "--no-plots", "--set", "duration=2"};
+  std::vector<std::string> args = {QUADTWIST_BIN, "tune",       file,        "--out", out,
+                                   "--quiet",     "--no-plots", "--no-html", "--set", "duration=2"};
   std::vector<char*> argv;
   for (auto& s : args) argv.push_back(s.data());
   argv.push_back(nullptr);
@@ -184,7 +185,7 @@ TEST(TuneCli, TheDocumentedExampleRunsWithATinyBudget) {
   const fs::path file = fs::path(QUADTWIST_SOURCE_DIR) / "tunings" / "deadband-realistic.yaml";
   ASSERT_TRUE(std::regex_search(test::read_text(file), std::regex("max_evaluations: *120")));
   const auto r = test::run_cli("tune " + q(file) + " --budget 3 --out " + q(d / "o") +
-                               " --quiet --no-plots --set duration=6");
+                               " --quiet --no-plots --no-html --set duration=6");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(csv_rows(d / "o" / "history.csv").size(), 4u);
   EXPECT_TRUE(fs::exists(d / "o" / "tuned.yaml"));
@@ -241,7 +242,7 @@ TEST(TuneCli, BadInputIsOneLineNamingTheKeyAndExit2) {
   for (const Bad& c : cases) {
     test::write_text(d / "t.yaml", head + c.body);
     const auto r = test::run_cli("tune " + q(d / "t.yaml") + " --out " + q(d / "o") +
-                                 " --quiet --no-plots --set duration=1");
+                                 " --quiet --no-plots --no-html --set duration=1");
     EXPECT_EQ(r.exit_code, 2) << c.key << ": " << r.err;
     EXPECT_EQ(test::count_char(r.err, '\n'), 1u) << r.err;
     EXPECT_TRUE(contains(r.err, (d / "t.yaml").string() + ": " + c.key + ":")) << r.err;

@@ -5,15 +5,18 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <atomic>
 #include <exception>
+#include <filesystem>
 #include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,8 +24,10 @@
 #include "quadtwist/campaign/campaign.hpp"
 #include "quadtwist/campaign/flight.hpp"
 #include "quadtwist/control/controller.hpp"
+#include "quadtwist/html/report.hpp"
 #include "quadtwist/io/presets.hpp"
 #include "quadtwist/io/results.hpp"
+#include "quadtwist/io/run_output.hpp"
 #include "quadtwist/io/scenario_io.hpp"
 #include "quadtwist/metrics/named.hpp"
 #include "quadtwist/reference/reference.hpp"
@@ -43,6 +48,7 @@ A thin layer over the C++ library (the same code as the `quadtwist` command):
   presets()                                   the built-in presets, as (name, description)
   scenario(source, set=None, controller=None) the resolved scenario as a dict
   run(source, set=None, controller=None)      simulate; a Run with status, summary, timeseries
+  Run.write_report(dir)                       its files and report.html, as `quadtwist run`
   compare(source, controllers=None, set=None) several controllers on one scenario
   campaign(source, set=None, jobs=0)         a Monte Carlo campaign: every flight's record
   Controller(source, set=None, controller=None)
@@ -248,7 +254,28 @@ struct Run {
   py::object summary;
   py::dict timeseries;
   std::vector<std::string> columns;
+  /// What was run, for write_report (the scenario is deterministic: re-running it gives the
+  /// same samples, docs/python.md).
+  std::shared_ptr<const LoadedScenario> loaded;
+  bool has_timeseries = false;
 };
+
+/// The files `quadtwist run` writes, then report.html (docs/report-html.md). The scenario is
+/// flown again, deterministically, with the CLI's writer, so the files are byte for byte the
+/// CLI's. A missing plotting library is one Python warning. Returns the page's path.
+std::string write_run_report(const Run& r, const std::filesystem::path& dir) {
+  std::ostringstream warn;
+  html::ReportResult page;
+  {
+    py::gil_scoped_release nogil;
+    (void)run_and_write(*r.loaded, dir, r.has_timeseries);
+    page = html::write_report(dir, &warn);
+  }
+  if (!warn.str().empty() && PyErr_WarnEx(PyExc_UserWarning, warn.str().c_str(), 1) != 0) {
+    throw py::error_already_set();
+  }
+  return page.html.string();
+}
 
 struct Prepared {
   LoadedScenario ls;
@@ -277,6 +304,8 @@ Run finish(Prepared& p) {
   run.name = p.ls.name;
   run.controller = std::string(to_string(p.ls.scenario.controller.type));
   run.status = p.result.status == RunStatus::kOk ? "ok" : "diverged";
+  run.loaded = std::make_shared<const LoadedScenario>(p.ls);
+  run.has_timeseries = p.recorder != nullptr;
   run.summary = json_loads(
       summary_json(p.ls.scenario, p.result, {p.ls.name, p.ls.source, QUADTWIST_VERSION}));
   if (p.recorder) {
@@ -543,6 +572,13 @@ valid `source`.)doc");
                     "dict column name -> 1-D float64 numpy array, one value per logged row "
                     "(NaN where the CSV has an empty cell)")
       .def_readonly("columns", &Run::columns, "the column names in the CSV's order")
+      .def("write_report", &write_run_report, py::arg("dir"),
+           R"doc(Writes what `quadtwist run --out DIR` writes: DIR/timeseries.csv (when the run
+recorded one), summary.json, scenario.yaml and report.html with the plotting library in
+DIR/assets/ (docs/report-html.md). The scenario is flown again with the CLI's writer (runs
+are deterministic: the files hold exactly this Run's numbers). Returns the path of
+report.html. Without the plotting library the page keeps its tables, and a UserWarning says
+so. Bad `dir` raises ValueError.)doc")
       .def("__repr__", [](const Run& r) {
         const std::size_t rows =
             r.columns.empty() ? 0 : py::len(r.timeseries[py::str(r.columns[0])]);
