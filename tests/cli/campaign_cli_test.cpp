@@ -209,7 +209,7 @@ TEST(CampaignCli, FiguresDoNotDependOnJobs) {
                    "  vary:\n    vehicle.mass: {uniform: [0.8, 1.2]}\n");
   for (const char* j : {"1", "2"}) {
     const auto r = campaign(q(file) + " --out " + q(dir / (std::string("j") + j)) + " --jobs " + j +
-                            " --quiet " + kSets);
+                            " --quiet --no-html " + kSets);
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   expect_same_outputs(dir / "j1", dir / "j2");
@@ -251,7 +251,7 @@ TEST(CampaignCli, FiguresInAFolderWhoseNameHasAQuote) {
                    "  vary:\n    vehicle.mass: {uniform: [0.8, 1.2]}\n");
   const fs::path out = dir / "it's a dir";
   const auto r = campaign(q(file) + " --out " + shell_quote(out) +
-                          " --quiet --set duration=1 --set metrics.steady_after=0.5");
+                          " --quiet --no-html --set duration=1 --set metrics.steady_after=0.5");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_FALSE(contains(r.err, "warning")) << r.err;
   // The figures a plain folder gets (3 flights of one controller: no box plot there either).

@@ -138,12 +138,12 @@ TEST(Hardening, StaleFiguresAreRemovedOnARerun) {
 
 TEST(Hardening, FiguresWithCoarseDecimationAndShortComparisons) {
   const fs::path d = fresh_dir("harden_figs");
-  const auto r = run_cli("run paper-deadband --set output.decimation=500 --out '" +
+  const auto r = run_cli("run paper-deadband --set output.decimation=500 --no-html --out '" +
                          (d / "dec").string() + "'");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(d / "dec" / "figures" / "inputs_zoom.png")) << r.err;
   const auto c =
-      run_cli("compare paper-deadband --controllers astsmc,smc --set duration=4 --out '" +
+      run_cli("compare paper-deadband --controllers astsmc,smc --set duration=4 --no-html --out '" +
               (d / "cmp").string() + "'");
   EXPECT_EQ(c.exit_code, 0) << c.err;
   EXPECT_EQ(c.err.find("warning"), std::string::npos) << c.err;

@@ -160,8 +160,8 @@ TEST(FiguresCli, PidHasNoSlidingOrGainFigures) {
 
 TEST(FiguresCli, MissingGnuplotIsOneClearLineAndTheRunStillCompletes) {
   const fs::path d = fresh_dir("figures_nognuplot") / "run";
-  const auto r = run_cli("run paper-deadband --set duration=1 --out '" + d.string() + "'", "",
-                         "QUADTWIST_GNUPLOT=/nonexistent/gnuplot");
+  const auto r = run_cli("run paper-deadband --set duration=1 --no-html --out '" + d.string() + "'",
+                         "", "QUADTWIST_GNUPLOT=/nonexistent/gnuplot");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("gnuplot-nox"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("--no-plots"), std::string::npos) << r.err;
