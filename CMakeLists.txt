@@ -59,6 +59,7 @@ add_library(quadtwist
   src/metrics/named.cpp
   src/campaign/campaign.cpp
   src/campaign/flight.cpp
+  src/campaign/sweep.cpp
   src/tune/tune.cpp
   src/tune/optimize.cpp
   src/study/controller_name.cpp
@@ -83,7 +84,7 @@ target_compile_options(quadtwist PRIVATE -fno-math-errno)
 include(src/html/html.cmake)  # report.html
 
 add_executable(quadtwist_cli app/main.cpp app/compare.cpp app/reproduce.cpp app/reproduce_realistic.cpp
-  app/campaign.cpp app/campaign_report.cpp app/reproduce_campaign.cpp
+  app/campaign.cpp app/campaign_report.cpp app/campaign_envelope.cpp app/reproduce_campaign.cpp
   app/tune.cpp app/tune_report.cpp app/reproduce_tuned.cpp)
 set_target_properties(quadtwist_cli PROPERTIES OUTPUT_NAME quadtwist)
 # MPI campaigns (docs/campaigns.md): when OpenMPI is found the one binary shares flights among the

@@ -182,6 +182,9 @@ std::string manifest_change(const std::string& old_text, const std::string& new_
     if (!a.contains(k) || a[k] != v)
       changed.push_back(k == "base_scenario" ? "the base scenario" : k);
   }
+  for (const auto& [k, v] : a.items()) {
+    if (!b.contains(k)) changed.push_back(k);  // e.g. a sweep taken out
+  }
   std::string s;
   for (std::size_t i = 0; i < changed.size(); ++i) s += (i ? ", " : "") + changed[i];
   return s.empty() ? "nothing" : s;
@@ -192,13 +195,16 @@ std::string manifest_change(const std::string& old_text, const std::string& new_
 std::vector<FlightRecord> run_campaign_in_memory(const campaign::Campaign& c, int jobs,
                                                  bool quiet) {
   const std::size_t nc = c.controllers.size();
-  const auto n = static_cast<std::size_t>(c.flights) * nc;
+  const std::vector<campaign::SweepPoint> points = campaign::sweep_points(c);
+  const auto nf = static_cast<std::size_t>(c.flights);
+  const auto n = points.size() * nf * nc;
   std::vector<FlightRecord> out(n);
   Progress progress(static_cast<std::int64_t>(n), 0, quiet, 1);
-  study::parallel_for(static_cast<std::size_t>(c.flights), jobs, [&](std::size_t i) {
-    const campaign::FlightDraw d = campaign::draw_flight(c, static_cast<std::int64_t>(i));
+  study::parallel_for(points.size() * nf, jobs, [&](std::size_t u) {
+    const campaign::FlightDraw d =
+        campaign::draw_flight(c, static_cast<std::int64_t>(u % nf), points[u / nf]);
     for (std::size_t k = 0; k < nc; ++k) {
-      out[i * nc + k] = fly(c, d, c.controllers[k]);
+      out[u * nc + k] = fly(c, d, c.controllers[k]);
       progress.tick();
     }
   });
@@ -220,6 +226,25 @@ int cmd_campaign(const CampaignArgs& a) {
       }(),
       a.file, a.sets, /*validate_flights=*/false);
   const std::size_t nc = c.controllers.size();
+  // The work: (sweep point, flight, controller); unit u is flight u mod flights at point
+  // u div flights (without sweeps, u is the flight).
+  const std::vector<campaign::SweepPoint> points = campaign::sweep_points(c);
+  const std::int64_t units = static_cast<std::int64_t>(points.size()) * c.flights;
+  auto unit_draw = [&](std::int64_t u) {
+    return campaign::draw_flight(c, u % c.flights, points[static_cast<std::size_t>(u / c.flights)]);
+  };
+  auto unit_of = [&](const FlightRecord& r) -> std::int64_t {
+    if (r.flight < 0 || r.flight >= c.flights) return -1;
+    if (r.sweep < 0) return c.sweeps.empty() ? r.flight : -1;
+    if (r.sweep >= static_cast<int>(c.sweeps.size()) || r.sweep_index < 0 ||
+        r.sweep_index >=
+            static_cast<int>(c.sweeps[static_cast<std::size_t>(r.sweep)].values.size()))
+      return -1;
+    std::int64_t p = 0;
+    for (int s = 0; s < r.sweep; ++s)
+      p += static_cast<std::int64_t>(c.sweeps[static_cast<std::size_t>(s)].values.size());
+    return (p + r.sweep_index) * c.flights + r.flight;
+  };
   const fs::path out =
       a.out.empty() ? fs::path("results") / fs::path(a.file).stem() : fs::path(a.out);
   const bool root = ranks.rank == 0;
@@ -227,14 +252,14 @@ int cmd_campaign(const CampaignArgs& a) {
   // Every flight's scenario must be valid before any flight starts; the first bad flight
   // (by index) is reported, whatever the thread count.
   {
-    std::atomic<std::int64_t> first_bad{c.flights};
+    std::atomic<std::int64_t> first_bad{units};
     std::mutex m;
     std::optional<InputError> err;
-    study::parallel_for(static_cast<std::size_t>(c.flights), a.jobs, [&](std::size_t k) {
+    study::parallel_for(static_cast<std::size_t>(units), a.jobs, [&](std::size_t k) {
       const auto i = static_cast<std::int64_t>(k);
       if (i > first_bad.load()) return;
       try {
-        (void)campaign::flight_scenario(c, campaign::draw_flight(c, i), c.controllers[0]);
+        (void)campaign::flight_scenario(c, unit_draw(i), c.controllers[0]);
       } catch (const InputError& e) {
         std::lock_guard lock(m);
         if (i < first_bad.load()) {
@@ -275,12 +300,12 @@ int cmd_campaign(const CampaignArgs& a) {
                      "another --out");
   }
   // Finished flights from earlier sessions (a truncated last line is the kill's mark).
-  std::map<std::pair<std::int64_t, std::string>, FlightRecord> done;
+  std::map<std::pair<std::int64_t, std::string>, FlightRecord> done;  // (unit, controller)
   for (const fs::path& p : partials) {
     std::istringstream in(read_text(p));
     for (std::string line; std::getline(in, line);) {
       FlightRecord r;
-      if (parse_record(line, r) && r.flight < c.flights) done[{r.flight, r.controller}] = r;
+      if (parse_record(line, r) && unit_of(r) >= 0) done[{unit_of(r), r.controller}] = r;
     }
   }
   if (root) write_file_atomic(manifest, c.manifest);
@@ -289,16 +314,18 @@ int cmd_campaign(const CampaignArgs& a) {
 #endif
   // This rank's share of the remaining work: flights i with i mod size == rank.
   std::vector<std::int64_t> todo;
-  for (std::int64_t i = ranks.rank; i < c.flights; i += ranks.size) {
+  for (std::int64_t i = ranks.rank; i < units; i += ranks.size) {
     bool all = true;
     for (const std::string& ctl : c.controllers) all = all && done.count({i, ctl}) > 0;
     if (!all) todo.push_back(i);
   }
-  const auto total = static_cast<std::int64_t>(c.flights) * static_cast<std::int64_t>(nc);
+  const auto total = units * static_cast<std::int64_t>(nc);
   if (root && !a.quiet) {
     std::cerr << fmt::format(
-        "campaign: {} flights × {} controllers = {} runs of {} s ({} already done) into {}{}\n",
-        c.flights, nc, total, c.duration, done.size(), out.string(),
+        "campaign: {} flights{} × {} controllers = {} runs of {} s ({} already done) into {}{}\n",
+        c.flights,
+        c.sweeps.empty() ? std::string() : fmt::format(" × {} sweep values", points.size()), nc,
+        total, c.duration, done.size(), out.string(),
         ranks.size > 1 ? fmt::format(" on {} MPI ranks", ranks.size) : std::string());
   }
   const fs::path part_path = out / partial_name(ranks);
@@ -317,7 +344,7 @@ int cmd_campaign(const CampaignArgs& a) {
                     ranks.size);
   study::parallel_for(todo.size(), a.jobs, [&](std::size_t t) {
     const std::int64_t i = todo[t];
-    const campaign::FlightDraw d = campaign::draw_flight(c, i);
+    const campaign::FlightDraw d = unit_draw(i);
     for (const std::string& ctl : c.controllers) {
       if (g_stop.load()) return;
       if (done.count({i, ctl}) > 0) continue;
@@ -350,17 +377,18 @@ int cmd_campaign(const CampaignArgs& a) {
   if (!root) return kExitOk;
   for (std::string& line : gathered) {
     FlightRecord r;
-    if (parse_record(line, r)) done[{r.flight, r.controller}] = std::move(r);
+    if (parse_record(line, r) && unit_of(r) >= 0) done[{unit_of(r), r.controller}] = std::move(r);
     std::string().swap(line);
   }
   std::vector<std::string>().swap(gathered);
   std::vector<FlightRecord> records;
   records.reserve(static_cast<std::size_t>(total));
-  for (std::int64_t i = 0; i < c.flights; ++i) {
+  for (std::int64_t i = 0; i < units; ++i) {
     for (const std::string& ctl : c.controllers) {
       const auto it = done.find({i, ctl});
       if (it == done.end()) {
-        throw std::runtime_error(fmt::format("flight {} ({}) is missing from the records", i, ctl));
+        throw std::runtime_error(
+            fmt::format("flight {} ({}) is missing from the records", i % c.flights, ctl));
       }
       records.push_back(std::move(it->second));
     }

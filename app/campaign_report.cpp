@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "campaign.hpp"
+#include "campaign_envelope.hpp"
 #include "quadtwist/io/plot.hpp"
 #include "quadtwist/io/results.hpp"
 #include "quadtwist/metrics/named.hpp"
@@ -36,11 +37,17 @@ std::size_t metric_index(const std::string& name) {
 /// Worst first: diverged (earliest first), then the largest steady RMSE.
 bool worse(const FlightRecord& a, const FlightRecord& b) {
   if (a.ok != b.ok) return !a.ok;
-  if (!a.ok)
-    return a.diverged_at != b.diverged_at ? a.diverged_at < b.diverged_at : a.flight < b.flight;
+  if (!a.ok && a.diverged_at != b.diverged_at) return a.diverged_at < b.diverged_at;
   const std::size_t k = metric_index("steady_rmse_p");
-  if (a.metrics[k] != b.metrics[k]) return a.metrics[k] > b.metrics[k];
-  return a.flight < b.flight;
+  if (a.ok && a.metrics[k] != b.metrics[k]) return a.metrics[k] > b.metrics[k];
+  if (a.flight != b.flight) return a.flight < b.flight;
+  return std::pair(a.sweep, a.sweep_index) < std::pair(b.sweep, b.sweep_index);
+}
+
+/// worst/CONTROLLER/flight-I.yaml, with the sweep point when the campaign has sweeps.
+std::string worst_name(const FlightRecord& r) {
+  return r.sweep < 0 ? fmt::format("flight-{}.yaml", r.flight)
+                     : fmt::format("flight-{}-sweep{}-{}.yaml", r.flight, r.sweep, r.sweep_index);
 }
 
 struct Column {
@@ -95,7 +102,10 @@ std::vector<std::string> draw_figures(const fs::path& dir, const campaign::Campa
     }
     std::sort(rmse.begin(), rmse.end());
     std::string cdf;
-    const std::size_t n = std::max<std::size_t>(1, static_cast<std::size_t>(c.flights));
+    // Every run of this controller (flights × sweep points; the flights without sweeps).
+    std::size_t runs = 0;
+    for (const FlightRecord& r : recs) runs += r.controller == c.controllers[ci] ? 1 : 0;
+    const std::size_t n = std::max<std::size_t>(1, runs);
     for (std::size_t i = 0; i < rmse.size(); ++i)
       cdf += fmt::format("{} {}\n", rmse[i], (i + 1.0) / n);
     write_file_atomic(fig / fmt::format("cdf_{}.dat", ci), cdf.empty() ? "NaN NaN\n" : cdf);
@@ -217,9 +227,12 @@ void write_campaign_outputs(const fs::path& dir, const campaign::Campaign& c,
   const std::vector<std::string> drawn = campaign::drawn_columns(c);
   const auto& mnames = metric_names();
   // flights.csv
-  std::string csv = "flight,controller,seed";
+  const bool swept = !c.sweeps.empty();
+  // docs/campaigns.md#envelopes: the sweep point leads, as the rows are sorted by it.
+  std::string csv = swept ? "sweep,sweep_value,flight,controller,seed" : "flight,controller,seed";
   for (const std::string& d : drawn) csv.append(",").append(d);
   csv += ",status,diverged_at,success";
+  for (const campaign::Criterion& k : c.criteria) csv += ",success_" + k.name;
   for (const std::string& m : mnames) csv.append(",").append(m);
   for (const char* g : {"lambda1_final_", "lambda1_max_"}) {
     for (const char* ax : {"x", "y", "z", "phi", "theta", "psi"})
@@ -227,10 +240,15 @@ void write_campaign_outputs(const fs::path& dir, const campaign::Campaign& c,
   }
   csv += "\n";
   for (const FlightRecord& r : recs) {
+    if (swept) {
+      const campaign::Sweep& sw = c.sweeps[static_cast<std::size_t>(r.sweep)];
+      csv += fmt::format("{},{},", sw.label, campaign::sweep_value_text(sw, r.sweep_index));
+    }
     csv += fmt::format("{},{},{}", r.flight, r.controller, r.seed);
     for (double v : r.values) csv.append(",").append(cell(v));
     csv += fmt::format(",{},{},{}", r.ok ? "ok" : "diverged",
                        r.ok ? std::string() : cell(r.diverged_at), r.success ? 1 : 0);
+    for (bool k : r.criteria) csv += k ? ",1" : ",0";
     for (double v : r.metrics) csv.append(",").append(cell(v));
     for (const auto* g : {&r.lambda1_final, &r.lambda1_max}) {
       for (int i = 0; i < 6; ++i)
@@ -324,6 +342,12 @@ void write_campaign_outputs(const fs::path& dir, const campaign::Campaign& c,
     per[ctl] = j;
   }
   summary["controllers"] = per;
+  const Envelope env = envelope(c, recs);
+  if (!c.criteria.empty()) summary["criteria"] = criteria_json(c, recs);
+  if (swept) {
+    summary["envelope"] = envelope_json(c, env);
+    write_file_atomic(dir / "envelope.csv", envelope_csv(c, env));
+  }
   write_file_atomic(dir / "summary.json", summary.dump(2) + "\n");
 
   // worst/<controller>/flight-<i>.yaml
@@ -334,9 +358,11 @@ void write_campaign_outputs(const fs::path& dir, const campaign::Campaign& c,
     for (const FlightRecord* r : list) {
       campaign::FlightDraw d;
       d.flight = r->flight;
+      d.sweep = r->sweep;
+      d.sweep_index = r->sweep_index;
       d.seed = r->seed;
       d.values = r->values;
-      write_file_atomic(dir / "worst" / ctl / fmt::format("flight-{}.yaml", r->flight),
+      write_file_atomic(dir / "worst" / ctl / worst_name(*r),
                         to_yaml(campaign::flight_scenario(c, d, ctl)));
     }
   }
@@ -349,9 +375,26 @@ void write_campaign_outputs(const fs::path& dir, const campaign::Campaign& c,
       c.base, c.sets.empty() ? "" : " with --set", c.flights, c.controllers.size(),
       fmt::join(c.controllers, ", "), c.seed, c.duration);
   for (const auto& [m, b] : c.success) md += fmt::format(", {} ≤ {}", m, b);
+  if (!c.criteria.empty()) {
+    md += fmt::format(" (criterion `{}`, the first of", c.criteria[0].name);
+    for (const campaign::Criterion& k : c.criteria) {
+      md += fmt::format(" `{}`:", k.name);
+      for (const auto& [m, b] : k.bounds) md += fmt::format(" {} ≤ {}", m, b);
+      md += ";";
+    }
+    md.pop_back();
+    md += ")";
+  }
   md +=
       ". Definitions of the metrics: docs/metrics.md; the file format and the draws: "
       "docs/campaigns.md.\n\n";
+  if (swept) {
+    md += fmt::format(
+        "Swept: each of the {} flights is flown at every grid value of every sweep with the "
+        "same draws.\n\n",
+        c.flights);
+    md += margin_table(c, env);
+  }
   if (!c.vary.empty()) {
     md += "Varied:\n\n";
     for (const campaign::VaryKey& v : c.vary) {
@@ -398,9 +441,16 @@ void write_campaign_outputs(const fs::path& dir, const campaign::Campaign& c,
   for (const auto& [ctl, list] : worst) {
     md += fmt::format("- {}:", ctl);
     for (const FlightRecord* r : list) {
-      md += fmt::format(" [flight {}](worst/{}/flight-{}.yaml) ({})", r->flight, ctl, r->flight,
-                        r->ok ? fmt::format("{:.3g} m", r->metrics[metric_index("steady_rmse_p")])
-                              : fmt::format("diverged at {:.2f} s", r->diverged_at));
+      md += fmt::format(
+          " [flight {}{}](worst/{}/{}) ({})", r->flight,
+          r->sweep < 0
+              ? std::string()
+              : fmt::format(" at {} = {}", c.sweeps[static_cast<std::size_t>(r->sweep)].label,
+                            campaign::sweep_value_text(c.sweeps[static_cast<std::size_t>(r->sweep)],
+                                                       r->sweep_index)),
+          ctl, worst_name(*r),
+          r->ok ? fmt::format("{:.3g} m", r->metrics[metric_index("steady_rmse_p")])
+                : fmt::format("diverged at {:.2f} s", r->diverged_at));
     }
     md += "\n";
   }
@@ -432,7 +482,8 @@ void write_campaign_outputs(const fs::path& dir, const campaign::Campaign& c,
     }
   }
   if (plots) {
-    const std::vector<std::string> figs = draw_figures(dir, c, recs, cols);
+    std::vector<std::string> figs = draw_figures(dir, c, recs, cols);
+    for (std::string& f : draw_envelope_figures(dir, c, env)) figs.push_back(std::move(f));
     if (!figs.empty()) {
       md += "## Figures\n\n";
       for (const std::string& f : figs) md += fmt::format("![{}](figures/{}.png)\n", f, f);

@@ -15,6 +15,7 @@
 
 #include "../io/base_leaves.hpp"
 #include "../io/reader.hpp"
+#include "internal.hpp"
 #include "quadtwist/io/presets.hpp"
 #include "quadtwist/io/schema.hpp"
 #include "quadtwist/metrics/named.hpp"
@@ -177,6 +178,60 @@ nlohmann::ordered_json to_json(const YAML::Node& n) {
 
 }  // namespace
 
+VaryKey resolve_key(const Reader& r, const std::string& path, const std::string& key,
+                    const std::map<std::string, YAML::Node>& leaves) {
+  VaryKey vk;
+  vk.path = path;
+  vk.base_path = path;
+  if (const auto br = detail::element_bracket(path); br != std::string::npos) {
+    vk.base_path = path.substr(0, br);
+    const std::string idx = path.substr(br + 1);
+    if (idx.empty() || idx.back() != ']' ||
+        idx.find_first_not_of("0123456789]") != std::string::npos || idx.size() < 2 ||
+        idx.size() > 4) {
+      r.fail(key, "an element is addressed as KEY[i] with i a small non-negative integer");
+    }
+    vk.element = std::stoi(idx.substr(0, idx.size() - 1));
+  }
+  if (vk.base_path == "seed") {
+    r.fail(key, "each flight's seed is drawn from campaign.seed; it cannot be varied");
+  }
+  // docs/campaigns.md: any scalar or vector scenario key (the schema's), its base value from
+  // the resolved base scenario.
+  const YAML::Node leaf = detail::numeric_leaf(r, vk.base_path, key, leaves);
+  const KeyInfo* info = find_key(vk.base_path);
+  double x = 0.0;
+  if (info->type == KeyType::kVector) {
+    vk.is_vector = true;
+    std::vector<double> all;
+    for (std::size_t i = 0; i < leaf.size(); ++i) {
+      if (!numeric(leaf[i], x)) r.fail(key, fmt::format("'{}' is not numeric", vk.base_path));
+      all.push_back(x);
+    }
+    if (vk.element >= 0) {
+      if (vk.element >= static_cast<int>(all.size())) {
+        r.fail(key, fmt::format("element {} is out of range: '{}' has {} elements", vk.element,
+                                vk.base_path, all.size()));
+      }
+      vk.base = {all[static_cast<std::size_t>(vk.element)]};
+      vk.full_base = all;
+    } else {
+      vk.base = all;
+    }
+  } else {
+    if (vk.element >= 0) r.fail(key, fmt::format("'{}' is not a vector", vk.base_path));
+    if (leaf.IsNull()) {
+      vk.base = {std::numeric_limits<double>::quiet_NaN()};
+    } else if (numeric(leaf, x)) {
+      vk.base = {x};
+    } else {
+      r.fail(key, fmt::format("'{}' is not numeric (it is {})", vk.base_path, describe_node(leaf)));
+    }
+  }
+  vk.size = static_cast<int>(vk.base.size());
+  return vk;
+}
+
 Campaign parse_campaign(const std::string& text, const std::string& source,
                         const std::vector<std::string>& sets, bool validate_flights) {
   Campaign c;
@@ -194,7 +249,8 @@ Campaign parse_campaign(const std::string& text, const std::string& source,
   r.check_keys(root, "", {"campaign"});
   const YAML::Node cn = root["campaign"];
   if (!cn) r.fail("campaign", "missing (a campaign file is `campaign: {base: …, flights: …}`)");
-  r.check_keys(cn, "campaign", {"base", "flights", "seed", "controllers", "vary", "success"});
+  r.check_keys(cn, "campaign",
+               {"base", "flights", "seed", "controllers", "vary", "success", "target", "sweep"});
   // The base scenario.
   c.base = cn["base"] ? r.string(cn["base"], "campaign.base") : std::string("paper");
   if (auto p = find_preset(c.base)) {
@@ -258,56 +314,7 @@ Campaign parse_campaign(const std::string& text, const std::string& source,
     for (const auto& kv : v) {
       const std::string path = kv.first.Scalar();
       const std::string key = "campaign.vary." + path;
-      VaryKey vk;
-      vk.path = path;
-      vk.base_path = path;
-      if (const auto br = detail::element_bracket(path); br != std::string::npos) {
-        vk.base_path = path.substr(0, br);
-        const std::string idx = path.substr(br + 1);
-        if (idx.empty() || idx.back() != ']' ||
-            idx.find_first_not_of("0123456789]") != std::string::npos || idx.size() < 2 ||
-            idx.size() > 4) {
-          r.fail(key, "an element is addressed as KEY[i] with i a small non-negative integer");
-        }
-        vk.element = std::stoi(idx.substr(0, idx.size() - 1));
-      }
-      if (vk.base_path == "seed") {
-        r.fail(key, "each flight's seed is drawn from campaign.seed; it cannot be varied");
-      }
-      // docs/campaigns.md: any scalar or vector scenario key (the schema's), its base value from
-      // the resolved base scenario.
-      const YAML::Node leaf = detail::numeric_leaf(r, vk.base_path, key, leaves);
-      const KeyInfo* info = find_key(vk.base_path);
-      double x = 0.0;
-      if (info->type == KeyType::kVector) {
-        vk.is_vector = true;
-        std::vector<double> all;
-        for (std::size_t i = 0; i < leaf.size(); ++i) {
-          if (!numeric(leaf[i], x)) r.fail(key, fmt::format("'{}' is not numeric", vk.base_path));
-          all.push_back(x);
-        }
-        if (vk.element >= 0) {
-          if (vk.element >= static_cast<int>(all.size())) {
-            r.fail(key, fmt::format("element {} is out of range: '{}' has {} elements", vk.element,
-                                    vk.base_path, all.size()));
-          }
-          vk.base = {all[static_cast<std::size_t>(vk.element)]};
-          vk.full_base = all;
-        } else {
-          vk.base = all;
-        }
-      } else {
-        if (vk.element >= 0) r.fail(key, fmt::format("'{}' is not a vector", vk.base_path));
-        if (leaf.IsNull()) {
-          vk.base = {std::numeric_limits<double>::quiet_NaN()};
-        } else if (numeric(leaf, x)) {
-          vk.base = {x};
-        } else {
-          r.fail(key,
-                 fmt::format("'{}' is not numeric (it is {})", vk.base_path, describe_node(leaf)));
-        }
-      }
-      vk.size = static_cast<int>(vk.base.size());
+      VaryKey vk = resolve_key(r, path, key, leaves);
       vk.dist = read_distribution(r, kv.second, key);
       if (vk.dist.scale && std::isnan(vk.base[0])) {
         r.fail(key, fmt::format("scale needs a base value, and '{}' is null", vk.base_path));
@@ -324,18 +331,61 @@ Campaign parse_campaign(const std::string& text, const std::string& source,
   }
   if (auto v = cn["success"]; v && !v.IsNull()) {
     r.require_map(v, "campaign.success");
-    for (const auto& kv : v) {
-      const std::string m = kv.first.Scalar();
-      const std::string key = "campaign.success." + m;
-      if (!is_metric_name(m)) {
-        const std::string near = nearest(m, metric_names());
-        r.fail(key, fmt::format(
-                        "unknown metric '{}'{}", m,
-                        near.empty() ? std::string() : fmt::format(" (did you mean '{}'?)", near)));
+    auto bounds = [&](const YAML::Node& m, const std::string& at) {
+      std::vector<std::pair<std::string, double>> out;
+      for (const auto& kv : m) {
+        const std::string name = kv.first.Scalar();
+        const std::string key = at + "." + name;
+        if (kv.second.IsMap()) {
+          r.fail(key,
+                 "mixes named criteria (maps) and metric bounds: give either "
+                 "{metric: bound, ...} or {NAME: {metric: bound, ...}, ...}");
+        }
+        if (!is_metric_name(name)) {
+          const std::string near = nearest(name, metric_names());
+          r.fail(key, fmt::format("unknown metric '{}'{}", name,
+                                  near.empty() ? std::string()
+                                               : fmt::format(" (did you mean '{}'?)", near)));
+        }
+        out.emplace_back(name, r.number(kv.second, key));
       }
-      c.success.emplace_back(m, r.number(kv.second, key));
+      return out;
+    };
+    // docs/campaigns.md#envelopes: a map whose values are maps names several criteria.
+    bool any_map = false, any_other = false;
+    for (const auto& kv : v) (kv.second.IsMap() ? any_map : any_other) = true;
+    if (any_map && any_other) {
+      for (const auto& kv : v) {
+        if (!kv.second.IsMap()) {
+          r.fail("campaign.success." + kv.first.Scalar(),
+                 "mixes named criteria (maps) and metric bounds: give either {metric: bound, "
+                 "...} or {NAME: {metric: bound, ...}, ...}");
+        }
+      }
+    }
+    if (any_map) {
+      for (const auto& kv : v) {
+        const std::string name = kv.first.Scalar();
+        if (name.empty() ||
+            name.find_first_not_of("abcdefghijklmnopqrstuvwxyz"
+                                   "ABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") != std::string::npos) {
+          r.fail("campaign.success." + name,
+                 "a criterion name is letters, digits, '_' and '-' (it names a column)");
+        }
+        c.criteria.push_back({name, bounds(kv.second, "campaign.success." + name)});
+      }
+      c.success = c.criteria.front().bounds;
+    } else {
+      c.success = bounds(v, "campaign.success");
     }
   }
+  if (auto v = cn["target"]) {
+    c.target = r.number(v, "campaign.target");
+    if (!(c.target > 0.0 && c.target < 1.0)) {
+      r.fail("campaign.target", fmt::format("must be in (0, 1), got {}", c.target));
+    }
+  }
+  if (auto v = cn["sweep"]) parse_sweeps(r, v, leaves, c);
   // The manifest: what decides the results.
   nlohmann::ordered_json man;
   man["base"] = c.base;
@@ -346,10 +396,15 @@ Campaign parse_campaign(const std::string& text, const std::string& source,
   man["controllers"] = c.controllers;
   man["vary"] = cn["vary"] ? to_json(cn["vary"]) : nlohmann::ordered_json::object();
   man["success"] = cn["success"] ? to_json(cn["success"]) : nlohmann::ordered_json::object();
+  // Only when given: a campaign without them keeps the manifest (and summary.json) it had.
+  if (cn["target"]) man["target"] = c.target;
+  if (cn["sweep"]) man["sweep"] = to_json(cn["sweep"]);
   c.manifest = man.dump();
   if (validate_flights) {
-    for (std::int64_t i = 0; i < c.flights; ++i)
-      (void)flight_scenario(c, draw_flight(c, i), c.controllers[0]);
+    for (const SweepPoint p : sweep_points(c)) {
+      for (std::int64_t i = 0; i < c.flights; ++i)
+        (void)flight_scenario(c, draw_flight(c, i, p), c.controllers[0]);
+    }
   }
   return c;
 }
@@ -370,6 +425,13 @@ std::vector<std::string> drawn_columns(const Campaign& c) {
     }
   }
   return out;
+}
+
+FlightDraw draw_flight(const Campaign& c, std::int64_t i, SweepPoint p) {
+  FlightDraw d = draw_flight(c, i);
+  d.sweep = p.sweep;
+  d.sweep_index = p.index;
+  return d;
 }
 
 FlightDraw draw_flight(const Campaign& c, std::int64_t i) {
@@ -426,6 +488,9 @@ Scenario flight_scenario(const Campaign& c, const FlightDraw& d, const std::stri
       sets.push_back(fmt::format("{}={}", key, vals[0]));
     }
   }
+  // A swept key is never varied, so its place among the sets does not matter.
+  const std::vector<std::string> swept = sweep_sets(c, {d.sweep, d.sweep_index});
+  sets.insert(sets.end(), swept.begin(), swept.end());
   sets.push_back(fmt::format("seed={}", d.seed));
   std::string reason;
   const auto name = study::parse_controller_name(controller, reason);
@@ -435,8 +500,17 @@ Scenario flight_scenario(const Campaign& c, const FlightDraw& d, const std::stri
   try {
     Scenario sc = parse_scenario(c.base_text, c.base_source, sets);
     sc.name = fmt::format("{}-flight{}-{}", fs::path(c.base).stem().string(), d.flight, controller);
+    if (d.sweep >= 0) sc.name += fmt::format("-sweep{}-{}", d.sweep, d.sweep_index);
     return sc;
   } catch (const InputError& e) {
+    if (d.sweep >= 0) {
+      const Sweep& s = c.sweeps[static_cast<std::size_t>(d.sweep)];
+      throw InputError(
+          c.file, e.key(),
+          fmt::format("flight {} at {} = {}: a drawn or swept value fails "
+                      "validation: {}",
+                      d.flight, s.label, sweep_value_text(s, d.sweep_index), e.reason()));
+    }
     throw InputError(
         c.file, e.key(),
         fmt::format("flight {}: a drawn value fails validation: {}", d.flight, e.reason()));

@@ -21,6 +21,7 @@ double from_json(const json& j) {
 std::string record_json(const FlightRecord& r) {
   json j;
   j["flight"] = r.flight;
+  if (r.sweep >= 0) j["sweep"] = {r.sweep, r.sweep_index};  // only with sweeps
   j["controller"] = r.controller;
   j["seed"] = std::to_string(r.seed);
   j["values"] = r.values;
@@ -33,6 +34,7 @@ std::string record_json(const FlightRecord& r) {
   j["lambda1_final"] = r.lambda1_final ? json(*r.lambda1_final) : json(nullptr);
   j["lambda1_max"] = r.lambda1_max ? json(*r.lambda1_max) : json(nullptr);
   j["success"] = r.success;
+  if (!r.criteria.empty()) j["criteria"] = r.criteria;  // only with named criteria
   return j.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
@@ -40,6 +42,11 @@ bool parse_record(const std::string& line, FlightRecord& r) {
   try {
     const json j = json::parse(line);
     r.flight = j.at("flight").get<std::int64_t>();
+    r.sweep = r.sweep_index = -1;
+    if (j.contains("sweep")) {
+      r.sweep = j["sweep"].at(0).get<int>();
+      r.sweep_index = j["sweep"].at(1).get<int>();
+    }
     r.controller = j.at("controller").get<std::string>();
     r.seed = std::stoull(j.at("seed").get<std::string>());
     r.values = j.at("values").get<std::vector<double>>();
@@ -56,6 +63,8 @@ bool parse_record(const std::string& line, FlightRecord& r) {
       r.lambda1_max.reset();
     }
     r.success = j.at("success").get<bool>();
+    r.criteria.clear();
+    if (j.contains("criteria")) r.criteria = j["criteria"].get<std::vector<bool>>();
     return r.metrics.size() == metric_names().size();
   } catch (const std::exception&) {
     return false;
@@ -67,6 +76,8 @@ FlightRecord fly(const Campaign& c, const FlightDraw& d, const std::string& cont
   const RunResult r = simulate(sc);
   FlightRecord rec;
   rec.flight = d.flight;
+  rec.sweep = d.sweep;
+  rec.sweep_index = d.sweep_index;
   rec.controller = controller;
   rec.seed = d.seed;
   rec.values = d.values;
@@ -81,10 +92,15 @@ FlightRecord fly(const Campaign& c, const FlightDraw& d, const std::string& cont
     rec.lambda1_max =
         std::vector<double>(r.metrics.lambda1_max.data(), r.metrics.lambda1_max.data() + 6);
   }
-  rec.success = rec.ok;
-  for (const auto& [m, bound] : c.success) {
-    if (!(metric_value(r, m, sc.duration) <= bound)) rec.success = false;
-  }
+  auto passes = [&](const std::vector<std::pair<std::string, double>>& bounds) {
+    bool ok = rec.ok;
+    for (const auto& [m, bound] : bounds) {
+      if (!(metric_value(r, m, sc.duration) <= bound)) ok = false;
+    }
+    return ok;
+  };
+  rec.success = passes(c.success);
+  for (const Criterion& k : c.criteria) rec.criteria.push_back(passes(k.bounds));
   // docs/campaigns.md: what the files hold is what the outputs use — round-trip through the text.
   FlightRecord back;
   (void)parse_record(record_json(rec), back);

@@ -49,6 +49,21 @@ struct VaryKey {
   Distribution dist;
 };
 
+/// One sweep of `sweep` (docs/campaigns.md#envelopes): one or more keys that all take each
+/// value of the grid in turn, listed from the easiest to the hardest.
+struct Sweep {
+  std::string label;                        ///< the key, or the keys joined by `+`
+  std::vector<VaryKey> keys;                ///< resolved like `vary` keys (no distribution)
+  std::vector<std::vector<double>> values;  ///< per grid value: one number, or one per element
+  bool scale = false;                       ///< values multiply each key's base value
+};
+
+/// A named success criterion: status ok and each metric ≤ its bound.
+struct Criterion {
+  std::string name;
+  std::vector<std::pair<std::string, double>> bounds;
+};
+
 struct Campaign {
   std::string file;               ///< the campaign file as given
   std::string base;               ///< preset name or scenario file
@@ -65,6 +80,11 @@ struct Campaign {
   std::vector<std::string> controllers;
   std::vector<VaryKey> vary;                            ///< in file order
   std::vector<std::pair<std::string, double>> success;  ///< metric ≤ bound, and status ok
+  /// Named criteria (`success: {NAME: {metric: bound}}`), empty for a single criterion; the
+  /// first is also `success`.
+  std::vector<Criterion> criteria;
+  std::vector<Sweep> sweeps;  ///< in file order; empty: one point, the base itself
+  double target = 0.9;        ///< a margin needs the Wilson lower end ≥ target
   /// A canonical JSON text of everything that decides the results (resume compares it).
   std::string manifest;
 };
@@ -81,6 +101,8 @@ struct Campaign {
 /// The drawn values of flight i: one per column of `drawn_columns`, and the flight's seed.
 struct FlightDraw {
   std::int64_t flight = 0;
+  int sweep = -1;        ///< index into Campaign::sweeps, −1 without sweeps
+  int sweep_index = -1;  ///< index into that sweep's values
   std::uint64_t seed = 0;
   std::vector<double> values;
 };
@@ -93,6 +115,29 @@ struct FlightDraw {
 /// naming the flight and the key when a drawn value fails validation.
 [[nodiscard]] Scenario flight_scenario(const Campaign& c, const FlightDraw& d,
                                        const std::string& controller);
+
+/// A point of the sweeps: (sweep, value index), or (−1, −1) for a campaign without sweeps.
+struct SweepPoint {
+  int sweep = -1, index = -1;
+};
+/// Every point in order (sweep by sweep, value by value); {(−1, −1)} without sweeps. The work
+/// of a campaign is (point, flight, controller), sorted in that order.
+[[nodiscard]] std::vector<SweepPoint> sweep_points(const Campaign& c);
+/// The --set lines that put the point's value on a flight's scenario (none at (−1, −1)).
+[[nodiscard]] std::vector<std::string> sweep_sets(const Campaign& c, SweepPoint p);
+/// The listed value as text: `0.02`, or `[1 2 3]` for a vector value.
+[[nodiscard]] std::string sweep_value_text(const Sweep& s, int index);
+/// Flight i at point p: the draws do not depend on the point (common random numbers).
+[[nodiscard]] FlightDraw draw_flight(const Campaign& c, std::int64_t i, SweepPoint p);
+
+/// Margin along a curve of (Wilson low, point estimate) per grid value: the last index k such
+/// that at k and every index before it the Wilson low is ≥ target (−1: none), and the last
+/// index whose point estimate is ≥ target (−1: none).
+struct Margins {
+  int margin = -1, point_margin = -1;
+};
+[[nodiscard]] Margins margins(const std::vector<double>& wilson_low,
+                              const std::vector<double>& rate, double target) noexcept;
 
 /// FNV-1a, 32 bits: the stream of a key path.
 [[nodiscard]] std::uint32_t path_stream(const std::string& path) noexcept;

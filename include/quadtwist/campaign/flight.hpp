@@ -16,6 +16,7 @@ namespace quadtwist::campaign {
 /// One finished (flight, controller).
 struct FlightRecord {
   std::int64_t flight = 0;
+  int sweep = -1, sweep_index = -1;  ///< the sweep point, (−1, −1) without sweeps
   std::string controller;
   std::uint64_t seed = 0;
   std::vector<double> values;   ///< drawn values, in the order of drawn_columns
@@ -24,7 +25,8 @@ struct FlightRecord {
   std::string reason;           ///< why it diverged, when !ok
   std::vector<double> metrics;  ///< in the order of metric_names(); +∞ when diverged
   std::optional<std::vector<double>> lambda1_final, lambda1_max;  ///< 6 each, astsmc/stsmc
-  bool success = false;  ///< status ok and every `success` metric ≤ its bound
+  bool success = false;        ///< status ok and every `success` metric ≤ its bound
+  std::vector<bool> criteria;  ///< each named criterion (empty for a single criterion)
 };
 
 /// One JSON object on one line (non-finite metrics as null).
