@@ -453,6 +453,30 @@ def test_campaign_equals_the_cli_flights_csv(tmp_path):
         assert 0.0 <= lo <= s["rate"] <= hi <= 1.0
 
 
+def test_campaign_envelope_equals_the_cli_envelope_csv(tmp_path):
+    # docs/campaigns.md#envelopes: the sweep rows and the margins of quadtwist campaign.
+    camp = {"campaign": dict(SMOKE["campaign"], target=0.5,
+                             sweep=[{"key": "vehicle.inertia", "scale": [1, 3]}])}
+    f = tmp_path / "c.yaml"
+    f.write_text(json.dumps(camp))
+    p = cli("campaign", str(f), "--set", "duration=2", "--out", str(tmp_path / "o"),
+            "--quiet", "--no-plots", cwd=tmp_path)
+    assert p.returncode == 0, p.stderr
+    res = quadtwist.campaign(str(f), set=["duration=2"], jobs=2)
+    rows = list(csv.DictReader(open(tmp_path / "o" / "envelope.csv")))
+    summary = json.load(open(tmp_path / "o" / "summary.json"))
+    (env,) = res["envelope"]
+    assert env["sweep"] == "vehicle.inertia" and env["values"] == [1.0, 3.0]
+    for c in res["controllers"]:
+        e = env["controllers"][c]
+        mine = [r for r in rows if r["controller"] == c]
+        assert [float(r["rate"]) for r in mine] == list(e["rate"])
+        assert [float(r["wilson_low"]) for r in mine] == list(e["wilson95_low"])
+        s = summary["envelope"][0]["controllers"][c]
+        assert s["margin"] == e["margin"] and s["point_margin"] == e["point_margin"]
+        assert len(res["records"][c]["sweep"]) == 2 * res["flights"]
+
+
 def test_campaign_from_a_dict_is_the_same_on_any_thread_count():
     a = quadtwist.campaign(SMOKE, set=["duration=1"], jobs=1)
     b = quadtwist.campaign(SMOKE["campaign"], set=["duration=1"], jobs=3)

@@ -347,17 +347,21 @@ py::dict campaign_run(const py::object& source, const py::object& set, int jobs)
     throw py::type_error("campaign: source must be a campaign file path or a dict");
   }
   const std::size_t nc = c.controllers.size();
-  const auto n = static_cast<std::size_t>(c.flights) * nc;
-  std::vector<campaign::FlightRecord> recs(n);
-  parallel_for(static_cast<std::size_t>(c.flights), jobs, [&](std::size_t i) {
-    const campaign::FlightDraw d = campaign::draw_flight(c, static_cast<std::int64_t>(i));
-    for (std::size_t k = 0; k < nc; ++k) recs[i * nc + k] = campaign::fly(c, d, c.controllers[k]);
+  // docs/campaigns.md#envelopes: (sweep point, flight) units, flight i the same at every point.
+  const std::vector<campaign::SweepPoint> points = campaign::sweep_points(c);
+  const auto nflights = static_cast<std::size_t>(c.flights);
+  const std::size_t units = points.size() * nflights;
+  std::vector<campaign::FlightRecord> recs(units * nc);
+  parallel_for(units, jobs, [&](std::size_t u) {
+    const campaign::FlightDraw d =
+        campaign::draw_flight(c, static_cast<std::int64_t>(u % nflights), points[u / nflights]);
+    for (std::size_t k = 0; k < nc; ++k) recs[u * nc + k] = campaign::fly(c, d, c.controllers[k]);
   });
   const std::vector<std::string> drawn = campaign::drawn_columns(c);
   const std::vector<std::string>& metrics = metric_names();
   py::dict per_controller, success;
   for (std::size_t k = 0; k < nc; ++k) {
-    const auto nf = static_cast<std::size_t>(c.flights);
+    const std::size_t nf = units;  // rows: every (sweep point, flight)
     auto column = [&](auto&& get) {
       std::vector<double> v(nf);
       for (std::size_t i = 0; i < nf; ++i) v[i] = get(recs[i * nc + k]);
@@ -384,14 +388,26 @@ py::dict campaign_run(const py::object& source, const py::object& set, int jobs)
       return r.ok ? std::numeric_limits<double>::quiet_NaN() : r.diverged_at;
     });
     cols["success"] = won;
+    if (!c.sweeps.empty()) {
+      cols["sweep"] = column([](const auto& r) { return static_cast<double>(r.sweep); });
+      cols["sweep_index"] =
+          column([](const auto& r) { return static_cast<double>(r.sweep_index); });
+    }
+    for (std::size_t q = 0; q < c.criteria.size(); ++q) {
+      py::array_t<bool> a(static_cast<py::ssize_t>(nf));
+      for (std::size_t i = 0; i < nf; ++i)
+        a.mutable_at(static_cast<py::ssize_t>(i)) = recs[i * nc + k].criteria[q];
+      cols[py::str("success_" + c.criteria[q].name)] = a;
+    }
     for (std::size_t j = 0; j < metrics.size(); ++j)
       cols[py::str(metrics[j])] = column([j](const auto& r) { return r.metrics[j]; });
     per_controller[py::str(c.controllers[k])] = cols;
-    const campaign::Interval w = campaign::wilson_interval(wins, c.flights);
+    const auto runs = static_cast<std::int64_t>(nf);
+    const campaign::Interval w = campaign::wilson_interval(wins, runs);
     py::dict sd;
     sd["successes"] = wins;
-    sd["flights"] = c.flights;
-    sd["rate"] = static_cast<double>(wins) / static_cast<double>(c.flights);
+    sd["flights"] = runs;
+    sd["rate"] = static_cast<double>(wins) / static_cast<double>(runs);
     sd["wilson95"] = py::make_tuple(w.low, w.high);
     success[py::str(c.controllers[k])] = sd;
   }
@@ -403,6 +419,54 @@ py::dict campaign_run(const py::object& source, const py::object& set, int jobs)
   out["metrics"] = metrics;
   out["records"] = per_controller;
   out["success"] = success;
+  if (!c.sweeps.empty()) {
+    // Per sweep and controller, under the first criterion: the curve and the margins.
+    py::list env;
+    std::size_t first = 0;  // the first point of the sweep
+    for (std::size_t s = 0; s < c.sweeps.size(); ++s) {
+      const campaign::Sweep& sw = c.sweeps[s];
+      const std::size_t nv = sw.values.size();
+      py::dict sj, per;
+      py::list vals;
+      for (std::size_t v = 0; v < nv; ++v) {
+        if (sw.values[v].size() == 1) {
+          vals.append(sw.values[v][0]);
+        } else {
+          vals.append(sw.values[v]);
+        }
+      }
+      sj["sweep"] = sw.label;
+      sj["values"] = vals;
+      sj["target"] = c.target;
+      for (std::size_t k = 0; k < nc; ++k) {
+        std::vector<double> rate(nv), low(nv), high(nv), succ(nv);
+        for (std::size_t v = 0; v < nv; ++v) {
+          std::int64_t ok = 0;
+          for (std::size_t i = 0; i < nflights; ++i)
+            ok += recs[((first + v) * nflights + i) * nc + k].success ? 1 : 0;
+          const campaign::Interval w = campaign::wilson_interval(ok, c.flights);
+          succ[v] = static_cast<double>(ok);
+          rate[v] = static_cast<double>(ok) / static_cast<double>(c.flights);
+          low[v] = w.low;
+          high[v] = w.high;
+        }
+        const campaign::Margins m = campaign::margins(low, rate, c.target);
+        py::dict cj;
+        cj["margin"] = m.margin < 0 ? py::object(py::str("none")) : py::object(vals[m.margin]);
+        cj["point_margin"] =
+            m.point_margin < 0 ? py::object(py::str("none")) : py::object(vals[m.point_margin]);
+        cj["successes"] = to_numpy(std::move(succ));
+        cj["rate"] = to_numpy(std::move(rate));
+        cj["wilson95_low"] = to_numpy(std::move(low));
+        cj["wilson95_high"] = to_numpy(std::move(high));
+        per[py::str(c.controllers[k])] = cj;
+      }
+      sj["controllers"] = per;
+      env.append(sj);
+      first += nv;
+    }
+    out["envelope"] = env;
+  }
   return out;
 }
 
