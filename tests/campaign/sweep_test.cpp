@@ -83,6 +83,21 @@ TEST(CampaignSweep, ScaleMultipliesTheBaseValuePerElementAndKeysAllTakeTheValue)
   EXPECT_EQ(g.vehicle.inertia[2], 0.02);
 }
 
+TEST(CampaignSweep, KeysReachElementsOfListsOfMaps) {
+  const Campaign c = parse(
+      "campaign:\n  base: paper-rotor-fault\n  flights: 2\n"
+      "  sweep:\n    - {key: \"faults[0].effectiveness\", values: [0.9, 0.5]}\n"
+      "    - {key: \"faults[0].t_start\", scale: [0.5]}\n");
+  EXPECT_EQ(flight_scenario(c, draw_flight(c, 1, {0, 1}), "astsmc").faults.at(0).effectiveness,
+            0.5);
+  EXPECT_EQ(flight_scenario(c, draw_flight(c, 1, {0, 0}), "astsmc").faults.at(0).effectiveness,
+            0.9);
+  EXPECT_EQ(flight_scenario(c, draw_flight(c, 0, {1, 0}), "astsmc").faults.at(0).t_start, 2.5);
+  EXPECT_EQ(error_key("campaign:\n  base: paper-rotor-fault\n  flights: 2\n  sweep: [{key: "
+                      "\"faults[1].effectiveness\", values: [0.5]}]\n"),
+            "campaign.sweep[0].key");
+}
+
 TEST(CampaignSweep, FlightIHasTheSameDrawsAndSeedAtEveryGridValue) {
   const Campaign c =
       parse(text("  sweep:\n    - {key: wind.turbulence.w20, values: [0, 5, 10]}\n"
