@@ -55,10 +55,10 @@ TEST(CampaignSweepCli, EnvelopeAgreesWithFlightsAndJobsDoNotMatter) {
   const fs::path file = dir / "c.yaml";
   test::write_text(file, sweep_yaml());
   const auto r1 = test::run_cli("campaign " + q(file) + " --out " + q(dir / "j1") +
-                                " --jobs 1 --quiet --no-plots " + kSets);
+                                " --jobs 1 --quiet --no-plots --no-html " + kSets);
   ASSERT_EQ(r1.exit_code, 0) << r1.err;
   const auto r2 = test::run_cli("campaign " + q(file) + " --out " + q(dir / "j2") +
-                                " --jobs 2 --quiet --no-plots " + kSets);
+                                " --jobs 2 --quiet --no-plots --no-html " + kSets);
   ASSERT_EQ(r2.exit_code, 0) << r2.err;
   const auto t1 = tree(dir / "j1"), t2 = tree(dir / "j2");
   EXPECT_EQ(t1.size(), t2.size());
@@ -157,7 +157,7 @@ TEST(CampaignSweepCli, WorstFilesRerunToTheirRowsAndResumeGivesTheSameOutputs) {
   const fs::path file = dir / "c.yaml";
   test::write_text(file, sweep_yaml());
   const auto r = test::run_cli("campaign " + q(file) + " --out " + q(dir / "ref") +
-                               " --jobs 1 --quiet --no-plots " + kSets);
+                               " --jobs 1 --quiet --no-plots --no-html " + kSets);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // worst/: flight-I-sweepS-V.yaml re-runs to the row of (sweep S value V, flight I).
   const test::Csv f = test::read_csv(dir / "ref" / "flights.csv");
@@ -178,7 +178,8 @@ TEST(CampaignSweepCli, WorstFilesRerunToTheirRowsAndResumeGivesTheSameOutputs) {
     }
     ASSERT_LT(row, f.rows.size()) << e.path();
     const fs::path out = dir / ("run-" + e.path().stem().string());
-    (void)test::run_cli("run " + q(e.path()) + " --no-timeseries --no-plots --out " + q(out));
+    (void)test::run_cli("run " + q(e.path()) + " --no-timeseries --no-plots --no-html --out " +
+                        q(out));
     const json js = test::read_json(out / "summary.json");
     if (f.rows[row][f.col("status")] == "ok") {
       const json& a = js.at("metrics").at("axes");
@@ -210,7 +211,7 @@ TEST(CampaignSweepCli, WorstFilesRerunToTheirRowsAndResumeGivesTheSameOutputs) {
   }
   test::write_text(out / "flights.partial.jsonl", part);
   const auto rr = test::run_cli("campaign " + q(file) + " --out " + q(out) +
-                                " --resume --jobs 2 --no-plots " + kSets);
+                                " --resume --jobs 2 --no-plots --no-html " + kSets);
   ASSERT_EQ(rr.exit_code, 0) << rr.err;
   EXPECT_TRUE(test::contains(rr.err, "(" + std::to_string(kept) + " already done)")) << rr.err;
   const auto ta = tree(dir / "ref"), tb = tree(out);
@@ -242,8 +243,8 @@ TEST(CampaignSweepCli, BadSweepIsOneLineNamingTheKeyBeforeAnyFlight) {
   for (const auto& [yaml, key] : cases) {
     const fs::path f = dir / "bad.yaml", out = dir / "out";
     test::write_text(f, yaml);
-    const auto r =
-        test::run_cli("campaign " + q(f) + " --out " + q(out) + " --quiet --no-plots " + kSets);
+    const auto r = test::run_cli("campaign " + q(f) + " --out " + q(out) +
+                                 " --quiet --no-plots --no-html " + kSets);
     EXPECT_EQ(r.exit_code, 2) << yaml << r.err;
     EXPECT_EQ(test::count_char(r.err, '\n'), 1u) << r.err;
     EXPECT_TRUE(test::contains(r.err, key)) << key << " in " << r.err;
