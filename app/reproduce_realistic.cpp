@@ -1,7 +1,9 @@
 // quadtwist CLI — `reproduce`, section 7: the realistic world (wind, rotors, sensors;
-// docs/realistic-world.md#wind, §12, §13, §17). Every controller flies `paper-wind` and
-// `paper-realistic`; then, to say *why* a controller fails (measured, not guessed), each layer is
-// removed from paper-realistic one at a time, and added alone to the ideal paper-deadband world.
+// docs/realistic-world.md#wind, docs/realistic-world.md#rotors-and-motors,
+// docs/realistic-world.md#sensors, docs/scenario-reference.md#presets). Every controller flies
+// `paper-wind` and `paper-realistic`; then, to say *why* a controller fails (measured, not
+// guessed), each layer is removed from paper-realistic one at a time, and added alone to the ideal
+// paper-deadband world.
 #include "reproduce_realistic.hpp"
 
 #include <fmt/format.h>

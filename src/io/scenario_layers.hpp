@@ -1,6 +1,7 @@
 // quadtwist — internal: the realistic-world sections of a scenario file
-// (docs/realistic-world.md#wind wind, §12 actuators, §13 sensors, §14 seed): reading, cross-key
-// validation and printing.
+// (docs/realistic-world.md#wind wind, docs/realistic-world.md#rotors-and-motors actuators,
+// docs/realistic-world.md#sensors sensors, docs/realistic-world.md#random-numbers seed): reading,
+// cross-key validation and printing.
 #pragma once
 
 #include <string>

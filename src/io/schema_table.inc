@@ -1,6 +1,6 @@
 // quadtwist — the table of scenario keys (included once, by src/io/schema.cpp).
-// docs/scenario-reference.md (scenario file, the `paper` defaults), §2/§4 (vehicle, controller), §5 (Ts,
-// substeps), §6.1 (wind), §12 (actuators), §13 (sensors), §14 (seed). Depth first: a
+// docs/scenario-reference.md (scenario file, the `paper` defaults), docs/model.md#equations-of-motion, docs/controller.md (vehicle, controller), docs/model.md#discrete-time-execution (Ts,
+// substeps), docs/realistic-world.md#wind (wind), docs/realistic-world.md#rotors-and-motors (actuators), docs/realistic-world.md#sensors (sensors), docs/realistic-world.md#random-numbers (seed). Depth first: a
 // section comes before its keys, and the direct children of a section are in the order
 // the parser's "unknown key (allowed: …)" messages list them.
 

@@ -279,7 +279,7 @@ TEST_P(CliRunController, WorksOnThePaperPreset) {
     }
   }
   if (std::string(c.type) == "stsmc") {
-    // Fixed gains (§4.4 defaults) are logged as the gains in use.
+    // Fixed gains (docs/controller.md#stsmc defaults) are logged as the gains in use.
     EXPECT_EQ(field(csv, 0, "lambda1_x"), 2.0);
     EXPECT_EQ(field(csv, 0, "lambda2_phi"), 20.0);
     EXPECT_EQ(field(csv, csv.rows.size() - 1, "lambda1_psi"), 10.0);

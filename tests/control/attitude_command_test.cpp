@@ -13,8 +13,8 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// docs/testing.md#test-oracles: eq. (2) inverts the thrust projection of §2 exactly when ψ = ψ_d
-// and u_z > 0.
+// docs/testing.md#test-oracles: eq. (2) inverts the thrust projection of
+// docs/model.md#equations-of-motion exactly when ψ = ψ_d and u_z > 0.
 TEST(AttitudeCommand, RoundTripThroughThrustProjection) {
   std::mt19937_64 rng(12345);
   std::uniform_real_distribution<double> uxy(-15.0, 15.0), uz(1.0, 25.0), psi(-kPi, kPi);

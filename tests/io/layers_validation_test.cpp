@@ -1,8 +1,9 @@
 // Validation of the realistic-world keys `seed`, `wind`, `actuators`, `sensors`
-// (docs/realistic-world.md#wind, §12, §13, §14; exit code 2 of docs/metrics.md#outputs-of-a-run):
-// every bad input throws InputError naming the key, and `quadtwist run` exits 2 with one line
-// naming the file and the key, writing nothing. Also: the accepted boundary values, and `show
-// paper-realistic` round-tripping.
+// (docs/realistic-world.md#wind, docs/realistic-world.md#rotors-and-motors,
+// docs/realistic-world.md#sensors, docs/realistic-world.md#random-numbers; exit code 2 of
+// docs/metrics.md#outputs-of-a-run): every bad input throws InputError naming the key, and
+// `quadtwist run` exits 2 with one line naming the file and the key, writing nothing. Also: the
+// accepted boundary values, and `show paper-realistic` round-tripping.
 #include <gtest/gtest.h>
 
 #include <cstdint>

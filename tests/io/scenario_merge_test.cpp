@@ -23,8 +23,8 @@ Vec6 v6(double a, double b, double c, double d, double e, double f) {
   return (Vec6() << a, b, c, d, e, f).finished();
 }
 
-// Every value of the docs/scenario-reference.md listing of the `paper` preset, and the §4.3–4.6
-// defaults.
+// Every value of the docs/scenario-reference.md listing of the `paper` preset, and the
+// docs/controller.md#astsmc–4.6 defaults.
 void expect_paper_values(const Scenario& sc) {
   EXPECT_EQ(sc.duration, 20.0);
   EXPECT_EQ(sc.sample_time, 0.001);
@@ -71,14 +71,14 @@ void expect_paper_values(const Scenario& sc) {
   EXPECT_EQ(c.lambda1_init, Vec6::Zero());
   EXPECT_EQ(c.mu, Vec6::Zero());
   EXPECT_EQ(c.adaptation, Adaptation::kPaper);
-  EXPECT_EQ(c.lambda1_min, Vec6::Constant(0.01));  // §4.3 shtessel defaults
+  EXPECT_EQ(c.lambda1_min, Vec6::Constant(0.01));  // docs/controller.md#astsmc shtessel defaults
   EXPECT_EQ(c.eta, Vec6::Constant(0.1));
   EXPECT_EQ(c.switching_form, SwitchingForm::kIntegral);
-  EXPECT_EQ(c.lambda1, v6(2, 2, 2, 10, 10, 10));  // §4.4
+  EXPECT_EQ(c.lambda1, v6(2, 2, 2, 10, 10, 10));  // docs/controller.md#stsmc
   EXPECT_EQ(c.lambda2, v6(1, 1, 1, 20, 20, 20));
-  EXPECT_EQ(c.k, Vec6::Constant(2.0));  // §4.5
+  EXPECT_EQ(c.k, Vec6::Constant(2.0));  // docs/controller.md#smc
   EXPECT_EQ(c.boundary_layer, Vec6::Zero());
-  EXPECT_EQ(c.kp, v6(6, 6, 6, 100, 100, 100));  // §4.6
+  EXPECT_EQ(c.kp, v6(6, 6, 6, 100, 100, 100));  // docs/controller.md#pid
   EXPECT_EQ(c.ki, v6(2, 2, 2, 0, 0, 0));
   EXPECT_EQ(c.kd, v6(4, 4, 4, 20, 20, 20));
   EXPECT_EQ(c.command_filter.omega_n, 50.0);
@@ -357,7 +357,7 @@ TEST(ScenarioMerge, PresetListIsComplete) {
 
 // docs/scenario-reference.md#presets: paper-wind is paper-deadband plus wind, drag the controller
 // does not know and a seed; paper-realistic adds the rotors and the noisy sensors with the defaults
-// of §12–§13.
+// of docs/realistic-world.md.
 TEST(ScenarioMerge, RealisticPresetsAreTheSpecs) {
   const Scenario w = load_scenario("paper-wind").scenario;
   EXPECT_EQ(w.controller.adaptation, Adaptation::kShtessel);

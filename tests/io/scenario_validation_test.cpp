@@ -1,7 +1,8 @@
-// Scenario validation (docs/metrics.md#outputs-of-a-run exit code 2, §9 "unknown keys are an
-// error"): every rule is checked twice, in the library (parse_scenario throws InputError naming
-// file, key and reason) and through the CLI (`quadtwist run FILE --out DIR` exits 2, prints exactly
-// one line on stderr naming the file, the key and the reason, and writes nothing into DIR).
+// Scenario validation (docs/metrics.md#outputs-of-a-run exit code 2, docs/scenario-reference.md
+// "unknown keys are an error"): every rule is checked twice, in the library (parse_scenario throws
+// InputError naming file, key and reason) and through the CLI (`quadtwist run FILE --out DIR` exits
+// 2, prints exactly one line on stderr naming the file, the key and the reason, and writes nothing
+// into DIR).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -164,7 +165,7 @@ const BadCase kBadCases[] = {
      "non-negative"},
     {"PidKiNegative", "controller: {ki: -2}\n", "controller.ki[0]", "non-negative"},
     {"PidKdNegative", "controller: {type: pid, kd: -4}\n", "controller.kd[0]", "non-negative"},
-    // Thrust floor and tilt limit (§4.2).
+    // Thrust floor and tilt limit (docs/controller.md#attitude-command).
     {"ThrustFloorZero", "controller: {thrust_floor: 0}\n", "controller.thrust_floor", "positive"},
     {"ThrustFloorNegative", "controller: {thrust_floor: -1}\n", "controller.thrust_floor",
      "positive"},

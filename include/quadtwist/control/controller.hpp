@@ -9,15 +9,17 @@
 // with M = m (position) or J_i (attitude) of the controller's nominal model, the model
 // compensation h_p = (k_f/m) V − G and h_a = J⁻¹(Ω × JΩ + k_r Ω) of eq. (10), and v_i the
 // law's acceleration:
-//   sliding family (§4.1): v = −A(e, ė) + u_sw/M with the surface s = ė + I, İ = A (eq. 8–9):
-//     astsmc (§4.3)  u_sw/M = −λ1 sig(s)^½ + z,  ż = −λ2 sign(s)   (integral form)
+//   sliding family (docs/controller.md#sliding-surface): v = −A(e, ė) + u_sw/M with the surface s =
+//   ė + I, İ = A (eq. 8–9):
+//     astsmc (docs/controller.md#astsmc)  u_sw/M = −λ1 sig(s)^½ + z,  ż = −λ2 sign(s)   (integral
+//     form)
 //                    u_sw/M = −λ1 sig(s)^½ − λ2 w,  ẇ = sign(s)   (literal form)
 //                    λ̇1 = ω1 √(γ1/2) while |s| > μ else 0 (paper), or the Shtessel law;
 //                    λ2 = χ + ε²/4 + λ1 ε/4 (eq. 13/22); or λ2 = L, λ1 = a0 √L with L
 //                    adapted by the dual-layer or the barrier law (docs/controller.md)
-//     stsmc (§4.4)   u_sw/M = −λ1 sig(s)^½ + z,  ż = −λ2 sign(s), constant λ1, λ2
-//     smc   (§4.5)   u_sw/M = −k sign(s), or −k sat(s/Φ) with Φ > 0
-//   pid (§4.6):      v = −Kp e − Kd ė − Ki ∫e
+//     stsmc (docs/controller.md#stsmc)   u_sw/M = −λ1 sig(s)^½ + z,  ż = −λ2 sign(s), constant λ1,
+//     λ2 smc   (docs/controller.md#smc)   u_sw/M = −k sign(s), or −k sat(s/Φ) with Φ > 0
+//   pid (docs/controller.md#pid):      v = −Kp e − Kd ė − Ki ∫e
 //
 // The step (`compute` then `advance`) is noexcept and allocation-free; states are updated
 // by forward Euler in `advance` (docs/model.md#discrete-time-execution step 7). The law has one
@@ -79,7 +81,7 @@ struct ControllerParams {
   Vec6 beta1 = (Vec6() << 1, 1, 1, 10, 10, 10).finished();
   Vec6 beta2 = (Vec6() << 2, 2, 2, 20, 20, 20).finished();
   Vec6 beta3 = (Vec6() << 1, 1, 1, 100, 100, 100).finished();
-  // astsmc (§4.3).
+  // astsmc (docs/controller.md#astsmc).
   Vec6 omega1 = (Vec6() << 5, 5, 5, 10, 10, 5).finished();
   Vec6 gamma1 = Vec6::Constant(2.0);
   Vec6 chi = Vec6::Constant(1.0);
@@ -92,17 +94,17 @@ struct ControllerParams {
   SwitchingForm switching_form = SwitchingForm::kIntegral;
   DualLayerParams dual_layer;  ///< adaptation dual_layer
   BarrierParams barrier;       ///< adaptation barrier
-  // stsmc (§4.4).
+  // stsmc (docs/controller.md#stsmc).
   Vec6 lambda1 = (Vec6() << 2, 2, 2, 10, 10, 10).finished();
   Vec6 lambda2 = (Vec6() << 1, 1, 1, 20, 20, 20).finished();
-  // smc (§4.5).
+  // smc (docs/controller.md#smc).
   Vec6 k = Vec6::Constant(2.0);
   Vec6 boundary_layer = Vec6::Zero();
-  // pid (§4.6).
+  // pid (docs/controller.md#pid).
   Vec6 kp = (Vec6() << 6, 6, 6, 100, 100, 100).finished();
   Vec6 ki = (Vec6() << 2, 2, 2, 0, 0, 0).finished();
   Vec6 kd = (Vec6() << 4, 4, 4, 20, 20, 20).finished();
-  // Attitude-command path (§4.2).
+  // Attitude-command path (docs/controller.md#attitude-command).
   CommandFilterParams command_filter;
   double thrust_floor =
       0.1 * 1.0 *

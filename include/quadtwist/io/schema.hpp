@@ -1,5 +1,6 @@
-// quadtwist — the scenario keys, declared once (docs/scenario-reference.md scenario files, §12
-// actuators, §13 sensors, §15 campaigns address keys by path).
+// quadtwist — the scenario keys, declared once (docs/scenario-reference.md scenario files,
+// docs/realistic-world.md#rotors-and-motors actuators, docs/realistic-world.md#sensors sensors,
+// docs/campaigns.md campaigns address keys by path).
 //
 // Every key a scenario file may hold is one KeyInfo of `scenario_keys()`: its dotted path,
 // type, unit, default, valid range, the condition under which it applies and a one-line

@@ -1,5 +1,5 @@
-// quadtwist — the run metrics by name (docs/tuning.md), for campaign success criteria (§15) and
-// tuning objectives. Every name gives one number of a finished run:
+// quadtwist — the run metrics by name (docs/tuning.md), for campaign success criteria
+// (docs/campaigns.md) and tuning objectives. Every name gives one number of a finished run:
 //   itae_p, iae_p        Σ over x, y, z of the per-axis ITAE, IAE
 //   rmse_p, steady_rmse_p ‖(RMSE_x, RMSE_y, RMSE_z)‖ over the run / over t ≥ steady_after
 //   max_ep               max ‖e_p‖ over t ≥ steady_after

@@ -21,14 +21,16 @@ namespace quadtwist::random {
 /// Fixed stream ids (docs/realistic-world.md#random-numbers). Never renumber: golden tests pin
 /// them.
 enum class Stream : std::uint32_t {
-  kTurbulenceU = 1,    ///< Dryden longitudinal (§6.1): n0 at counter k
+  kTurbulenceU = 1,    ///< Dryden longitudinal (docs/realistic-world.md#wind): n0 at counter k
   kTurbulenceV = 2,    ///< Dryden lateral: (n0, n1) at counter k
   kTurbulenceW = 3,    ///< Dryden vertical: (n0, n1) at counter k
-  kNoisePosition = 4,  ///< sensor white noise (§13): (n0, n1, n2) at the measurement's sample
+  kNoisePosition = 4,  ///< sensor white noise (docs/realistic-world.md#sensors): (n0, n1, n2) at
+                       ///< the measurement's sample
   kNoiseVelocity = 5,
   kNoiseAttitude = 6,
   kNoiseRates = 7,
-  kBiasPosition = 8,  ///< sensor turn-on bias (§13): (n0, n1, n2) at counter 0
+  kBiasPosition =
+      8,  ///< sensor turn-on bias (docs/realistic-world.md#sensors): (n0, n1, n2) at counter 0
   kBiasVelocity = 9,
   kBiasAttitude = 10,
   kBiasRates = 11,
