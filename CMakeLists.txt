@@ -60,9 +60,11 @@ add_library(quadtwist
   src/campaign/campaign.cpp
   src/campaign/flight.cpp
   src/campaign/sweep.cpp
+  src/campaign/contenders.cpp
   src/tune/tune.cpp
   src/tune/optimize.cpp
   src/study/controller_name.cpp
+  src/study/survival.cpp
   src/study/executor.cpp
   src/plot/gnuplot.cpp
   src/study/compare.cpp
@@ -85,8 +87,16 @@ include(src/html/html.cmake)  # report.html
 
 add_executable(quadtwist_cli app/main.cpp app/compare.cpp app/reproduce.cpp app/reproduce_realistic.cpp
   app/campaign.cpp app/campaign_report.cpp app/campaign_envelope.cpp app/reproduce_campaign.cpp
-  app/tune.cpp app/tune_report.cpp app/reproduce_tuned.cpp)
+  app/tune.cpp app/tune_report.cpp app/reproduce_tuned.cpp app/reproduce_survival.cpp)
 set_target_properties(quadtwist_cli PROPERTIES OUTPUT_NAME quadtwist)
+# `reproduce` section 9 flies campaigns/envelope-laws.yaml and tunings/envelope-laws.yaml as
+# written (docs/campaigns.md#which-law-survives): their text is compiled in.
+file(READ ${PROJECT_SOURCE_DIR}/campaigns/envelope-laws.yaml QUADTWIST_ENVELOPE_LAWS_CAMPAIGN)
+file(READ ${PROJECT_SOURCE_DIR}/tunings/envelope-laws.yaml QUADTWIST_ENVELOPE_LAWS_TUNING)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/campaigns/envelope-laws.yaml ${PROJECT_SOURCE_DIR}/tunings/envelope-laws.yaml)
+configure_file(app/study_files.hpp.in ${PROJECT_BINARY_DIR}/generated/study_files.hpp @ONLY)
+target_include_directories(quadtwist_cli PRIVATE ${PROJECT_BINARY_DIR}/generated)
 # MPI campaigns (docs/campaigns.md): when OpenMPI is found the one binary shares flights among the
 # ranks of `mpirun -np K quadtwist campaign ...`; without mpirun it runs as before.
 option(QUADTWIST_MPI "Build campaigns with MPI when found" ON)

@@ -77,6 +77,8 @@ struct ReproduceArgs {
   std::int64_t flights = 200;
   /// Evaluations per controller of the "tuned against tuned" section (0 skips it).
   std::int64_t tune_budget = 20;
+  /// Flights per sweep point of section 9, "which law survives" (0 skips it).
+  std::int64_t survival_flights = 40;
 };
 
 /// Keeps the header and every `every`-th data row of each `dir/timeseries.csv` (atomic

@@ -324,6 +324,12 @@ int main(int argc, char** argv) {
                    "evaluations per controller of the tuned-against-tuned section (0 skips it)")
       ->check(CLI::Range(0, 100000))
       ->default_val(20);
+  reproduce
+      ->add_option("--survival-flights", rep.survival_flights,
+                   "flights per sweep point of section 9, which law survives (0 skips it; the "
+                   "full study is `quadtwist campaign campaigns/envelope-laws.yaml`)")
+      ->check(CLI::Range(0, 1000000))
+      ->default_val(40);
   reproduce->add_flag("--full", rep.full,
                       "keep everything: full-rate time series, SVG figures and the figures' "
                       "data files (about 450 MB instead of about 17 MB)");

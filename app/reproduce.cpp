@@ -13,6 +13,7 @@
 #include "quadtwist/io/presets.hpp"
 #include "quadtwist/io/results.hpp"
 #include "reproduce_realistic.hpp"
+#include "reproduce_survival.hpp"
 #include "tune.hpp"
 
 namespace quadtwist::app {
@@ -547,6 +548,9 @@ int cmd_reproduce(const ReproduceArgs& a) {
   // 8. Tuned against tuned (reproduce_tuned.cpp).
   const TunedSection tuned = tuned_section(a, out);
   add(tuned.markdown);
+  // 9. Which law survives (reproduce_survival.cpp).
+  const SurvivalSection survival = survival_section(a, out);
+  add(survival.markdown);
   // Thin the time series once every figure is drawn: the report, the metrics and the figures
   // saw every sample; the files keep every n-th row unless --full.
   std::vector<fs::path> series = realistic.series;
@@ -558,6 +562,7 @@ int cmd_reproduce(const ReproduceArgs& a) {
     series.push_back(out / "campaign" / "paper-law");
     series.push_back(out / "campaign" / "others");
     series.push_back(out / "tuned" / "validation");
+    for (const fs::path& f : survival.folders) series.push_back(f);
     saved += drop_figure_extras(series);
   }
   add("## Data\n\n");
@@ -584,6 +589,7 @@ int cmd_reproduce(const ReproduceArgs& a) {
              c6.dead_band_verdict);
   for (const std::string& line : realistic.console) fmt::print("{}\n", line);
   for (const std::string& line : tuned.console) fmt::print("{}\n", line);
+  for (const std::string& line : survival.console) fmt::print("{}\n", line);
   print_html_line(write_html_safe(out, a.no_html));
   return kExitOk;
 }

@@ -16,6 +16,7 @@
 
 #include "quadtwist/io/run_output.hpp"
 #include "quadtwist/metrics/named.hpp"
+#include "quadtwist/study/controller_name.hpp"
 #include "quadtwist/study/executor.hpp"
 #include "quadtwist/study/stats.hpp"
 
@@ -143,7 +144,7 @@ void measure(const tune::Tuning& t, TunedController& tc, const fs::path& dir, bo
   const std::string& ctl = tc.ct.controller;
   // Nominal: the base scenario with its own gains, and with the tuned values.
   std::vector<std::string> def_sets = t.sets;
-  def_sets.push_back("controller.type=" + ctl);
+  for (const std::string& s : tune::contender_overrides(t, ctl)) def_sets.push_back(s);
   RunRecord* recs[2] = {&tc.nominal_default, &tc.nominal_tuned};
   const Scenario scs[2] = {parse_scenario(t.base_text, t.base_source, def_sets),
                            tune::tuned_scenario(t, tc.ct, tc.best_x)};
@@ -193,10 +194,12 @@ int cmd_tune(const TuneArgs& a) {
   g_stop.store(false);
   std::signal(SIGINT, on_tune_signal);
   std::signal(SIGTERM, on_tune_signal);
-  const bool several = !a.controllers.empty();
+  // Several: --controllers, or the file's `tune.controllers` list.
+  const bool several = !a.controllers.empty() || !t.file_controllers.empty();
   std::vector<TunedController> done;
   for (const tune::ControllerTuning& ct : t.tunings) {
-    const fs::path dir = several ? out / ct.controller : out;
+    const fs::path dir =
+        several ? out / study::ControllerName::controller_file_name(ct.controller) : out;
     if (!a.quiet) {
       std::cerr << fmt::format(
           "tune {}: {} parameters ({}), {} of at most {} evaluations × {} flight(s) of {} s, "

@@ -10,6 +10,7 @@
 
 #include "quadtwist/io/plot.hpp"
 #include "quadtwist/io/results.hpp"
+#include "quadtwist/study/controller_name.hpp"
 #include "tune.hpp"
 
 namespace quadtwist::app {
@@ -327,11 +328,14 @@ void write_tuned_comparison(const fs::path& dir, const tune::Tuning& t,
     json pj = json::object();
     for (std::size_t k = 0; k < tc.ct.parameters.size(); ++k)
       pj[tc.ct.parameters[k].path] = tc.best_x[k];
-    cj[tc.ct.controller] = {{"parameters", pj},
-                            {"evaluations", tc.opt.f.size()},
-                            {"tuned_file", (fs::path(tc.ct.controller) / "tuned.yaml").string()},
-                            {"validation_default", stats_json(d)},
-                            {"validation_tuned", stats_json(s)}};
+    cj[tc.ct.controller] = {
+        {"parameters", pj},
+        {"evaluations", tc.opt.f.size()},
+        {"tuned_file",
+         (fs::path(study::ControllerName::controller_file_name(tc.ct.controller)) / "tuned.yaml")
+             .string()},
+        {"validation_default", stats_json(d)},
+        {"validation_tuned", stats_json(s)}};
   }
   j["controllers"] = cj;
   write_file_atomic(dir / "summary.json", j.dump(2) + "\n");

@@ -15,6 +15,7 @@
 
 #include "../io/base_leaves.hpp"
 #include "../io/reader.hpp"
+#include "contenders.hpp"
 #include "internal.hpp"
 #include "quadtwist/io/presets.hpp"
 #include "quadtwist/io/schema.hpp"
@@ -236,7 +237,6 @@ Campaign parse_campaign(const std::string& text, const std::string& source,
                         const std::vector<std::string>& sets, bool validate_flights) {
   Campaign c;
   c.file = source;
-  c.sets = sets;
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -249,8 +249,9 @@ Campaign parse_campaign(const std::string& text, const std::string& source,
   r.check_keys(root, "", {"campaign"});
   const YAML::Node cn = root["campaign"];
   if (!cn) r.fail("campaign", "missing (a campaign file is `campaign: {base: …, flights: …}`)");
-  r.check_keys(cn, "campaign",
-               {"base", "flights", "seed", "controllers", "vary", "success", "target", "sweep"});
+  r.check_keys(
+      cn, "campaign",
+      {"base", "set", "flights", "seed", "controllers", "vary", "success", "target", "sweep"});
   // The base scenario.
   c.base = cn["base"] ? r.string(cn["base"], "campaign.base") : std::string("paper");
   if (auto p = find_preset(c.base)) {
@@ -267,7 +268,12 @@ Campaign parse_campaign(const std::string& text, const std::string& source,
     c.base_text = read_text(bp);
     c.base_source = bp.string();
   }
-  const Scenario base = parse_scenario(c.base_text, c.base_source, sets);
+  // docs/campaigns.md#base-overrides: the file's `set` map moves the base, before --set.
+  c.file_sets = override_lines(r, cn["set"], "campaign.set", false);
+  check_base_sets(r, c.file_sets, "campaign.set", c.base_text, c.base_source);
+  c.sets = c.file_sets;
+  c.sets.insert(c.sets.end(), sets.begin(), sets.end());
+  const Scenario base = parse_scenario(c.base_text, c.base_source, c.sets);
   c.base_resolved = to_yaml(base);
   c.duration = base.duration;
   // Flights, seed, controllers.
@@ -292,15 +298,17 @@ Campaign parse_campaign(const std::string& text, const std::string& source,
       r.fail("campaign.controllers",
              fmt::format("expected a non-empty list of controllers, got {}", describe_node(v)));
     }
+    // docs/campaigns.md#contenders: a law name or {name: LABEL, set: {controller.KEY: …}}.
+    std::vector<Contender> cs;
+    std::vector<std::string> keys;
     for (std::size_t i = 0; i < v.size(); ++i) {
-      const std::string key = fmt::format("campaign.controllers[{}]", i);
-      const std::string name = r.string(v[i], key);
-      std::string reason;
-      if (!study::parse_controller_name(name, reason)) r.fail(key, reason);
-      if (std::find(c.controllers.begin(), c.controllers.end(), name) != c.controllers.end()) {
-        r.fail(key, fmt::format("'{}' is listed twice", name));
-      }
-      c.controllers.push_back(name);
+      keys.push_back(fmt::format("campaign.controllers[{}]", i));
+      cs.push_back(read_contender(r, v[i], keys.back(), c.base_text, c.base_source, c.sets));
+    }
+    check_contenders(r, cs, keys);
+    for (const Contender& ct : cs) {
+      c.controllers.push_back(ct.name);
+      if (ct.labelled) c.contender_sets[ct.name] = ct.sets;
     }
   } else {
     c.controllers = {std::string(to_string(base.controller.type))};
@@ -391,9 +399,19 @@ Campaign parse_campaign(const std::string& text, const std::string& source,
   man["base"] = c.base;
   man["base_scenario"] = c.base_resolved;
   man["sets"] = sets;
+  // Only when given: campaigns without them keep the manifest they had.
+  if (!c.file_sets.empty()) man["set"] = c.file_sets;
   man["flights"] = c.flights;
   man["seed"] = std::to_string(c.seed);
   man["controllers"] = c.controllers;
+  if (!c.contender_sets.empty()) {
+    nlohmann::ordered_json cj = nlohmann::ordered_json::object();
+    for (const std::string& name : c.controllers) {
+      if (const auto it = c.contender_sets.find(name); it != c.contender_sets.end())
+        cj[name] = it->second;
+    }
+    man["contender_sets"] = cj;
+  }
   man["vary"] = cn["vary"] ? to_json(cn["vary"]) : nlohmann::ordered_json::object();
   man["success"] = cn["success"] ? to_json(cn["success"]) : nlohmann::ordered_json::object();
   // Only when given: a campaign without them keeps the manifest (and summary.json) it had.
@@ -476,6 +494,9 @@ Scenario flight_scenario(const Campaign& c, const FlightDraw& d, const std::stri
     }
   }
   std::vector<std::string> sets = c.sets;
+  const auto labelled = c.contender_sets.find(controller);
+  if (labelled != c.contender_sets.end())
+    sets.insert(sets.end(), labelled->second.begin(), labelled->second.end());
   if (const auto it = c.controller_sets.find(controller); it != c.controller_sets.end())
     sets.insert(sets.end(), it->second.begin(), it->second.end());
   for (const auto& [key, vals] : full) {
@@ -492,14 +513,19 @@ Scenario flight_scenario(const Campaign& c, const FlightDraw& d, const std::stri
   const std::vector<std::string> swept = sweep_sets(c, {d.sweep, d.sweep_index});
   sets.insert(sets.end(), swept.begin(), swept.end());
   sets.push_back(fmt::format("seed={}", d.seed));
-  std::string reason;
-  const auto name = study::parse_controller_name(controller, reason);
-  for (const std::string& s :
-       name ? name->overrides() : std::vector<std::string>{"controller.type=" + controller})
-    sets.push_back(s);
+  if (labelled == c.contender_sets.end()) {
+    std::string reason;
+    const auto name = study::parse_controller_name(controller, reason);
+    for (const std::string& s :
+         name ? name->overrides() : std::vector<std::string>{"controller.type=" + controller})
+      sets.push_back(s);
+  }
   try {
     Scenario sc = parse_scenario(c.base_text, c.base_source, sets);
-    sc.name = fmt::format("{}-flight{}-{}", fs::path(c.base).stem().string(), d.flight, controller);
+    sc.name = fmt::format("{}-flight{}-{}", fs::path(c.base).stem().string(), d.flight,
+                          labelled == c.contender_sets.end()
+                              ? controller
+                              : study::ControllerName::controller_file_name(controller));
     if (d.sweep >= 0) sc.name += fmt::format("-sweep{}-{}", d.sweep, d.sweep_index);
     return sc;
   } catch (const InputError& e) {

@@ -199,7 +199,9 @@ if (runs.length > 0) {
 function flightCommand(c, i) {
   const cols = c.columns, ctrl = cols.controller[i], flight = cols.flight[i];
   const prefix = c.dir ? c.dir + '/' : '';
-  const worst = prefix + 'worst/' + ctrl + '/flight-' + flight + '.yaml';
+  // Folder names: every character outside [A-Za-z0-9_-] becomes '_' (docs/controller.md#law-names).
+  const folder = String(ctrl).replace(/[^A-Za-z0-9_-]/g, '_');
+  const worst = prefix + 'worst/' + folder + '/flight-' + flight + '.yaml';
   if (c.worstSet[worst]) return 'quadtwist run ' + worst;
   const parts = ['quadtwist run', shq(c.base)];
   (c.sets || []).forEach(function (s) { parts.push('--set ' + shq(s)); });

@@ -16,8 +16,10 @@ namespace {
 
 campaign::Campaign with_values(const Tuning& t, const FlightSet& set, const ControllerTuning& ct,
                                const std::vector<double>& x) {
+  // After the base's sets and a label's own lines, before the draws (campaign.hpp).
   campaign::Campaign c = set.campaign;
-  for (const std::string& s : parameter_sets(t, ct, x)) c.sets.push_back(s);
+  std::vector<std::string>& mine = c.controller_sets[ct.controller];
+  for (const std::string& s : parameter_sets(t, ct, x)) mine.push_back(s);
   return c;
 }
 

@@ -12,6 +12,7 @@
 #include <map>
 #include <sstream>
 
+#include "../campaign/contenders.hpp"
 #include "../io/base_leaves.hpp"
 #include "../io/reader.hpp"
 #include "quadtwist/io/presets.hpp"
@@ -29,18 +30,21 @@ using detail::Reader;
 
 namespace {
 
-/// The scenario overrides a controller name stands for (names are validated on reading).
+/// The scenario overrides a law name stands for (names are validated on reading).
 std::vector<std::string> controller_sets(const std::string& name) {
   std::string reason;
   const auto n = study::parse_controller_name(name, reason);
   return n ? n->overrides() : std::vector<std::string>{"controller.type=" + name};
 }
 
-/// The controller type of a name (`astsmc:shtessel+freeze` → astsmc).
-std::string controller_type(const std::string& name) {
-  std::string reason;
-  const auto n = study::parse_controller_name(name, reason);
-  return n ? n->type : name;
+/// Controller type and adaptation of a contender over the base (`astsmc:barrier` →
+/// astsmc, barrier; a label: what its lines resolve to).
+std::pair<std::string, std::string> controller_law(const Tuning& t, const std::string& name) {
+  std::vector<std::string> sets = t.sets;
+  for (const std::string& s : contender_overrides(t, name)) sets.push_back(s);
+  const Scenario sc = parse_scenario(t.base_text, t.base_source, sets);
+  return {std::string(to_string(sc.controller.type)),
+          std::string(to_string(sc.controller.adaptation))};
 }
 
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& names) {
@@ -175,9 +179,16 @@ void check_parameter(const Context& cx, const Parameter& p, const std::string& k
   }
   ControllerTuning one{controller, {p}, ""};
   for (const auto& [which, value] : {std::pair{"lower", p.lower}, std::pair{"upper", p.upper}}) {
+    // The order of tuned_scenario: a label's lines, the value; or the value, the law name's.
+    const bool labelled = cx.t.contender_sets.count(controller) > 0;
     std::vector<std::string> sets = cx.t.sets;
+    if (labelled) {
+      for (const std::string& s : contender_overrides(cx.t, controller)) sets.push_back(s);
+    }
     for (const std::string& s : parameter_sets(cx.t, one, {value})) sets.push_back(s);
-    for (const std::string& s : controller_sets(controller)) sets.push_back(s);
+    if (!labelled) {
+      for (const std::string& s : contender_overrides(cx.t, controller)) sets.push_back(s);
+    }
     try {
       (void)parse_scenario(cx.t.base_text, cx.t.base_source, sets);
     } catch (const InputError& e) {
@@ -231,7 +242,8 @@ std::vector<Parameter> read_parameters(const Context& cx, const YAML::Node& n,
 
 std::vector<Parameter> builtin_parameters(const Context& cx, const std::string& controller) {
   std::vector<Parameter> out;
-  for (const auto& [path, b] : default_parameters(controller_type(controller))) {
+  const auto [type, adaptation] = controller_law(cx.t, controller);
+  for (const auto& [path, b] : default_parameters(type, adaptation)) {
     const std::string key = fmt::format("built-in parameters of {}: {}", controller, path);
     Parameter p = resolve_path(cx.r, path, key, cx.leaves);
     p.lower = b.first;
@@ -264,7 +276,8 @@ FlightSet make_campaign(const Tuning& t, std::int64_t flights, std::uint64_t see
   c["base"] = t.base;
   c["flights"] = flights;
   c["seed"] = std::to_string(seed);
-  c["controllers"].push_back(t.controller);
+  // The set's controllers are unused (each tuning flies its own): the base's type.
+  c["controllers"].push_back(controller_law(t, t.controller).first);
   if (vary && vary.IsDefined() && !vary.IsNull()) c["vary"] = YAML::Clone(vary);
   if (success && success.IsDefined() && !success.IsNull()) c["success"] = YAML::Clone(success);
   YAML::Emitter em;
@@ -273,6 +286,7 @@ FlightSet make_campaign(const Tuning& t, std::int64_t flights, std::uint64_t see
   fs.nominal = false;
   try {
     fs.campaign = campaign::parse_campaign(em.c_str(), t.file, t.sets);
+    fs.campaign.contender_sets = t.contender_sets;  // labels fly their own lines
   } catch (const InputError& e) {
     std::string key = e.key();
     if (key.starts_with("campaign.")) key = key.substr(9);
@@ -366,6 +380,28 @@ std::vector<std::pair<std::string, std::pair<double, double>>> default_parameter
           {"controller.kd[0:3]", {0.1, 20}}};
 }
 
+std::vector<std::pair<std::string, std::pair<double, double>>> default_parameters(
+    const std::string& controller, const std::string& adaptation) {
+  if (controller == "astsmc" && adaptation == "dual_layer") {
+    return {{"controller.dual_layer.alpha", {0.5, 0.99}},
+            {"controller.dual_layer.margin[0:3]", {0.005, 0.5}},
+            {"controller.dual_layer.r0[0:3]", {0.05, 5}},
+            {"controller.dual_layer.gamma[0:3]", {0.1, 10}},
+            {"controller.dual_layer.tau", {0.01, 1}}};
+  }
+  if (controller == "astsmc" && adaptation == "barrier") {
+    return {{"controller.barrier.width[0:3]", {0.01, 1}},
+            {"controller.barrier.l_floor[0:3]", {0.1, 20}},
+            {"controller.barrier.k_reach[0:3]", {1, 100}}};
+  }
+  return default_parameters(controller);
+}
+
+std::vector<std::string> contender_overrides(const Tuning& t, const std::string& name) {
+  if (const auto it = t.contender_sets.find(name); it != t.contender_sets.end()) return it->second;
+  return controller_sets(name);
+}
+
 std::vector<std::string> parameter_sets(const Tuning& t, const ControllerTuning& ct,
                                         const std::vector<double>& x) {
   (void)t;
@@ -403,8 +439,15 @@ std::vector<double> base_values(const ControllerTuning& ct) {
 
 Scenario tuned_scenario(const Tuning& t, const ControllerTuning& ct, const std::vector<double>& x) {
   std::vector<std::string> sets = t.sets;
+  const bool labelled = t.contender_sets.count(ct.controller) > 0;
+  // A label's lines come before the tuned values (they may set a tuned key's start).
+  if (labelled) {
+    for (const std::string& s : contender_overrides(t, ct.controller)) sets.push_back(s);
+  }
   for (const std::string& s : parameter_sets(t, ct, x)) sets.push_back(s);
-  for (const std::string& s : controller_sets(ct.controller)) sets.push_back(s);
+  if (!labelled) {
+    for (const std::string& s : controller_sets(ct.controller)) sets.push_back(s);
+  }
   return parse_scenario(t.base_text, t.base_source, sets);
 }
 
@@ -413,7 +456,6 @@ Tuning parse_tuning(const std::string& text, const std::string& source,
                     const std::vector<std::string>& controllers) {
   Tuning t;
   t.file = source;
-  t.sets = sets;
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -427,8 +469,8 @@ Tuning parse_tuning(const std::string& text, const std::string& source,
   const YAML::Node tn = root["tune"];
   if (!tn) r.fail("tune", "missing (a tuning file is `tune: {base: …, parameters: …}`)");
   r.check_keys(tn, "tune",
-               {"base", "controller", "parameters", "parameters_for", "objective", "evaluate_on",
-                "validate_on", "aggregate", "optimizer"});
+               {"base", "set", "controller", "controllers", "parameters", "parameters_for",
+                "objective", "evaluate_on", "validate_on", "aggregate", "optimizer"});
   // The base scenario (a preset, or a file; a relative path is also looked up beside this file).
   t.base = tn["base"] ? r.string(tn["base"], "tune.base") : std::string("paper");
   if (auto p = find_preset(t.base)) {
@@ -446,12 +488,49 @@ Tuning parse_tuning(const std::string& text, const std::string& source,
     t.base_source = bp.string();
     t.base = bp.string();
   }
-  const Scenario base = parse_scenario(t.base_text, t.base_source, sets);
+  // docs/campaigns.md#base-overrides: the file's `set` map moves the base, before --set.
+  t.file_sets = campaign::override_lines(r, tn["set"], "tune.set", false);
+  campaign::check_base_sets(r, t.file_sets, "tune.set", t.base_text, t.base_source);
+  t.sets = t.file_sets;
+  t.sets.insert(t.sets.end(), sets.begin(), sets.end());
+  const Scenario base = parse_scenario(t.base_text, t.base_source, t.sets);
   t.controller = std::string(to_string(base.controller.type));
-  if (auto v = tn["controller"]) {
-    t.controller = r.string(v, "tune.controller");
-    std::string reason;
-    if (!study::parse_controller_name(t.controller, reason)) r.fail("tune.controller", reason);
+  // docs/tuning.md#contenders: law names or {name: LABEL, set: {controller.KEY: …}}.
+  {
+    std::vector<campaign::Contender> cs;
+    std::vector<std::string> keys;
+    if (auto v = tn["controller"]) {
+      keys.emplace_back("tune.controller");
+      cs.push_back(campaign::read_contender(r, v, keys.back(), t.base_text, t.base_source, t.sets));
+      t.controller = cs.back().name;
+    }
+    if (auto v = tn["controllers"]) {
+      if (!v.IsSequence() || v.size() == 0) {
+        r.fail("tune.controllers",
+               fmt::format("expected a non-empty list of controllers, got {}", describe_node(v)));
+      }
+      const std::size_t first = cs.size();
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        keys.push_back(fmt::format("tune.controllers[{}]", i));
+        cs.push_back(
+            campaign::read_contender(r, v[i], keys.back(), t.base_text, t.base_source, t.sets));
+        t.file_controllers.push_back(cs.back().name);
+      }
+      if (!tn["controller"]) t.controller = t.file_controllers.front();
+      // tune.controller may also be listed in tune.controllers (the same entry twice is fine).
+      std::vector<campaign::Contender> listed(cs.begin() + static_cast<long>(first), cs.end());
+      std::vector<std::string> lkeys(keys.begin() + static_cast<long>(first), keys.end());
+      campaign::check_contenders(r, listed, lkeys);
+    }
+    for (const campaign::Contender& c : cs) {
+      if (!c.labelled) continue;
+      const auto it = t.contender_sets.find(c.name);
+      if (it != t.contender_sets.end() && it->second != c.sets) {
+        r.fail("tune.controllers",
+               fmt::format("'{}' is given twice with different settings", c.name));
+      }
+      t.contender_sets[c.name] = c.sets;
+    }
   }
   // Objective.
   const std::vector<std::string>& names = metric_names();
@@ -552,28 +631,41 @@ Tuning parse_tuning(const std::string& text, const std::string& source,
     t.validation = make_campaign(t, flights, seed, vary, success, "tune.validate_on");
   }
   // Parameters, per controller.
-  Context cx{r, t, {}};
-  flatten(YAML::Load(to_yaml(base)), "", cx.leaves);
   std::map<std::string, YAML::Node> per;
   if (auto pf = tn["parameters_for"]; pf && !pf.IsNull()) {
     r.require_map(pf, "tune.parameters_for");
     for (const auto& kv : pf) {
       const std::string c = kv.first.Scalar();
       std::string reason;
-      if (!study::parse_controller_name(c, reason)) r.fail("tune.parameters_for." + c, reason);
+      if (t.contender_sets.count(c) == 0 && !study::parse_controller_name(c, reason))
+        r.fail("tune.parameters_for." + c, reason);
       per[c] = kv.second;
     }
   }
-  std::vector<std::string> wanted = controllers.empty() ? std::vector{t.controller} : controllers;
+  // --controllers, else the file's list, else the file's controller; a label of the file
+  // names its contender.
+  std::vector<std::string> wanted = !controllers.empty()          ? controllers
+                                    : !t.file_controllers.empty() ? t.file_controllers
+                                                                  : std::vector{t.controller};
   for (std::size_t i = 0; i < wanted.size(); ++i) {
     const std::string& c = wanted[i];
-    (void)study::parse_controller_name(c, "--controllers", c);
+    if (t.contender_sets.count(c) == 0) (void)study::parse_controller_name(c, "--controllers", c);
     if (std::find(wanted.begin(), wanted.begin() + static_cast<long>(i), c) !=
         wanted.begin() + static_cast<long>(i)) {
       throw InputError("--controllers", c, fmt::format("'{}' is given twice", c));
     }
     ControllerTuning ct;
     ct.controller = c;
+    // Parameters resolve against the base flown by this contender (its base values, and the
+    // section of its adaptation).
+    Context cx_c{r, t, {}};
+    {
+      std::vector<std::string> csets = t.sets;
+      for (const std::string& s : contender_overrides(t, c)) csets.push_back(s);
+      flatten(YAML::Load(to_yaml(parse_scenario(t.base_text, t.base_source, csets))), "",
+              cx_c.leaves);
+    }
+    const Context& cx = cx_c;
     if (c == t.controller && tn["parameters"]) {
       ct.parameters = read_parameters(cx, tn["parameters"], "tune.parameters", c);
       ct.parameters_from = "tune.parameters";

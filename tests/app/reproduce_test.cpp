@@ -2,9 +2,12 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
+#include "cli/output_files.hpp"
 #include "test_util.hpp"
 
 namespace quadtwist::test {
@@ -25,10 +28,56 @@ Reproduction reproduce(const std::string& name, const std::string& sets) {
   r.dir = d / "rep";
   // A small robustness campaign (claim 6) keeps the suite fast; the default is 200 flights.
   // A small tuning budget too (section 8, tuned against tuned); the default is 20.
-  r.cli = run_cli("reproduce --no-plots --no-html --flights 12 --tune-budget 4 " + sets +
+  // Section 9 (which law survives) only where a test asks for it: its default is 40 flights
+  // at each of 35 sweep points × 9 contenders.
+  const std::string survival =
+      sets.find("--survival-flights") == std::string::npos ? "--survival-flights 0 " : "";
+  r.cli = run_cli("reproduce --no-plots --no-html --flights 12 --tune-budget 4 " + survival + sets +
                   " --out '" + r.dir.string() + "'");
   r.report = read_text(r.dir / "report.md");
   return r;
+}
+
+TEST(Reproduce, SectionNineFliesTheStudyFileAndStatesItsVerdictsFromItsOwnEnvelope) {
+  // 2 flights per point and 2-s flights (steady window from 1 s): small, but every output.
+  const Reproduction r =
+      reproduce("reproduce_survival",
+                "--survival-flights 2 --set duration=2 --set metrics.steady_after=1 "
+                "--tune-budget 1");
+  ASSERT_EQ(r.cli.exit_code, 0) << r.cli.err;
+  const fs::path dir = r.dir / "survival";
+  for (const char* f : {"flights.csv", "envelope.csv", "summary.json", "report.md"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  EXPECT_NE(r.report.find("## 9. Which law survives"), std::string::npos);
+  EXPECT_NE(r.report.find("campaigns/envelope-laws.yaml"), std::string::npos);
+  EXPECT_NE(r.report.find("Does any adaptive law beat every fixed-gain law"), std::string::npos);
+  EXPECT_NE(r.report.find("Claim 6 relatively"), std::string::npos);
+  EXPECT_NE(r.report.find("| dead band |"), std::string::npos);
+  EXPECT_NE(r.report.find("**Tuned at the base point.**"), std::string::npos);
+  EXPECT_NE(r.cli.out.find("section 9 which law survives (2 flights/point)"), std::string::npos)
+      << r.cli.out;
+  // The report's margins are the campaign's own (summary.json envelope): dual-layer's tracks
+  // margin on the first axis, as text.
+  const json env = read_json(dir / "summary.json").at("envelope");
+  EXPECT_FALSE(env.empty());
+  // Labels everywhere: flights.csv rows and worst/ folders.
+  EXPECT_NE(read_text(dir / "flights.csv").find(",dead band,"), std::string::npos);
+  EXPECT_TRUE(fs::is_directory(dir / "worst" / "dead_band"));
+  EXPECT_TRUE(fs::exists(dir / "tuned" / "dual-layer_freeze" / "tuned.yaml"));
+  // Common random numbers: the base point of every sweep flies the same flights, so each
+  // contender's rows there are identical whichever sweep they belong to.
+  const Csv csv = read_csv(dir / "flights.csv");
+  const std::size_t sw = csv.col("sweep"), sv = csv.col("sweep_value"), ctl = csv.col("controller"),
+                    fl = csv.col("flight"), rm = csv.col("steady_rmse_p");
+  std::map<std::pair<std::string, std::string>, std::set<std::string>> at_base;
+  for (const auto& row : csv.rows) {
+    const bool base = (row[sw] == "actuators.time_constant" && row[sv] == "0.02") ||
+                      (row[sw] == "wind.turbulence.w20" && row[sv] == "7.72") ||
+                      (row[sw] == "vehicle.drag" && row[sv] == "0.4");
+    if (base) at_base[{row[ctl], row[fl]}].insert(row[rm]);
+  }
+  EXPECT_EQ(at_base.size(), 18u) << "9 contenders × 2 flights";
+  for (const auto& [k, v] : at_base) EXPECT_EQ(v.size(), 1u) << k.first << " flight " << k.second;
 }
 
 TEST(Reproduce, ReportStatesAVerdictForEachClaimWithTheRunsNumbers) {

@@ -65,11 +65,14 @@ struct Criterion {
 };
 
 struct Campaign {
-  std::string file;               ///< the campaign file as given
-  std::string base;               ///< preset name or scenario file
-  std::string base_source;        ///< as error messages name it
-  std::string base_text;          ///< the base scenario's own YAML text (sparse)
-  std::vector<std::string> sets;  ///< --set, applied to the base
+  std::string file;         ///< the campaign file as given
+  std::string base;         ///< preset name or scenario file
+  std::string base_source;  ///< as error messages name it
+  std::string base_text;    ///< the base scenario's own YAML text (sparse)
+  /// What is applied to the base, in order: the file's `campaign.set` map
+  /// (docs/campaigns.md#base-overrides) as `KEY=VALUE` lines, then the command line's --set.
+  std::vector<std::string> sets;
+  std::vector<std::string> file_sets;  ///< the `campaign.set` lines alone (the head of `sets`)
   /// Further --set per controller, after `sets` and before the draws (set by `tune` to fly
   /// tuned controllers on one campaign; empty from a campaign file).
   std::map<std::string, std::vector<std::string>> controller_sets;
@@ -77,7 +80,14 @@ struct Campaign {
   double duration = 0.0;      ///< of the base scenario [s]
   std::int64_t flights = 0;
   std::uint64_t seed = 1;
+  /// Names of the contenders, in file order: law names, or labels
+  /// (docs/campaigns.md#contenders).
   std::vector<std::string> controllers;
+  /// Labelled contenders (`{name: LABEL, set: {controller.KEY: VALUE}}`): LABEL → the --set
+  /// lines it stands for (the label's own law-name overrides when it is a law name, then its
+  /// `set`), applied after `sets` and before controller_sets, the draws and the sweep value.
+  /// A contender without an entry is a law name, applied after everything else.
+  std::map<std::string, std::vector<std::string>> contender_sets;
   std::vector<VaryKey> vary;                            ///< in file order
   std::vector<std::pair<std::string, double>> success;  ///< metric ≤ bound, and status ok
   /// Named criteria (`success: {NAME: {metric: bound}}`), empty for a single criterion; the

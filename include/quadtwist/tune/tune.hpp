@@ -25,6 +25,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -93,12 +94,20 @@ struct ControllerTuning {
 };
 
 struct Tuning {
-  std::string file;                       ///< as given
-  std::string base;                       ///< preset name or scenario file as written
-  std::string base_source;                ///< as errors name it
-  std::string base_text;                  ///< the base scenario's own YAML text
-  std::vector<std::string> sets;          ///< --set, applied to the base
-  std::string controller;                 ///< the file's controller
+  std::string file;         ///< as given
+  std::string base;         ///< preset name or scenario file as written
+  std::string base_source;  ///< as errors name it
+  std::string base_text;    ///< the base scenario's own YAML text
+  /// Applied to the base, in order: the file's `tune.set` lines
+  /// (docs/campaigns.md#base-overrides), then the command line's --set.
+  std::vector<std::string> sets;
+  std::vector<std::string> file_sets;  ///< the `tune.set` lines alone
+  std::string controller;              ///< the file's controller (a law name or a label)
+  /// Labelled contenders of the file (`tune.controller` or `tune.controllers` entries
+  /// `{name: LABEL, set: {...}}`, docs/tuning.md#contenders): LABEL → the --set lines it
+  /// stands for, applied after `sets` and before the tuned values.
+  std::map<std::string, std::vector<std::string>> contender_sets;
+  std::vector<std::string> file_controllers;  ///< `tune.controllers`, in file order
   std::vector<ControllerTuning> tunings;  ///< the file's controller first, then the others asked
   Objective objective;
   Aggregate aggregate_by = Aggregate::kMean;
@@ -120,6 +129,15 @@ struct Tuning {
 /// on x, y, z for pid.
 [[nodiscard]] std::vector<std::pair<std::string, std::pair<double, double>>> default_parameters(
     const std::string& controller);
+/// The same for an astsmc adaptation (docs/tuning.md#built-in-parameters): dual_layer tunes
+/// alpha, margin, r0, gamma (x, y, z shared) and tau; barrier width, l_floor, k_reach (x, y, z
+/// shared); paper and shtessel the astsmc set.
+[[nodiscard]] std::vector<std::pair<std::string, std::pair<double, double>>> default_parameters(
+    const std::string& controller, const std::string& adaptation);
+
+/// The --set lines controller `name` (a law name or a label of t) stands for.
+[[nodiscard]] std::vector<std::string> contender_overrides(const Tuning& t,
+                                                           const std::string& name);
 
 /// The `--set` overrides that put values x (one per parameter) into the scenario; a vector
 /// key is set whole (its other elements keep the base value). Values print round-trip exact.
