@@ -208,7 +208,7 @@ SurvivalSection survival_section(const ReproduceArgs& a, const fs::path& out) {
       "reproduce: section 9, which law survives: {} contenders × {} sweep points × {} flights "
       "of {} s\n",
       c.controllers.size(), points, c.flights, c.duration);
-  const std::vector<FlightRecord> recs = run_campaign_in_memory(c, a.jobs, true);
+  const std::vector<FlightRecord> recs = run_campaign_in_memory(c, a.jobs, false);
   const fs::path dir = out / "survival";
   write_campaign_outputs(dir, c, recs, !a.no_plots);
   sec.folders.push_back(dir);

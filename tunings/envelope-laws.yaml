@@ -23,7 +23,9 @@ tune:
     - stsmc
     - smc
     - pid
-  objective: {metric: steady_rmse_p, plus: {chattering_u2: 0.0001}}
+  # Steady error, plus 1 mm per degree of tilt (both criteria need tilt ≤ 60°: a gain that tracks
+  # but flips the vehicle at the start must not win) and a little chattering.
+  objective: {metric: steady_rmse_p, plus: {max_tilt_deg: 0.001, chattering_u2: 0.0001}}
   aggregate: mean
   evaluate_on:
     campaign:
