@@ -40,10 +40,8 @@ Reproduction reproduce(const std::string& name, const std::string& sets) {
 
 TEST(Reproduce, SectionNineFliesTheStudyFileAndStatesItsVerdictsFromItsOwnEnvelope) {
   // 2 flights per point and 2-s flights (steady window from 1 s): small, but every output.
-  const Reproduction r =
-      reproduce("reproduce_survival",
-                "--survival-flights 2 --set duration=2 --set metrics.steady_after=1 "
-                "--tune-budget 1");
+  const Reproduction r = reproduce(
+      "reproduce_survival", "--survival-flights 2 --set duration=2 --set metrics.steady_after=1");
   ASSERT_EQ(r.cli.exit_code, 0) << r.cli.err;
   const fs::path dir = r.dir / "survival";
   for (const char* f : {"flights.csv", "envelope.csv", "summary.json", "report.md"})
