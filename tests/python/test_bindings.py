@@ -453,6 +453,23 @@ def test_campaign_equals_the_cli_flights_csv(tmp_path):
         assert 0.0 <= lo <= s["rate"] <= hi <= 1.0
 
 
+def test_campaign_labelled_contenders_key_the_records_by_label(tmp_path):
+    # docs/campaigns.md#contenders: a label names its records; its set reaches the flights.
+    camp = {"campaign": dict(SMOKE["campaign"], controllers=[
+        {"name": "dead band", "set": {"controller.adaptation": "shtessel", "controller.mu": 0.2}},
+        {"name": "dead band 2", "set": {"controller.adaptation": "shtessel", "controller.mu": 0.02}},
+        "pid"])}
+    f = tmp_path / "c.yaml"
+    f.write_text(json.dumps(camp))
+    res = quadtwist.campaign(str(f), set=["duration=2"], jobs=2)
+    assert res["controllers"] == ["dead band", "dead band 2", "pid"]
+    a, b = res["records"]["dead band"], res["records"]["dead band 2"]
+    assert len(a["flight"]) == res["flights"]
+    # Same flights, other dead band: the runs differ.
+    assert list(a["seed"]) == list(b["seed"])
+    assert list(a["rmse_p"]) != list(b["rmse_p"])
+
+
 def test_campaign_envelope_equals_the_cli_envelope_csv(tmp_path):
     # docs/campaigns.md#envelopes: the sweep rows and the margins of quadtwist campaign.
     camp = {"campaign": dict(SMOKE["campaign"], target=0.5,
