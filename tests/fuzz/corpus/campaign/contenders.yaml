@@ -1,6 +1,6 @@
 campaign:
   base: paper-deadband
-  set: {vehicle.drag: 0.4, faults: [{type: rotor, rotor: 2, effectiveness: 1.0, t_start: 5}]}
+  set: {vehicle.drag: 0.4, actuators.model: rotors, faults: [{type: rotor, rotor: 2, effectiveness: 1.0, t_start: 5}]}
   flights: 2
   seed: 4
   controllers:

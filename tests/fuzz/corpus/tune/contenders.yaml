@@ -6,6 +6,6 @@ tune:
     - {name: barrier+freeze, set: {controller.adaptation: barrier, controller.anti_windup: freeze}}
     - stsmc
   parameters_for:
-    stsmc: {controller.lambda1[0:3]: [0.1, 50]}
+    stsmc: {"controller.lambda1[0:3]": [0.1, 50]}
   objective: {metric: itae_p}
   optimizer: {algorithm: bobyqa, max_evaluations: 2}
