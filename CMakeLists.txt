@@ -34,7 +34,6 @@ if(QUADTWIST_SANITIZE)
 endif()
 
 add_library(quadtwist
-  src/model/quadrotor.cpp
   src/reference/reference.cpp
   src/disturbance/disturbance.cpp
   src/control/attitude_command.cpp

@@ -1,9 +1,14 @@
 #include "quadtwist/actuators/rotors.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace quadtwist {
+
+namespace {
+std::array<bool, 4> gain_mask(const Vec4& v) noexcept;
+}  // namespace
 
 Mixer::Mixer(RotorLayout layout, double arm, double yaw_coefficient) noexcept
     : layout_(layout), c_(yaw_coefficient) {
@@ -26,6 +31,10 @@ Mixer::Mixer(RotorLayout layout, double arm, double yaw_coefficient) noexcept
   }
   const double y = 1.0 / (4.0 * c_);
   vy_ << y, -y, y, -y;
+  mask_t_ = gain_mask(vt_);
+  mask_r_ = gain_mask(vr_);
+  mask_p_ = gain_mask(vp_);
+  mask_y_ = gain_mask(vy_);
 }
 
 Vec4 Mixer::wrench(const Vec4& f) const noexcept {
@@ -46,11 +55,25 @@ Vec4 Mixer::thrusts(const Vec4& u) const noexcept {
   return vt_ * u[0] + vr_ * u[1] + vp_ * u[2] + vy_ * u[3];
 }
 
-double desaturation_gain(const Vec4& f, const Vec4& v, double f_min, double f_max) noexcept {
+namespace {
+
+/// The rotors `gain(f, v)` looks at: |v_i| ≥ 0.2·max|v| and v_i ≠ 0. It depends on v only,
+/// so the allocation works it out once per direction (the Mixer's columns are constants).
+std::array<bool, 4> gain_mask(const Vec4& v) noexcept {
   const double vmax = v.cwiseAbs().maxCoeff();
+  std::array<bool, 4> use{};
+  for (int i = 0; i < 4; ++i)
+    use[static_cast<std::size_t>(i)] = std::abs(v[i]) >= 0.2 * vmax && v[i] != 0.0;
+  return use;
+}
+
+/// gain(f, v) over the rotors of `use` (the same operations, in the same order, as
+/// desaturation_gain).
+double masked_gain(const Vec4& f, const Vec4& v, const std::array<bool, 4>& use, double f_min,
+                   double f_max) noexcept {
   double k_min = 0.0, k_max = 0.0;
   for (int i = 0; i < 4; ++i) {
-    if (!(std::abs(v[i]) >= 0.2 * vmax) || v[i] == 0.0) continue;
+    if (!use[static_cast<std::size_t>(i)]) continue;
     double k = 0.0;
     if (f[i] < f_min) {
       k = (f_min - f[i]) / v[i];
@@ -65,11 +88,26 @@ double desaturation_gain(const Vec4& f, const Vec4& v, double f_min, double f_ma
   return k_min + k_max;  // min(0, min k) + max(0, max k)
 }
 
-void desaturate(Vec4& f, const Vec4& v, double f_min, double f_max, bool reduce_only) noexcept {
-  const double k = desaturation_gain(f, v, f_min, f_max);
+/// desaturate(f, v, reduce_only) with the mask of v. When k = 0 the two updates are one:
+/// f + 0·v leaves every gain test as it was (±0 compare equal), so the second gain is 0
+/// too and adding 0·v again changes no bit.
+void masked_desaturate(Vec4& f, const Vec4& v, const std::array<bool, 4>& use, double f_min,
+                       double f_max, bool reduce_only) noexcept {
+  const double k = masked_gain(f, v, use, f_min, f_max);
   if (reduce_only && k > 0.0) return;
   f += k * v;
-  f += 0.5 * desaturation_gain(f, v, f_min, f_max) * v;
+  if (k == 0.0) return;
+  f += 0.5 * masked_gain(f, v, use, f_min, f_max) * v;
+}
+
+}  // namespace
+
+double desaturation_gain(const Vec4& f, const Vec4& v, double f_min, double f_max) noexcept {
+  return masked_gain(f, v, gain_mask(v), f_min, f_max);
+}
+
+void desaturate(Vec4& f, const Vec4& v, double f_min, double f_max, bool reduce_only) noexcept {
+  masked_desaturate(f, v, gain_mask(v), f_min, f_max, reduce_only);
 }
 
 namespace {
@@ -94,21 +132,26 @@ Vec4 allocate_px4(const Mixer& b, const Vec4& u, double f_min, double f_max) noe
     const Vec4 with_yaw = f + b.v_yaw() * u[3];
     if (within(with_yaw, f_min, f_max)) return with_yaw;
   }
-  desaturate(f, b.v_thrust(), f_min, f_max, true);
-  desaturate(f, b.v_roll(), f_min, f_max, false);
-  desaturate(f, b.v_pitch(), f_min, f_max, false);
+  masked_desaturate(f, b.v_thrust(), b.mask_thrust(), f_min, f_max, true);
+  masked_desaturate(f, b.v_roll(), b.mask_roll(), f_min, f_max, false);
+  masked_desaturate(f, b.v_pitch(), b.mask_pitch(), f_min, f_max, false);
   f += b.v_yaw() * u[3];
-  desaturate(f, b.v_yaw(), f_min, f_max + 0.15 * (f_max - f_min), false);
-  desaturate(f, b.v_thrust(), f_min, f_max, true);
+  masked_desaturate(f, b.v_yaw(), b.mask_yaw(), f_min, f_max + 0.15 * (f_max - f_min), false);
+  masked_desaturate(f, b.v_thrust(), b.mask_thrust(), f_min, f_max, true);
   return clipped(f, f_min, f_max);
 }
 
-Rotors::Rotors(const ActuatorParams& p) noexcept
+Rotors::Rotors(const ActuatorParams& p, double substep) noexcept
     : p_(p),
       mixer_(p.layout, p.arm, p.yaw_coefficient),
       f_min_(p.thrust_min()),
       f_max_(p.thrust_max()),
-      f_cap_(f_max_) {}
+      f_cap_(f_max_) {
+  if (substep > 0.0 && p_.time_constant > 0.0) {  // e^(−h/τ) is a constant of the run
+    decay_h_ = std::exp(-substep / p_.time_constant);
+    last_h_ = substep;
+  }
+}
 
 void Rotors::set_faults(const Vec4& effectiveness, double thrust_scale) noexcept {
   effectiveness_ = effectiveness;
@@ -144,11 +187,15 @@ void Rotors::update_actual() noexcept {
 }
 
 const Vec4& Rotors::advance(double h) noexcept {
+  if (p_.time_constant > 0.0 && h != last_h_) {
+    decay_h_ = std::exp(-h / p_.time_constant);
+    last_h_ = h;
+  }
+  return advance();
+}
+
+const Vec4& Rotors::advance() noexcept {
   if (p_.time_constant > 0.0) {
-    if (h != last_h_) {
-      decay_h_ = std::exp(-h / p_.time_constant);
-      last_h_ = h;
-    }
     omega_ = omega_cmd_ + (omega_ - omega_cmd_) * decay_h_;
   } else {
     omega_ = omega_cmd_;

@@ -53,40 +53,6 @@ embedded::ControllerType to_embedded(ControllerType t) noexcept {
   return embedded::ControllerType::kAstsmc;
 }
 
-/// Eigen in, Eigen out around embedded::Cascade<double>; the arithmetic is all the core's.
-class CascadeController final : public Controller {
- public:
-  explicit CascadeController(const ControllerParams& p) noexcept : core_(to_embedded(p)) {}
-
-  void reset() noexcept override { core_.reset(); }
-
-  // The Eigen state, reference and output have the members the core reads and writes
-  // (x[i], r.pos[j], …, out.input.u1, out.s[i], …): no copies.
-  void compute(double /*t*/, const Vec12& x, const ReferenceSample& r,
-               ControlOutput& out) noexcept override {
-    core_.compute(x, r, out);
-  }
-
-  void advance(double ts, bool saturated) noexcept override { core_.advance(ts, saturated); }
-  [[nodiscard]] bool guarded() const noexcept override { return core_.guarded(); }
-  [[nodiscard]] const EventCounts& events() const noexcept override { return core_.events(); }
-  [[nodiscard]] Vec6 lambda1() const noexcept override {
-    Vec6 l;
-    for (int i = 0; i < kNumAxes; ++i) l[i] = core_.law().lambda1_now(i);
-    return l;
-  }
-  [[nodiscard]] Vec6 lambda2() const noexcept override {
-    Vec6 l;
-    for (int i = 0; i < kNumAxes; ++i) l[i] = core_.law().lambda2_now(i);
-    return l;
-  }
-  [[nodiscard]] bool has_surface() const noexcept override { return core_.law().has_surface(); }
-  [[nodiscard]] bool has_gains() const noexcept override { return core_.law().has_gains(); }
-
- private:
-  embedded::Cascade<double> core_;
-};
-
 }  // namespace
 
 embedded::Params<double> to_embedded(const ControllerParams& p) noexcept {
@@ -155,6 +121,20 @@ embedded::Params<double> to_embedded(const ControllerParams& p) noexcept {
   e.thrust_floor = p.thrust_floor;
   e.max_tilt = p.max_tilt;
   return e;
+}
+
+CascadeController::CascadeController(const ControllerParams& p) noexcept : core_(to_embedded(p)) {}
+
+Vec6 CascadeController::lambda1() const noexcept {
+  Vec6 l;
+  for (int i = 0; i < kNumAxes; ++i) l[i] = core_.law().lambda1_now(i);
+  return l;
+}
+
+Vec6 CascadeController::lambda2() const noexcept {
+  Vec6 l;
+  for (int i = 0; i < kNumAxes; ++i) l[i] = core_.law().lambda2_now(i);
+  return l;
 }
 
 std::unique_ptr<Controller> make_controller(const ControllerParams& p) {

@@ -5,6 +5,10 @@
 #include <cmath>
 #include <numbers>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace quadtwist::random {
 
 Words philox(std::uint64_t seed, std::uint64_t k, Stream stream) noexcept {
@@ -45,6 +49,63 @@ std::array<double, 4> normals4(std::uint64_t seed, std::uint64_t k, Stream strea
   const auto a = box_muller(uniform(r[0]), uniform(r[1]));
   const auto b = box_muller(uniform(r[2]), uniform(r[3]));
   return {a[0], a[1], b[0], b[1]};
+}
+
+void philox_x4(std::uint64_t seed, const std::array<std::uint64_t, 4>& k, Stream stream,
+               std::array<Words, 4>& out) noexcept {
+#if defined(__SSE2__)
+  // Philox4x32-10 (Salmon et al., SC11; Random123's philox4x32round) on four counters in the
+  // 32-bit lanes: word j of the four blocks lives in x[j]. Integer arithmetic only, so each
+  // lane is bit for bit philox(seed, k[i], stream).
+  auto lanes = [](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
+    return _mm_set_epi32(static_cast<int>(d), static_cast<int>(c), static_cast<int>(b),
+                         static_cast<int>(a));
+  };
+  __m128i x0 = lanes(static_cast<std::uint32_t>(k[0]), static_cast<std::uint32_t>(k[1]),
+                     static_cast<std::uint32_t>(k[2]), static_cast<std::uint32_t>(k[3]));
+  __m128i x1 =
+      lanes(static_cast<std::uint32_t>(k[0] >> 32), static_cast<std::uint32_t>(k[1] >> 32),
+            static_cast<std::uint32_t>(k[2] >> 32), static_cast<std::uint32_t>(k[3] >> 32));
+  __m128i x2 = _mm_set1_epi32(static_cast<int>(static_cast<std::uint32_t>(stream)));
+  __m128i x3 = _mm_setzero_si128();
+  std::uint32_t key0 = static_cast<std::uint32_t>(seed & 0xffffffffu);
+  std::uint32_t key1 = static_cast<std::uint32_t>(seed >> 32);
+  const __m128i m0 = _mm_set1_epi32(static_cast<int>(0xD2511F53u));
+  const __m128i m1 = _mm_set1_epi32(static_cast<int>(0xCD9E8D57u));
+  const __m128i low = _mm_set_epi32(0, -1, 0, -1);
+  // hi and lo 32-bit halves of the lane-wise 32 × 32 → 64 product a·m.
+  auto mulhilo = [&](__m128i a, __m128i m, __m128i& hi, __m128i& lo) {
+    const __m128i p02 = _mm_mul_epu32(a, m);                                          // lanes 0, 2
+    const __m128i p13 = _mm_mul_epu32(_mm_srli_epi64(a, 32), _mm_srli_epi64(m, 32));  // 1, 3
+    lo = _mm_or_si128(_mm_and_si128(p02, low), _mm_slli_epi64(p13, 32));
+    hi = _mm_or_si128(_mm_srli_epi64(p02, 32), _mm_andnot_si128(low, p13));
+  };
+  for (int round = 0; round < 10; ++round) {
+    if (round > 0) {
+      key0 += 0x9E3779B9u;
+      key1 += 0xBB67AE85u;
+    }
+    __m128i hi0, lo0, hi1, lo1;
+    mulhilo(x0, m0, hi0, lo0);
+    mulhilo(x2, m1, hi1, lo1);
+    const __m128i y0 =
+        _mm_xor_si128(_mm_xor_si128(hi1, x1), _mm_set1_epi32(static_cast<int>(key0)));
+    const __m128i y2 =
+        _mm_xor_si128(_mm_xor_si128(hi0, x3), _mm_set1_epi32(static_cast<int>(key1)));
+    x0 = y0;
+    x1 = lo1;
+    x2 = y2;
+    x3 = lo0;
+  }
+  alignas(16) std::uint32_t w[4][4];
+  _mm_store_si128(reinterpret_cast<__m128i*>(w[0]), x0);
+  _mm_store_si128(reinterpret_cast<__m128i*>(w[1]), x1);
+  _mm_store_si128(reinterpret_cast<__m128i*>(w[2]), x2);
+  _mm_store_si128(reinterpret_cast<__m128i*>(w[3]), x3);
+  for (std::size_t i = 0; i < 4; ++i) out[i] = {w[0][i], w[1][i], w[2][i], w[3][i]};
+#else
+  for (std::size_t i = 0; i < 4; ++i) out[i] = philox(seed, k[i], stream);
+#endif
 }
 
 }  // namespace quadtwist::random

@@ -35,6 +35,8 @@ Sensors::Sensors(const SensorParams& p, double ts, std::uint64_t seed) : seed_(s
     c.std = d.c->std;
     c.n_s = hold_samples(*d.c, ts);
     c.n_d = delay_samples(*d.c, ts);
+    // The measurements are taken at j = 0, n_s, 2 n_s, …: their blocks, four ahead.
+    c.draws = random::PhiloxBlocks(seed, d.noise, static_cast<std::uint64_t>(c.n_s));
     if (d.c->bias > 0.0) {  // b ~ N(0, bias²), once per run (counter 0 of the bias stream)
       const auto n = random::normals4(seed, 0, d.bias);
       c.bias = d.c->bias * Vec3(n[0], n[1], n[2]);
@@ -54,8 +56,8 @@ void Sensors::measure(std::int64_t k, const Vec12& x, Vec12& y) noexcept {
       const Vec12& xj = history_[static_cast<std::size_t>(j % depth)];
       Vec3 m = xj.segment<3>(c.state_index) + c.bias;
       if (c.std > 0.0) {
-        const auto n = random::normals4(seed_, static_cast<std::uint64_t>(j),
-                                        static_cast<random::Stream>(c.noise_stream));
+        // normals4(seed, j, noise stream)
+        const auto n = random::normals4_of(c.draws.at(static_cast<std::uint64_t>(j)));
         m += c.std * Vec3(n[0], n[1], n[2]);
       }
       c.held = m;

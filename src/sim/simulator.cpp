@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <optional>
+#include <utility>
+#include <vector>
 
 namespace quadtwist {
 
@@ -27,17 +30,91 @@ FaultInfo check_state(const Vec12& x, const Vec3& p_d) noexcept {
   return {};
 }
 
+/// d(t) of a disturbance whose terms are all sines, planned once per run: per term the
+/// distinct (w, p) pairs (one sin each), per axis which of them it uses. The operations and
+/// their order are DisturbanceModel's: d_i = 0, then per term d_i += a_i sin(w t + p) + b_i
+/// (d_i += b_i where a_i = 0); only the bookkeeping moves out of the sample loop.
+class SinePlan {
+ public:
+  /// False when some term is not a sine (the model is then asked directly).
+  bool build(const std::vector<DisturbanceTerm>& terms) {
+    for (const DisturbanceTerm& term : terms) {
+      if (term.type != DisturbanceType::kSine) return false;
+    }
+    for (const DisturbanceTerm& term : terms) {
+      Term pt;
+      pt.first_sine = sines_.size();
+      for (int i = 0; i < kNumAxes; ++i) {
+        Axis& ax = pt.axes[static_cast<std::size_t>(i)];
+        ax.amplitude = term.amplitude[i];
+        ax.offset = term.offset[i];
+        if (term.amplitude[i] == 0.0) continue;
+        // Axes with the same (w, p) share one sin (bit-identical: same argument).
+        std::size_t j = pt.first_sine;
+        while (j < sines_.size() &&
+               !(sines_[j].omega == term.omega[i] && sines_[j].phase == term.phase[i])) {
+          ++j;
+        }
+        if (j == sines_.size()) sines_.push_back({term.omega[i], term.phase[i]});
+        ax.sine = j;
+      }
+      pt.end_sine = sines_.size();
+      terms_.push_back(pt);
+    }
+    values_.assign(sines_.size(), 0.0);
+    return true;
+  }
+  void operator()(double t, Vec6& d) const noexcept {
+    for (int i = 0; i < kNumAxes; ++i) d[i] = 0.0;
+    for (const Term& term : terms_) {
+      for (std::size_t j = term.first_sine; j < term.end_sine; ++j) {
+        values_[j] = std::sin(sines_[j].omega * t + sines_[j].phase);
+      }
+      for (int i = 0; i < kNumAxes; ++i) {
+        const Axis& ax = term.axes[static_cast<std::size_t>(i)];
+        if (ax.amplitude != 0.0) {
+          d[i] += ax.amplitude * values_[ax.sine] + ax.offset;
+        } else {
+          d[i] += ax.offset;
+        }
+      }
+    }
+  }
+
+ private:
+  struct Sine {
+    double omega, phase;
+  };
+  struct Axis {
+    double amplitude = 0.0, offset = 0.0;
+    std::size_t sine = 0;
+  };
+  struct Term {
+    std::array<Axis, kNumAxes> axes;
+    std::size_t first_sine = 0, end_sine = 0;
+  };
+  std::vector<Sine> sines_;
+  std::vector<Term> terms_;
+  mutable std::vector<double> values_;  // sized at build: no allocation per sample
+};
+
 /// One-entry cache in front of the disturbance: rk4_step asks for d(t), d(t + h/2), d(t + h),
 /// and the next step's d(t_{k+1}) is often the same double as this one's t + h.
 class CachedDisturbance {
  public:
-  explicit CachedDisturbance(const DisturbanceModel& m) noexcept : m_(m) {}
+  explicit CachedDisturbance(const DisturbanceModel& m) : m_(m) {
+    planned_ = plan_.build(m.terms());
+  }
   void operator()(double t, Vec6& d) const noexcept {
     if (valid_ && t == t_) {
       d = d_;
       return;
     }
-    m_(t, d);
+    if (planned_) {
+      plan_(t, d);
+    } else {
+      m_(t, d);
+    }
     t_ = t;
     d_ = d;
     valid_ = true;
@@ -45,6 +122,8 @@ class CachedDisturbance {
 
  private:
   const DisturbanceModel& m_;
+  SinePlan plan_;
+  bool planned_ = false;
   mutable bool valid_ = false;
   mutable double t_ = 0.0;
   mutable Vec6 d_ = Vec6::Zero();
@@ -77,7 +156,14 @@ LayerRow layers_of(const Scenario& sc) noexcept {
   return l;
 }
 
-RunResult simulate(const Scenario& sc, RowSink* sink, const ProgressFn* progress,
+namespace {
+
+/// The sample loop of docs/model.md#discrete-time-execution for one combination of layers:
+/// which layers and faults take part is decided once per run (`simulate` picks the
+/// instance), so a layer that is off costs nothing per sample. The controller is held by
+/// value (no virtual call, no allocation).
+template <bool kWind, bool kRotors, bool kSensors, bool kFaults>
+RunResult run_loop(const Scenario& sc, RowSink* sink, const ProgressFn* progress,
                    RowSink* observer) {
   RunResult res;
   const std::int64_t n = sc.samples();
@@ -85,21 +171,22 @@ RunResult simulate(const Scenario& sc, RowSink* sink, const ProgressFn* progress
   const double h = ts / static_cast<double>(sc.substeps);
   const DisturbanceModel model(sc.disturbance);
   const CachedDisturbance dist(model);
-  auto ctrl = make_controller(sc.controller);
-  res.has_surface = ctrl->has_surface();
-  res.has_gains = ctrl->has_gains();
+  CascadeController ctrl(sc.controller);
+  res.has_surface = ctrl.has_surface();
+  res.has_gains = ctrl.has_gains();
   MetricsAccumulator acc(ts, sc.metrics.steady_after, sc.metrics.settle_band, sc.metrics.hf_cutoff);
   // The layers of docs/realistic-world.md#wind, docs/realistic-world.md#rotors-and-motors,
   // docs/realistic-world.md#sensors; each is absent (and costs nothing) when off.
   LayerRow layer = layers_of(sc);
   res.layers = layer;
-  WindField wind(sc.wind, ts, sc.seed);
+  std::optional<WindField> wind;
+  if constexpr (kWind) wind.emplace(sc.wind, ts, sc.seed);
   std::optional<Rotors> rotors;
-  if (layer.rotors_on) rotors.emplace(sc.actuators);
+  if constexpr (kRotors) rotors.emplace(sc.actuators, h);
   std::optional<Sensors> sensors;
-  if (layer.sensors_on) sensors.emplace(sc.sensors, ts, sc.seed);
+  if constexpr (kSensors) sensors.emplace(sc.sensors, ts, sc.seed);
   std::optional<FaultSchedule> faults;
-  if (!sc.faults.empty()) faults.emplace(sc.faults);
+  if constexpr (kFaults) faults.emplace(sc.faults);
   Vec12 held = Vec12::Zero();  // what the controller sees during a sensor dropout
   Vec12 x = sc.initial_state.state();
   ControlOutput out;
@@ -107,6 +194,8 @@ RunResult simulate(const Scenario& sc, RowSink* sink, const ProgressFn* progress
   double fault_t = 0.0;
   // Progress about every 2^16 RK4 steps, whatever the substeps.
   const std::int64_t progress_every = std::max<std::int64_t>(1, 65536 / sc.substeps);
+  // Rows k = 0, d, 2d, … (d = decimation): a countdown instead of k mod d.
+  std::int64_t until_row = 0;
   std::int64_t k = 0;
   for (; k < n; ++k) {
     const double t = static_cast<double>(k) * ts;
@@ -120,24 +209,24 @@ RunResult simulate(const Scenario& sc, RowSink* sink, const ProgressFn* progress
       fault_t = t;
       break;
     }
-    if (layer.wind_on) layer.wind = wind.sample(k, t);
+    if constexpr (kWind) layer.wind = wind->sample(k, t);
     const Vec12* seen = &x;
-    if (sensors) {
+    if constexpr (kSensors) {
       sensors->measure(k, x, layer.measured);
       seen = &layer.measured;
     }
-    if (faults) {  // the faults active at t_k
+    if constexpr (kFaults) {  // the faults active at t_k
       const FaultEffect& fe = faults->begin_sample(t);
-      if (rotors) rotors->set_faults(fe.effectiveness, fe.thrust_scale);
+      if constexpr (kRotors) rotors->set_faults(fe.effectiveness, fe.thrust_scale);
       if (faults->has_dropouts()) {
         held = *seen;
         faults->hold_dropouts(held);
-        if (sensors) layer.measured = held;
+        if constexpr (kSensors) layer.measured = held;
         seen = &held;
       }
     }
     // 2–4. the controller, on what it sees.
-    ctrl->compute(t, *seen, r, out);
+    ctrl.compute(t, *seen, r, out);
     if (!std::isfinite(out.input.u1) || !out.input.torque.allFinite() ||
         !out.input.force.allFinite()) {
       fault = {Fault::kNonFiniteInput, 0.0, 0};
@@ -148,7 +237,7 @@ RunResult simulate(const Scenario& sc, RowSink* sink, const ProgressFn* progress
     // 4b. the allocation turns U_k into rotor thrust commands.
     PlantInput applied = out.input;
     bool alloc_saturated = false;
-    if (rotors) {
+    if constexpr (kRotors) {
       const Allocation& a = rotors->command(u);
       layer.rotor_thrust = rotors->thrust();
       layer.u_alloc = a.wrench;
@@ -158,17 +247,23 @@ RunResult simulate(const Scenario& sc, RowSink* sink, const ProgressFn* progress
     }
     // The saturated-sample test of the anti-windup (docs/controller.md#anti-windup): the
     // allocator's saturation or an eq. (2) guard of this sample.
-    acc.add_limited(alloc_saturated || ctrl->guarded());
+    acc.add_limited(alloc_saturated || ctrl.guarded());
     // 5. log and metrics (on the true state).
     const Vec6 e = x.head<6>() - out.desired;
     acc.add(t, e, u, out.lambda1, out.lambda2);
     acc.add_tilt(x[3], x[4]);
-    if (sink != nullptr && k % sc.decimation == 0) sink->on_sample(k, t, x, out, layer);
+    if (sink != nullptr) {
+      if (until_row == 0) {
+        sink->on_sample(k, t, x, out, layer);
+        until_row = sc.decimation;
+      }
+      --until_row;
+    }
     if (observer != nullptr) observer->on_sample(k, t, x, out, layer);
     // 6. the plant over [t_k, t_k + Ts], U_k (or, with rotors, U_act per substep) and w_k held.
     for (std::int64_t j = 0; j < sc.substeps; ++j) {
-      if (rotors) {
-        const Vec4& ua = rotors->advance(h);
+      if constexpr (kRotors) {
+        const Vec4& ua = rotors->advance();
         applied.u1 = ua[0];
         applied.torque = ua.tail<3>();
       }
@@ -176,10 +271,10 @@ RunResult simulate(const Scenario& sc, RowSink* sink, const ProgressFn* progress
                    layer.wind);
     }
     // 7. controller states; the law is told what the allocator knows.
-    ctrl->advance(ts, alloc_saturated);
+    ctrl.advance(ts, alloc_saturated);
   }
   res.samples_run = k;
-  if (faults) res.faults = faults->spans();
+  if constexpr (kFaults) res.faults = faults->spans();
   if (fault.fault == Fault::kNone) {
     const double t_n = static_cast<double>(n) * ts;
     fault = check_state(x, evaluate_reference(sc.reference, t_n).pos);
@@ -192,9 +287,28 @@ RunResult simulate(const Scenario& sc, RowSink* sink, const ProgressFn* progress
     res.diverged_at = fault_t;
     res.reason = describe(fault);
   }
-  res.events = ctrl->events();
-  res.metrics = acc.finish(ctrl->lambda1(), ctrl->lambda2());
+  res.events = ctrl.events();
+  res.metrics = acc.finish(ctrl.lambda1(), ctrl.lambda2());
   return res;
+}
+
+using LoopFn = RunResult (*)(const Scenario&, RowSink*, const ProgressFn*, RowSink*);
+
+/// The 16 instances of run_loop, indexed by wind + 2 rotors + 4 sensors + 8 faults.
+template <std::size_t... I>
+constexpr std::array<LoopFn, sizeof...(I)> loop_table(std::index_sequence<I...> /*unused*/) {
+  return {&run_loop<(I & 1u) != 0, (I & 2u) != 0, (I & 4u) != 0, (I & 8u) != 0>...};
+}
+
+}  // namespace
+
+RunResult simulate(const Scenario& sc, RowSink* sink, const ProgressFn* progress,
+                   RowSink* observer) {
+  static constexpr auto kLoops = loop_table(std::make_index_sequence<16>{});
+  const LayerRow l = layers_of(sc);
+  const std::size_t which = (l.wind_on ? 1u : 0u) | (l.rotors_on ? 2u : 0u) |
+                            (l.sensors_on ? 4u : 0u) | (sc.faults.empty() ? 0u : 8u);
+  return kLoops[which](sc, sink, progress, observer);
 }
 
 }  // namespace quadtwist

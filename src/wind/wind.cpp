@@ -100,7 +100,11 @@ DrydenTurbulence::Second DrydenTurbulence::make_second(double sigma, double tau,
 
 DrydenTurbulence::DrydenTurbulence(const TurbulenceParams& p, const Vec3& mean, double ts,
                                    std::uint64_t seed) noexcept
-    : sc_(dryden_scales(p, mean)), seed_(seed) {
+    : sc_(dryden_scales(p, mean)),
+      seed_(seed),
+      draws_u_(seed, random::Stream::kTurbulenceU),
+      draws_v_(seed, random::Stream::kTurbulenceV),
+      draws_w_(seed, random::Stream::kTurbulenceW) {
   a_u_ = std::exp(-ts / sc_.tau_u);
   s_u_ = sc_.sigma_u * std::sqrt(-std::expm1(-2.0 * ts / sc_.tau_u));  // σ_u √(1 − a²)
   v_ = make_second(sc_.sigma_v, sc_.tau_v, ts);
@@ -110,11 +114,11 @@ DrydenTurbulence::DrydenTurbulence(const TurbulenceParams& p, const Vec3& mean, 
 }
 
 Vec3 DrydenTurbulence::sample(std::int64_t k) noexcept {
-  using random::Stream;
+  // normals2(seed, k, stream) of streams 1–3, their Philox blocks drawn four samples ahead.
   const auto kk = static_cast<std::uint64_t>(k);
-  const double nu = random::normals2(seed_, kk, Stream::kTurbulenceU)[0];
-  const auto nv = random::normals2(seed_, kk, Stream::kTurbulenceV);
-  const auto nw = random::normals2(seed_, kk, Stream::kTurbulenceW);
+  const double nu = random::normals2_of(draws_u_.at(kk))[0];
+  const auto nv = random::normals2_of(draws_v_.at(kk));
+  const auto nw = random::normals2_of(draws_w_.at(kk));
   auto step = [](Second& c, const std::array<double, 2>& n, bool first) {
     if (first) {  // ξ_0 ~ N(0, P∞)
       c.xi1 = c.p11 * n[0];

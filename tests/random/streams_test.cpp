@@ -103,6 +103,40 @@ TEST(Philox, StreamIdsAreFixed) {
   EXPECT_EQ(static_cast<std::uint32_t>(Stream::kBiasRates), 11u);
 }
 
+// The four-lane Philox (SSE2 where available) and the blocks drawn ahead give the words of
+// philox() exactly: counters above 2^32, every stream id, seeds with both key words set.
+TEST(Philox, FourLanesAreFourScalarBlocks) {
+  const std::uint64_t seeds[] = {0, 1, 0xFFFFFFFFu, 0x123456789ABCDEF0ull, ~0ull};
+  const std::uint64_t bases[] = {0, 7, 0xFFFFFFFEull, 0x1'0000'0003ull, ~0ull - 5};
+  for (const std::uint64_t seed : seeds) {
+    for (const std::uint64_t base : bases) {
+      for (std::uint32_t id = 1; id <= 11; ++id) {
+        const auto stream = static_cast<Stream>(id);
+        const std::array<std::uint64_t, 4> k = {base, base + 1, base + 3 * id, base ^ 0x5555};
+        std::array<Words, 4> out{};
+        philox_x4(seed, k, stream, out);
+        for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(out[i], philox(seed, k[i], stream));
+      }
+    }
+  }
+}
+
+TEST(Philox, BlocksDrawnAheadMatchOneAtATime) {
+  for (const std::uint64_t step : {1u, 5u}) {
+    PhiloxBlocks blocks(42, Stream::kNoiseRates, step);
+    // Forward by step (the usual walk), a repeat, a jump back, off-stride and far ahead.
+    std::vector<std::uint64_t> ks;
+    for (std::uint64_t j = 0; j < 40; ++j) ks.push_back(j * step);
+    for (const std::uint64_t k : {3u, 3u, 0u, 2u, 1000u, 1001u, 17u}) ks.push_back(k);
+    for (const std::uint64_t k : ks) {
+      EXPECT_EQ(blocks.at(k), philox(42, k, Stream::kNoiseRates)) << "step " << step << " k " << k;
+    }
+  }
+  const Words r = philox(9, 4, Stream::kTurbulenceV);
+  EXPECT_EQ(normals2_of(r), normals2(9, 4, Stream::kTurbulenceV));
+  EXPECT_EQ(normals4_of(r), normals4(9, 4, Stream::kTurbulenceV));
+}
+
 TEST(Uniform, IsROffsetByAHalfTimesTwoToTheMinus32) {
   EXPECT_EQ(uniform(0), 0x1p-33);
   EXPECT_EQ(uniform(1), 1.5 * 0x1p-32);

@@ -16,6 +16,8 @@
 //   ω_cmd = √(f/k_η),  ω ← ω_cmd + (ω − ω_cmd) e^(−h/τ),  U_act = B k_η ω² (held on the substep).
 #pragma once
 
+#include <array>
+
 #include "quadtwist/types.hpp"
 
 namespace quadtwist {
@@ -55,11 +57,18 @@ class Mixer {
   [[nodiscard]] const Vec4& v_roll() const noexcept { return vr_; }
   [[nodiscard]] const Vec4& v_pitch() const noexcept { return vp_; }
   [[nodiscard]] const Vec4& v_yaw() const noexcept { return vy_; }
+  /// Per column, the rotors PX4's `gain(f, v)` looks at (|v_i| ≥ 0.2·max|v|, v_i ≠ 0): a
+  /// property of the column alone, found once.
+  [[nodiscard]] const std::array<bool, 4>& mask_thrust() const noexcept { return mask_t_; }
+  [[nodiscard]] const std::array<bool, 4>& mask_roll() const noexcept { return mask_r_; }
+  [[nodiscard]] const std::array<bool, 4>& mask_pitch() const noexcept { return mask_p_; }
+  [[nodiscard]] const std::array<bool, 4>& mask_yaw() const noexcept { return mask_y_; }
 
  private:
   RotorLayout layout_;
   double a_, c_;
   Vec4 vt_, vr_, vp_, vy_;
+  std::array<bool, 4> mask_t_{}, mask_r_{}, mask_p_{}, mask_y_{};
 };
 
 /// `gain(f, v)` of PX4's desaturation (docs/realistic-world.md#rotors-and-motors): over rotors with
@@ -92,7 +101,9 @@ struct Allocation {
 /// The rotor set of a run: allocation, then the motors. No allocation after construction.
 class Rotors {
  public:
-  explicit Rotors(const ActuatorParams& p) noexcept;
+  /// `substep`: the RK4 substep h of the run, when known (> 0): the motor-lag factor
+  /// e^(−h/τ) is then computed here, once.
+  explicit Rotors(const ActuatorParams& p, double substep = 0.0) noexcept;
   /// Step 4b of docs/model.md#discrete-time-execution: allocate U_k, set the speed commands. On the
   /// first call the rotor speeds start at the commanded ones (no spin-up transient).
   const Allocation& command(const Vec4& u) noexcept;
@@ -101,6 +112,8 @@ class Rotors {
   [[nodiscard]] const Vec4& wrench() const noexcept { return u_act_; }
   /// One substep of length h: ω ← ω_cmd + (ω − ω_cmd) e^(−h/τ); returns U_act for it.
   const Vec4& advance(double h) noexcept;
+  /// One substep of the length given at construction (the per-run e^(−h/τ)).
+  const Vec4& advance() noexcept;
   [[nodiscard]] const Mixer& mixer() const noexcept { return mixer_; }
   /// Faults of the current sample (docs/realistic-world.md#faults), set before `command`:
   /// rotor i delivers effectiveness_i·k_η ω² (the motor spins as commanded), and each

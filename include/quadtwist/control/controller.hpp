@@ -151,6 +151,31 @@ class Controller {
   [[nodiscard]] virtual bool has_gains() const noexcept = 0;
 };
 
+/// Eigen in, Eigen out around embedded::Cascade<double>; the arithmetic is all the core's. It is
+/// `final` and its per-sample members are inline, so a caller that holds one by value (the
+/// simulation loop) calls them directly, without the virtual dispatch.
+class CascadeController final : public Controller {
+ public:
+  explicit CascadeController(const ControllerParams& p) noexcept;
+  void reset() noexcept override { core_.reset(); }
+  // The Eigen state, reference and output have the members the core reads and writes
+  // (x[i], r.pos[j], …, out.input.u1, out.s[i], …): no copies.
+  void compute(double /*t*/, const Vec12& x, const ReferenceSample& r,
+               ControlOutput& out) noexcept override {
+    core_.compute(x, r, out);
+  }
+  void advance(double ts, bool saturated) noexcept override { core_.advance(ts, saturated); }
+  [[nodiscard]] bool guarded() const noexcept override { return core_.guarded(); }
+  [[nodiscard]] const EventCounts& events() const noexcept override { return core_.events(); }
+  [[nodiscard]] Vec6 lambda1() const noexcept override;
+  [[nodiscard]] Vec6 lambda2() const noexcept override;
+  [[nodiscard]] bool has_surface() const noexcept override { return core_.law().has_surface(); }
+  [[nodiscard]] bool has_gains() const noexcept override { return core_.law().has_gains(); }
+
+ private:
+  embedded::Cascade<double> core_;
+};
+
 /// Builds the controller of `p.type`. Parameters must be valid (io validates them).
 [[nodiscard]] std::unique_ptr<Controller> make_controller(const ControllerParams& p);
 

@@ -188,8 +188,20 @@ struct AttitudeCommand {
 ///   θ_d = atan((u_x cos ψ_d + u_y sin ψ_d)/u_z),  |φ_d|, |θ_d| ≤ max_tilt if max_tilt > 0.
 /// Counts every guard that fired into `ev`.
 template <class T>
+[[nodiscard]] inline AttitudeCommand<T> attitude_command_sc(const T (&u_p)[3], T sp, T cp,
+                                                            T thrust_floor, T max_tilt,
+                                                            EventCounts& ev) noexcept;
+template <class T>
 [[nodiscard]] inline AttitudeCommand<T> attitude_command(const T (&u_p)[3], T psi_d, T thrust_floor,
                                                          T max_tilt, EventCounts& ev) noexcept {
+  return attitude_command_sc(u_p, math::sin(psi_d), math::cos(psi_d), thrust_floor, max_tilt, ev);
+}
+
+/// attitude_command with sin ψ_d, cos ψ_d given (the cascade keeps them while ψ_d stays).
+template <class T>
+[[nodiscard]] inline AttitudeCommand<T> attitude_command_sc(const T (&u_p)[3], T sp, T cp,
+                                                            T thrust_floor, T max_tilt,
+                                                            EventCounts& ev) noexcept {
   AttitudeCommand<T> c;
   c.force[0] = u_p[0];
   c.force[1] = u_p[1];
@@ -201,7 +213,6 @@ template <class T>
   }
   const T ux = c.force[0], uy = c.force[1], uz = c.force[2];
   c.u1 = math::sqrt((ux * ux + uy * uy) + uz * uz);
-  const T sp = math::sin(psi_d), cp = math::cos(psi_d);
   T arg = (ux * sp - uy * cp) / c.u1;
   if (arg > T(1) || arg < T(-1)) {
     arg = arg > T(1) ? T(1) : T(-1);
@@ -518,8 +529,15 @@ class Cascade {
     }
     // Step 3 — eq. (2) and the command filter (docs/controller.md#attitude-command).
     const int64_t guards_before = guard_count();
+    // sin ψ_d, cos ψ_d of the same ψ_d (the same bits: the sign of a zero counts) are the
+    // same values: computed again only when ψ_d changes.
+    if (!(r.psi == psi_ && math::copysign(T(1), r.psi) == math::copysign(T(1), psi_))) {
+      psi_ = r.psi;
+      sin_psi_ = math::sin(psi_);
+      cos_psi_ = math::cos(psi_);
+    }
     const AttitudeCommand<T> cmd =
-        attitude_command(u_p, r.psi, p.thrust_floor, p.max_tilt, events_);
+        attitude_command_sc(u_p, sin_psi_, cos_psi_, p.thrust_floor, p.max_tilt, events_);
     guarded_ = guard_count() != guards_before;
     filter_.set_input(cmd.phi, cmd.theta);
     const T(&th_d)[2] = filter_.value();
@@ -591,6 +609,8 @@ class Cascade {
   CommandFilter<T> filter_;
   EventCounts events_;
   bool guarded_ = false;
+  // The last ψ_d and its sine and cosine (NaN: none yet).
+  T psi_ = T(__builtin_nan("")), sin_psi_ = T(0), cos_psi_ = T(1);
 };
 
 }  // namespace quadtwist::embedded

@@ -60,4 +60,51 @@ using Words = std::array<std::uint32_t, 4>;
 [[nodiscard]] std::array<double, 4> normals4(std::uint64_t seed, std::uint64_t k,
                                              Stream stream) noexcept;
 
+/// Philox4x32-10 of four counters (k_i, stream) at once, `out[i] = philox(seed, k[i], stream)`
+/// word for word; with SSE2 the four blocks run in the four 32-bit lanes.
+void philox_x4(std::uint64_t seed, const std::array<std::uint64_t, 4>& k, Stream stream,
+               std::array<Words, 4>& out) noexcept;
+
+/// The Philox blocks of one stream drawn four counters ahead: counters c, c + step,
+/// c + 2 step, c + 3 step come from one philox_x4. `at(k)` is philox(seed, k, stream) for any
+/// k; it is cheapest when k walks forward by `step` (a sample's stream: step 1; a sensor
+/// sampled every n_s samples: step n_s). The values, and hence every normal made of them, are
+/// the same as drawing one counter at a time.
+class PhiloxBlocks {
+ public:
+  PhiloxBlocks(std::uint64_t seed, Stream stream, std::uint64_t step = 1) noexcept
+      : seed_(seed), stream_(stream), step_(step == 0 ? 1 : step) {}
+  [[nodiscard]] const Words& at(std::uint64_t k) noexcept {
+    if (!(valid_ && k >= first_ && (k - first_) % step_ == 0 && (k - first_) / step_ < 4)) {
+      fill(k);
+    }
+    return words_[static_cast<std::size_t>((k - first_) / step_)];
+  }
+
+ private:
+  void fill(std::uint64_t k) noexcept {
+    first_ = k;
+    valid_ = true;
+    philox_x4(seed_, {k, k + step_, k + 2 * step_, k + 3 * step_}, stream_, words_);
+  }
+  std::uint64_t seed_;
+  Stream stream_;
+  std::uint64_t step_;
+  std::uint64_t first_ = 0;
+  bool valid_ = false;
+  std::array<Words, 4> words_{};
+};
+
+/// n0, n1 of a block's words (as normals2).
+[[nodiscard]] inline std::array<double, 2> normals2_of(const Words& r) noexcept {
+  return box_muller(uniform(r[0]), uniform(r[1]));
+}
+
+/// n0 … n3 of a block's words (as normals4).
+[[nodiscard]] inline std::array<double, 4> normals4_of(const Words& r) noexcept {
+  const auto a = box_muller(uniform(r[0]), uniform(r[1]));
+  const auto b = box_muller(uniform(r[2]), uniform(r[3]));
+  return {a[0], a[1], b[0], b[1]};
+}
+
 }  // namespace quadtwist::random

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "quadtwist/random/streams.hpp"
 #include "quadtwist/types.hpp"
 
 namespace quadtwist {
@@ -66,6 +67,7 @@ class Sensors {
     std::int64_t n_s = 1, n_d = 0;
     std::int64_t held_j = -1;
     Vec3 held = Vec3::Zero();
+    random::PhiloxBlocks draws{0, random::Stream::kNoisePosition};  // counters j, j + n_s, …
   };
   std::uint64_t seed_;
   std::array<Channel, 4> ch_;

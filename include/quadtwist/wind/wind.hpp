@@ -28,6 +28,7 @@
 #include <optional>
 #include <vector>
 
+#include "quadtwist/random/streams.hpp"
 #include "quadtwist/types.hpp"
 
 namespace quadtwist {
@@ -98,6 +99,7 @@ class DrydenTurbulence {
   static Second make_second(double sigma, double tau, double ts) noexcept;
   DrydenScales sc_;
   std::uint64_t seed_;
+  random::PhiloxBlocks draws_u_, draws_v_, draws_w_;  // streams 1–3, four samples ahead
   double a_u_ = 0, s_u_ = 0, x_u_ = 0;
   Second v_, w_;
   double ch_ = 1, sh_ = 0;  // cos, sin of the heading
