@@ -6,6 +6,8 @@
 //   BM_Rk4Step                 one plant RK4 step with the scenario's DisturbanceModel
 //   BM_StateDerivative, BM_Disturbance, BM_Reference   the pieces of one sample
 //   BM_RunNoTimeseries/...     a whole run, simulate(sc, nullptr)      (CPU time)
+//   BM_RunPreset/...           a whole preset run (ideal, wind, realistic per controller)
+//   BM_CampaignBatch           8 campaign flights of 20 s, one worker (campaign::fly)
 //   BM_RunCsv/...              a whole run with timeseries.csv written (wall time)
 //
 // The step benchmarks report allocs_per_step and the runs allocs_per_run (operator new
@@ -15,6 +17,7 @@
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
@@ -24,6 +27,8 @@
 
 #include "alloc_counter.hpp"
 #include "bench_common.hpp"
+#include "quadtwist/campaign/campaign.hpp"
+#include "quadtwist/campaign/flight.hpp"
 #include "quadtwist/disturbance/disturbance.hpp"
 #include "quadtwist/io/results.hpp"
 #include "quadtwist/io/scenario_io.hpp"
@@ -247,6 +252,48 @@ BENCHMARK_CAPTURE(BM_RunPreset, paper_realistic_stsmc, "paper-realistic", "stsmc
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RunPreset, paper_realistic_pid, "paper-realistic", "pid")
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RunPreset, paper_realistic_astsmc, "paper-realistic", "astsmc")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RunPreset, paper_realistic_smc, "paper-realistic", "smc")
+    ->Unit(benchmark::kMillisecond);
+
+/// A campaign batch: 8 flights of campaigns/deadband-mass.yaml (20 s of paper-deadband with
+/// a drawn mass, inertia scale and start position), flown one after another as one worker
+/// of `quadtwist campaign` flies them (campaign::fly: scenario, run, metrics, success).
+void BM_CampaignBatch(benchmark::State& state) {
+  constexpr std::int64_t kFlights = 8;
+  const qt::campaign::Campaign c = qt::campaign::parse_campaign(
+      "campaign:\n"
+      "  base: paper-deadband\n"
+      "  flights: 8\n"
+      "  seed: 11\n"
+      "  controllers: [astsmc]\n"
+      "  vary:\n"
+      "    vehicle.mass:           {normal: [1.0, 0.1], min: 0.6, max: 1.4}\n"
+      "    vehicle.inertia:        {scale: {uniform: [0.8, 1.2]}}\n"
+      "    initial_state.position: {uniform: [-0.5, 0.5]}\n"
+      "  success: {steady_rmse_p: 0.05, max_tilt_deg: 60}\n",
+      "bench campaign", {});
+  std::vector<qt::campaign::FlightDraw> draws;
+  for (std::int64_t i = 0; i < kFlights; ++i) draws.push_back(qt::campaign::draw_flight(c, i));
+  std::int64_t samples_per_batch = 0;
+  for (auto _ : state) {
+    std::int64_t samples = 0;
+    for (const auto& d : draws) {
+      const qt::campaign::FlightRecord r = qt::campaign::fly(c, d, "astsmc");
+      samples += r.ok ? static_cast<std::int64_t>(std::llround(c.duration / 0.001))
+                      : static_cast<std::int64_t>(std::llround(r.diverged_at / 0.001));
+      benchmark::DoNotOptimize(r);
+    }
+    samples_per_batch = samples;
+  }
+  state.SetItemsProcessed(state.iterations() * samples_per_batch);
+  state.counters["flights_per_s"] = benchmark::Counter(
+      static_cast<double>(state.iterations() * kFlights), benchmark::Counter::kIsRate);
+  state.counters["samples_per_s"] = benchmark::Counter(
+      static_cast<double>(state.iterations() * samples_per_batch), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_CampaignBatch)->Unit(benchmark::kMillisecond);
 
 /// A fresh directory under the system temp dir, removed on destruction.
 class TempDir {

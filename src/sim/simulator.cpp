@@ -43,59 +43,49 @@ class SinePlan {
     }
     for (const DisturbanceTerm& term : terms) {
       Term pt;
-      pt.first_sine = sines_.size();
       for (int i = 0; i < kNumAxes; ++i) {
-        Axis& ax = pt.axes[static_cast<std::size_t>(i)];
-        ax.amplitude = term.amplitude[i];
-        ax.offset = term.offset[i];
+        pt.amplitude[i] = term.amplitude[i];
+        pt.offset[i] = term.offset[i];
         if (term.amplitude[i] == 0.0) continue;
         // Axes with the same (w, p) share one sin (bit-identical: same argument).
-        std::size_t j = pt.first_sine;
-        while (j < sines_.size() &&
-               !(sines_[j].omega == term.omega[i] && sines_[j].phase == term.phase[i])) {
+        int j = 0;
+        while (j < pt.sines && !(pt.omega[j] == term.omega[i] && pt.phase[j] == term.phase[i])) {
           ++j;
         }
-        if (j == sines_.size()) sines_.push_back({term.omega[i], term.phase[i]});
-        ax.sine = j;
+        if (j == pt.sines) {
+          pt.omega[j] = term.omega[i];
+          pt.phase[j] = term.phase[i];
+          ++pt.sines;
+        }
+        pt.sine[i] = j;
       }
-      pt.end_sine = sines_.size();
       terms_.push_back(pt);
     }
-    values_.assign(sines_.size(), 0.0);
     return true;
   }
   void operator()(double t, Vec6& d) const noexcept {
     for (int i = 0; i < kNumAxes; ++i) d[i] = 0.0;
     for (const Term& term : terms_) {
-      for (std::size_t j = term.first_sine; j < term.end_sine; ++j) {
-        values_[j] = std::sin(sines_[j].omega * t + sines_[j].phase);
-      }
+      double sn[kNumAxes];
+      for (int j = 0; j < term.sines; ++j) sn[j] = std::sin(term.omega[j] * t + term.phase[j]);
       for (int i = 0; i < kNumAxes; ++i) {
-        const Axis& ax = term.axes[static_cast<std::size_t>(i)];
-        if (ax.amplitude != 0.0) {
-          d[i] += ax.amplitude * values_[ax.sine] + ax.offset;
+        if (term.amplitude[i] != 0.0) {
+          d[i] += term.amplitude[i] * sn[term.sine[i]] + term.offset[i];
         } else {
-          d[i] += ax.offset;
+          d[i] += term.offset[i];
         }
       }
     }
   }
 
  private:
-  struct Sine {
-    double omega, phase;
-  };
-  struct Axis {
-    double amplitude = 0.0, offset = 0.0;
-    std::size_t sine = 0;
-  };
   struct Term {
-    std::array<Axis, kNumAxes> axes;
-    std::size_t first_sine = 0, end_sine = 0;
+    double amplitude[kNumAxes] = {}, offset[kNumAxes] = {};
+    int sine[kNumAxes] = {};  // which of the distinct sines an axis uses
+    double omega[kNumAxes] = {}, phase[kNumAxes] = {};
+    int sines = 0;  // distinct (w, p) pairs
   };
-  std::vector<Sine> sines_;
   std::vector<Term> terms_;
-  mutable std::vector<double> values_;  // sized at build: no allocation per sample
 };
 
 /// One-entry cache in front of the disturbance: rk4_step asks for d(t), d(t + h/2), d(t + h),

@@ -312,7 +312,22 @@ class AxisLaws {
   }
   /// v_i at the current sample (i in 0…5, the axis order of docs/conventions.md).
   T axis(int i, T e, T de) noexcept {
-    if (p_.type == ControllerType::kPid) {
+    switch (p_.type) {
+      case ControllerType::kAstsmc:
+        return axis_as<ControllerType::kAstsmc>(i, e, de);
+      case ControllerType::kStsmc:
+        return axis_as<ControllerType::kStsmc>(i, e, de);
+      case ControllerType::kSmc:
+        return axis_as<ControllerType::kSmc>(i, e, de);
+      case ControllerType::kPid:
+        break;
+    }
+    return axis_as<ControllerType::kPid>(i, e, de);
+  }
+  /// axis() for the controller type kType (= params().type), the type fixed at compile time.
+  template <ControllerType kType>
+  T axis_as(int i, T e, T de) noexcept {
+    if constexpr (kType == ControllerType::kPid) {
       a_[i] = e;  // the integrand of ∫e
       return -p_.kp[i] * e - p_.kd[i] * de - p_.ki[i] * integral_[i];
     }
@@ -320,7 +335,7 @@ class AxisLaws {
     const T s = de + integral_[i];  // eq. (8): s = ė + ∫A dt
     s_[i] = s;
     T sw = T(0);
-    switch (p_.type) {
+    switch (kType) {
       case ControllerType::kAstsmc:
         if (adapts_l()) {
           // λ2 = L_k, λ1 = a0 √L_k (docs/controller.md#dual-layer, #barrier); integral form.
@@ -356,7 +371,22 @@ class AxisLaws {
   /// saturated sample under anti-windup freeze, docs/controller.md#anti-windup) z (w), every
   /// adaptation state and the PID ∫e stay; I advances; the barrier's phase test still runs.
   void advance(T ts, bool freeze = false) noexcept {
-    if (p_.type == ControllerType::kPid) {
+    switch (p_.type) {
+      case ControllerType::kAstsmc:
+        return advance_as<ControllerType::kAstsmc>(ts, freeze);
+      case ControllerType::kStsmc:
+        return advance_as<ControllerType::kStsmc>(ts, freeze);
+      case ControllerType::kSmc:
+        return advance_as<ControllerType::kSmc>(ts, freeze);
+      case ControllerType::kPid:
+        break;
+    }
+    advance_as<ControllerType::kPid>(ts, freeze);
+  }
+  /// advance() for the controller type kType (= params().type).
+  template <ControllerType kType>
+  void advance_as(T ts, bool freeze) noexcept {
+    if constexpr (kType == ControllerType::kPid) {
       if (freeze) return;
       for (int i = 0; i < kNumAxes; ++i) integral_[i] += ts * a_[i];
       return;
@@ -364,7 +394,7 @@ class AxisLaws {
     for (int i = 0; i < kNumAxes; ++i) {
       integral_[i] += ts * a_[i];
       const T sg = sign(s_[i]);
-      switch (p_.type) {
+      switch (kType) {
         case ControllerType::kAstsmc: {
           if (adapts_l()) {
             if (!freeze) z_[i] += -ts * lambda2_[i] * sg;  // z ← z − Ts L_k sign(s_k)
@@ -516,6 +546,23 @@ class Cascade {
   /// (the host adapter passes the simulator's Eigen-based types this way, without copies).
   template <class State, class Ref, class Out>
   void compute(const State& x, const Ref& r, Out& out) noexcept {
+    switch (law_.params().type) {
+      case ControllerType::kAstsmc:
+        return compute_as<ControllerType::kAstsmc>(x, r, out);
+      case ControllerType::kStsmc:
+        return compute_as<ControllerType::kStsmc>(x, r, out);
+      case ControllerType::kSmc:
+        return compute_as<ControllerType::kSmc>(x, r, out);
+      case ControllerType::kPid:
+        break;
+    }
+    compute_as<ControllerType::kPid>(x, r, out);
+  }
+
+  /// compute() for the controller type kType (= params().type): the per-axis laws of that
+  /// type only, chosen once per sample instead of once per axis.
+  template <ControllerType kType, class State, class Ref, class Out>
+  void compute_as(const State& x, const Ref& r, Out& out) noexcept {
     const Params<T>& p = law_.params();
     const Vehicle<T>& m = p.model;
     // Step 2 — position loop: u_p = m (P̈_d + (k_f/m) V − G + v), G = (0, 0, −g) (eqs. 10, 12).
@@ -523,7 +570,7 @@ class Cascade {
     for (int i = 0; i < 3; ++i) {
       const T e = x[i] - r.pos[i];       // eq. (6)
       const T de = x[6 + i] - r.vel[i];  // eq. (7)
-      const T v = law_.axis(i, e, de);
+      const T v = law_.template axis_as<kType>(i, e, de);
       const T h = (m.drag / m.mass) * x[6 + i] + (i == 2 ? m.gravity : T(0));
       u_p[i] = m.mass * (r.acc[i] + h + v);
     }
@@ -556,7 +603,7 @@ class Cascade {
       const int i = 3 + j;
       const T e = x[i] - att_d[j];
       const T de = x[6 + i] - datt_d[j];
-      const T v = law_.axis(i, e, de);
+      const T v = law_.template axis_as<kType>(i, e, de);
       const T h = (gyro[j] + m.rot_drag * w[j]) / jd[j];
       out.input.torque[j] = jd[j] * (ddatt_d[j] + h + v);
     }

@@ -43,7 +43,7 @@ template <class T>
 
 /// sig(v)^a = |v|^a sign(v) (eq. 3); sig(v)^0 = sign(v); a = ½ uses the exact square root.
 template <class T>
-[[nodiscard]] inline T sig(T v, T a) noexcept {
+[[nodiscard, gnu::always_inline]] inline T sig(T v, T a) noexcept {
   if (a == T(0)) return sign(v);
   if (a == T(0.5)) return math::sqrt(math::abs(v)) * sign(v);
   return math::pow(math::abs(v), a) * sign(v);

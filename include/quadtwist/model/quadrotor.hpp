@@ -42,15 +42,15 @@ struct PlantInput {
 
 /// Thrust projection of docs/model.md#equations-of-motion: world-frame force of total thrust u1 at
 /// attitude (φ, θ, ψ).
-[[nodiscard]] inline Vec3 thrust_projection(double u1, double phi, double theta,
-                                            double psi) noexcept;
+[[nodiscard, gnu::always_inline]] inline Vec3 thrust_projection(double u1, double phi, double theta,
+                                                                double psi) noexcept;
 
 /// Time derivative Ẋ of eq. (1). `d` holds the additive accelerations (docs/model.md#disturbances),
 /// `wind` the air velocity [m/s] (docs/realistic-world.md#wind).
 /// Both are defined inline below, so the four RK4 stages of the sample loop inline them.
-[[nodiscard]] inline Vec12 state_derivative(const VehicleParams& p, Coupling coupling,
-                                            const Vec12& x, const PlantInput& u, const Vec6& d,
-                                            const Vec3& wind = Vec3::Zero()) noexcept;
+[[nodiscard, gnu::always_inline]] inline Vec12 state_derivative(
+    const VehicleParams& p, Coupling coupling, const Vec12& x, const PlantInput& u, const Vec6& d,
+    const Vec3& wind = Vec3::Zero()) noexcept;
 
 inline Vec3 thrust_projection(double u1, double phi, double theta, double psi) noexcept {
   const double cf = std::cos(phi), sf = std::sin(phi);

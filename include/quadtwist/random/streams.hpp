@@ -75,23 +75,24 @@ class PhiloxBlocks {
   PhiloxBlocks(std::uint64_t seed, Stream stream, std::uint64_t step = 1) noexcept
       : seed_(seed), stream_(stream), step_(step == 0 ? 1 : step) {}
   [[nodiscard]] const Words& at(std::uint64_t k) noexcept {
-    if (!(valid_ && k >= first_ && (k - first_) % step_ == 0 && (k - first_) / step_ < 4)) {
-      fill(k);
+    for (std::size_t i = 0; i < 4; ++i) {
+      if (valid_ && k == counters_[i]) return words_[i];
     }
-    return words_[static_cast<std::size_t>((k - first_) / step_)];
+    fill(k);
+    return words_[0];
   }
 
  private:
   void fill(std::uint64_t k) noexcept {
-    first_ = k;
     valid_ = true;
-    philox_x4(seed_, {k, k + step_, k + 2 * step_, k + 3 * step_}, stream_, words_);
+    counters_ = {k, k + step_, k + 2 * step_, k + 3 * step_};
+    philox_x4(seed_, counters_, stream_, words_);
   }
   std::uint64_t seed_;
   Stream stream_;
   std::uint64_t step_;
-  std::uint64_t first_ = 0;
   bool valid_ = false;
+  std::array<std::uint64_t, 4> counters_{};
   std::array<Words, 4> words_{};
 };
 
