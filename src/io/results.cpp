@@ -149,10 +149,14 @@ void CsvSink::on_row(std::int64_t k, double t, const Vec12& x, const ControlOutp
 
 void CsvSink::on_sample(std::int64_t /*k*/, double t, const Vec12& x, const ControlOutput& c,
                         const LayerRow& layers) {
-  fmt::appender out(buf_);  // straight into the memory_buffer
+  // Each number is formatted into a small array through a plain pointer (fmt's fast path,
+  // no per-character buffer checks) and appended at once: the same formatter and spec, so
+  // the same text as formatting into the buffer directly.
   auto num = [&](double v) {
-    buf_.push_back(',');
-    fmt::format_to(out, FMT_COMPILE("{}"), v);  // shortest round-trip form, parsed at compile time
+    char tmp[48];  // ',' and the longest shortest-round-trip double (24 characters)
+    tmp[0] = ',';
+    char* end = fmt::format_to(tmp + 1, FMT_COMPILE("{}"), v);  // shortest round-trip form
+    buf_.append(tmp, end);
   };
   auto group = [&](const Vec6& v, bool present) {
     for (int i = 0; i < 6; ++i) {
@@ -163,7 +167,11 @@ void CsvSink::on_sample(std::int64_t /*k*/, double t, const Vec12& x, const Cont
       }
     }
   };
-  fmt::format_to(out, FMT_COMPILE("{}"), t);
+  {
+    char tmp[48];
+    char* end = fmt::format_to(tmp, FMT_COMPILE("{}"), t);
+    buf_.append(tmp, end);
+  }
   for (int i = 0; i < 12; ++i) num(x[i]);
   for (int i = 0; i < 6; ++i) num(c.desired[i]);
   num(c.input.u1);
