@@ -188,8 +188,20 @@ struct AttitudeCommand {
 ///   θ_d = atan((u_x cos ψ_d + u_y sin ψ_d)/u_z),  |φ_d|, |θ_d| ≤ max_tilt if max_tilt > 0.
 /// Counts every guard that fired into `ev`.
 template <class T>
+[[nodiscard]] inline AttitudeCommand<T> attitude_command_sc(const T (&u_p)[3], T sp, T cp,
+                                                            T thrust_floor, T max_tilt,
+                                                            EventCounts& ev) noexcept;
+template <class T>
 [[nodiscard]] inline AttitudeCommand<T> attitude_command(const T (&u_p)[3], T psi_d, T thrust_floor,
                                                          T max_tilt, EventCounts& ev) noexcept {
+  return attitude_command_sc(u_p, math::sin(psi_d), math::cos(psi_d), thrust_floor, max_tilt, ev);
+}
+
+/// attitude_command with sin ψ_d, cos ψ_d given (the cascade keeps them while ψ_d stays).
+template <class T>
+[[nodiscard]] inline AttitudeCommand<T> attitude_command_sc(const T (&u_p)[3], T sp, T cp,
+                                                            T thrust_floor, T max_tilt,
+                                                            EventCounts& ev) noexcept {
   AttitudeCommand<T> c;
   c.force[0] = u_p[0];
   c.force[1] = u_p[1];
@@ -201,7 +213,6 @@ template <class T>
   }
   const T ux = c.force[0], uy = c.force[1], uz = c.force[2];
   c.u1 = math::sqrt((ux * ux + uy * uy) + uz * uz);
-  const T sp = math::sin(psi_d), cp = math::cos(psi_d);
   T arg = (ux * sp - uy * cp) / c.u1;
   if (arg > T(1) || arg < T(-1)) {
     arg = arg > T(1) ? T(1) : T(-1);
@@ -301,7 +312,22 @@ class AxisLaws {
   }
   /// v_i at the current sample (i in 0…5, the axis order of docs/conventions.md).
   T axis(int i, T e, T de) noexcept {
-    if (p_.type == ControllerType::kPid) {
+    switch (p_.type) {
+      case ControllerType::kAstsmc:
+        return axis_as<ControllerType::kAstsmc>(i, e, de);
+      case ControllerType::kStsmc:
+        return axis_as<ControllerType::kStsmc>(i, e, de);
+      case ControllerType::kSmc:
+        return axis_as<ControllerType::kSmc>(i, e, de);
+      case ControllerType::kPid:
+        break;
+    }
+    return axis_as<ControllerType::kPid>(i, e, de);
+  }
+  /// axis() for the controller type kType (= params().type), the type fixed at compile time.
+  template <ControllerType kType>
+  T axis_as(int i, T e, T de) noexcept {
+    if constexpr (kType == ControllerType::kPid) {
       a_[i] = e;  // the integrand of ∫e
       return -p_.kp[i] * e - p_.kd[i] * de - p_.ki[i] * integral_[i];
     }
@@ -309,7 +335,7 @@ class AxisLaws {
     const T s = de + integral_[i];  // eq. (8): s = ė + ∫A dt
     s_[i] = s;
     T sw = T(0);
-    switch (p_.type) {
+    switch (kType) {
       case ControllerType::kAstsmc:
         if (adapts_l()) {
           // λ2 = L_k, λ1 = a0 √L_k (docs/controller.md#dual-layer, #barrier); integral form.
@@ -345,7 +371,22 @@ class AxisLaws {
   /// saturated sample under anti-windup freeze, docs/controller.md#anti-windup) z (w), every
   /// adaptation state and the PID ∫e stay; I advances; the barrier's phase test still runs.
   void advance(T ts, bool freeze = false) noexcept {
-    if (p_.type == ControllerType::kPid) {
+    switch (p_.type) {
+      case ControllerType::kAstsmc:
+        return advance_as<ControllerType::kAstsmc>(ts, freeze);
+      case ControllerType::kStsmc:
+        return advance_as<ControllerType::kStsmc>(ts, freeze);
+      case ControllerType::kSmc:
+        return advance_as<ControllerType::kSmc>(ts, freeze);
+      case ControllerType::kPid:
+        break;
+    }
+    advance_as<ControllerType::kPid>(ts, freeze);
+  }
+  /// advance() for the controller type kType (= params().type).
+  template <ControllerType kType>
+  void advance_as(T ts, bool freeze) noexcept {
+    if constexpr (kType == ControllerType::kPid) {
       if (freeze) return;
       for (int i = 0; i < kNumAxes; ++i) integral_[i] += ts * a_[i];
       return;
@@ -353,7 +394,7 @@ class AxisLaws {
     for (int i = 0; i < kNumAxes; ++i) {
       integral_[i] += ts * a_[i];
       const T sg = sign(s_[i]);
-      switch (p_.type) {
+      switch (kType) {
         case ControllerType::kAstsmc: {
           if (adapts_l()) {
             if (!freeze) z_[i] += -ts * lambda2_[i] * sg;  // z ← z − Ts L_k sign(s_k)
@@ -505,6 +546,23 @@ class Cascade {
   /// (the host adapter passes the simulator's Eigen-based types this way, without copies).
   template <class State, class Ref, class Out>
   void compute(const State& x, const Ref& r, Out& out) noexcept {
+    switch (law_.params().type) {
+      case ControllerType::kAstsmc:
+        return compute_as<ControllerType::kAstsmc>(x, r, out);
+      case ControllerType::kStsmc:
+        return compute_as<ControllerType::kStsmc>(x, r, out);
+      case ControllerType::kSmc:
+        return compute_as<ControllerType::kSmc>(x, r, out);
+      case ControllerType::kPid:
+        break;
+    }
+    compute_as<ControllerType::kPid>(x, r, out);
+  }
+
+  /// compute() for the controller type kType (= params().type): the per-axis laws of that
+  /// type only, chosen once per sample instead of once per axis.
+  template <ControllerType kType, class State, class Ref, class Out>
+  void compute_as(const State& x, const Ref& r, Out& out) noexcept {
     const Params<T>& p = law_.params();
     const Vehicle<T>& m = p.model;
     // Step 2 — position loop: u_p = m (P̈_d + (k_f/m) V − G + v), G = (0, 0, −g) (eqs. 10, 12).
@@ -512,14 +570,21 @@ class Cascade {
     for (int i = 0; i < 3; ++i) {
       const T e = x[i] - r.pos[i];       // eq. (6)
       const T de = x[6 + i] - r.vel[i];  // eq. (7)
-      const T v = law_.axis(i, e, de);
+      const T v = law_.template axis_as<kType>(i, e, de);
       const T h = (m.drag / m.mass) * x[6 + i] + (i == 2 ? m.gravity : T(0));
       u_p[i] = m.mass * (r.acc[i] + h + v);
     }
     // Step 3 — eq. (2) and the command filter (docs/controller.md#attitude-command).
     const int64_t guards_before = guard_count();
+    // sin ψ_d, cos ψ_d of the same ψ_d (the same bits: the sign of a zero counts) are the
+    // same values: computed again only when ψ_d changes.
+    if (!(r.psi == psi_ && math::copysign(T(1), r.psi) == math::copysign(T(1), psi_))) {
+      psi_ = r.psi;
+      sin_psi_ = math::sin(psi_);
+      cos_psi_ = math::cos(psi_);
+    }
     const AttitudeCommand<T> cmd =
-        attitude_command(u_p, r.psi, p.thrust_floor, p.max_tilt, events_);
+        attitude_command_sc(u_p, sin_psi_, cos_psi_, p.thrust_floor, p.max_tilt, events_);
     guarded_ = guard_count() != guards_before;
     filter_.set_input(cmd.phi, cmd.theta);
     const T(&th_d)[2] = filter_.value();
@@ -538,7 +603,7 @@ class Cascade {
       const int i = 3 + j;
       const T e = x[i] - att_d[j];
       const T de = x[6 + i] - datt_d[j];
-      const T v = law_.axis(i, e, de);
+      const T v = law_.template axis_as<kType>(i, e, de);
       const T h = (gyro[j] + m.rot_drag * w[j]) / jd[j];
       out.input.torque[j] = jd[j] * (ddatt_d[j] + h + v);
     }
@@ -591,6 +656,8 @@ class Cascade {
   CommandFilter<T> filter_;
   EventCounts events_;
   bool guarded_ = false;
+  // The last ψ_d and its sine and cosine (NaN: none yet).
+  T psi_ = T(__builtin_nan("")), sin_psi_ = T(0), cos_psi_ = T(1);
 };
 
 }  // namespace quadtwist::embedded
