@@ -68,6 +68,16 @@ add_library(quadtwist
   src/study/compare.cpp
   src/report/comparison.cpp
   src/study/stats.cpp
+  src/study/campaign_run.cpp
+  src/study/envelope.cpp
+  src/study/tuning.cpp
+  src/report/number.cpp
+  src/report/figures.cpp
+  src/report/campaign.cpp
+  src/report/campaign_figures.cpp
+  src/report/envelope.cpp
+  src/report/tuning.cpp
+  src/report/tuned_comparison.cpp
 )
 add_library(quadtwist::quadtwist ALIAS quadtwist)
 target_include_directories(quadtwist PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -84,8 +94,7 @@ target_compile_options(quadtwist PRIVATE -fno-math-errno)
 include(src/html/html.cmake)  # report.html
 
 add_executable(quadtwist_cli app/main.cpp app/compare.cpp app/reproduce.cpp app/reproduce_realistic.cpp
-  app/campaign.cpp app/campaign_report.cpp app/campaign_envelope.cpp app/reproduce_campaign.cpp
-  app/tune.cpp app/tune_report.cpp app/reproduce_tuned.cpp)
+  app/campaign.cpp app/reproduce_campaign.cpp app/tune.cpp app/reproduce_tuned.cpp)
 set_target_properties(quadtwist_cli PROPERTIES OUTPUT_NAME quadtwist)
 # MPI campaigns (docs/campaigns.md): when OpenMPI is found the one binary shares flights among the
 # ranks of `mpirun -np K quadtwist campaign ...`; without mpirun it runs as before.

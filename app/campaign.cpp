@@ -18,15 +18,14 @@
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
-#include <set>
 #include <sstream>
-#include <thread>
 
 #include "commands.hpp"
 #include "quadtwist/campaign/flight.hpp"
 #include "quadtwist/io/results.hpp"
 #include "quadtwist/metrics/named.hpp"
-#include "quadtwist/study/executor.hpp"
+#include "quadtwist/report/campaign.hpp"
+#include "quadtwist/study/campaign_run.hpp"
 
 #ifdef QUADTWIST_HAVE_MPI
 #include <mpi.h>
@@ -194,22 +193,18 @@ std::string manifest_change(const std::string& old_text, const std::string& new_
 
 std::vector<FlightRecord> run_campaign_in_memory(const campaign::Campaign& c, int jobs,
                                                  bool quiet) {
-  const std::size_t nc = c.controllers.size();
-  const std::vector<campaign::SweepPoint> points = campaign::sweep_points(c);
-  const auto nf = static_cast<std::size_t>(c.flights);
-  const auto n = points.size() * nf * nc;
-  std::vector<FlightRecord> out(n);
-  Progress progress(static_cast<std::int64_t>(n), 0, quiet, 1);
-  study::parallel_for(points.size() * nf, jobs, [&](std::size_t u) {
-    const campaign::FlightDraw d =
-        campaign::draw_flight(c, static_cast<std::int64_t>(u % nf), points[u / nf]);
-    for (std::size_t k = 0; k < nc; ++k) {
-      out[u * nc + k] = fly(c, d, c.controllers[k]);
-      progress.tick();
-    }
-  });
+  const study::CampaignPlan plan(c);
+  Progress progress(plan.units() * static_cast<std::int64_t>(c.controllers.size()), 0, quiet, 1);
+  std::vector<FlightRecord> out = study::run_campaign_in_memory(
+      c, jobs,
+      quiet ? study::CampaignProgress() : [&](std::size_t, std::size_t) { progress.tick(); });
   progress.finish();
   return out;
+}
+
+void write_campaign_outputs(const fs::path& dir, const campaign::Campaign& c,
+                            const std::vector<FlightRecord>& records, bool plots) {
+  report::write_campaign_outputs(dir, c, records, plots, &std::cerr);
 }
 
 int cmd_campaign(const CampaignArgs& a) {
@@ -228,48 +223,16 @@ int cmd_campaign(const CampaignArgs& a) {
   const std::size_t nc = c.controllers.size();
   // The work: (sweep point, flight, controller); unit u is flight u mod flights at point
   // u div flights (without sweeps, u is the flight).
-  const std::vector<campaign::SweepPoint> points = campaign::sweep_points(c);
-  const std::int64_t units = static_cast<std::int64_t>(points.size()) * c.flights;
-  auto unit_draw = [&](std::int64_t u) {
-    return campaign::draw_flight(c, u % c.flights, points[static_cast<std::size_t>(u / c.flights)]);
-  };
-  auto unit_of = [&](const FlightRecord& r) -> std::int64_t {
-    if (r.flight < 0 || r.flight >= c.flights) return -1;
-    if (r.sweep < 0) return c.sweeps.empty() ? r.flight : -1;
-    if (r.sweep >= static_cast<int>(c.sweeps.size()) || r.sweep_index < 0 ||
-        r.sweep_index >=
-            static_cast<int>(c.sweeps[static_cast<std::size_t>(r.sweep)].values.size()))
-      return -1;
-    std::int64_t p = 0;
-    for (int s = 0; s < r.sweep; ++s)
-      p += static_cast<std::int64_t>(c.sweeps[static_cast<std::size_t>(s)].values.size());
-    return (p + r.sweep_index) * c.flights + r.flight;
-  };
+  const study::CampaignPlan plan(c);
+  const std::int64_t units = plan.units();
+  auto unit_of = [&](const FlightRecord& r) { return plan.unit_of(r); };
   const fs::path out =
       a.out.empty() ? fs::path("results") / fs::path(a.file).stem() : fs::path(a.out);
   const bool root = ranks.rank == 0;
 
   // Every flight's scenario must be valid before any flight starts; the first bad flight
   // (by index) is reported, whatever the thread count.
-  {
-    std::atomic<std::int64_t> first_bad{units};
-    std::mutex m;
-    std::optional<InputError> err;
-    study::parallel_for(static_cast<std::size_t>(units), a.jobs, [&](std::size_t k) {
-      const auto i = static_cast<std::int64_t>(k);
-      if (i > first_bad.load()) return;
-      try {
-        (void)campaign::flight_scenario(c, unit_draw(i), c.controllers[0]);
-      } catch (const InputError& e) {
-        std::lock_guard lock(m);
-        if (i < first_bad.load()) {
-          first_bad = i;
-          err.emplace(e);
-        }
-      }
-    });
-    if (err) throw *err;
-  }
+  study::validate_units(plan, a.jobs);
 
   std::error_code ec;
   fs::create_directories(out, ec);
@@ -324,8 +287,8 @@ int cmd_campaign(const CampaignArgs& a) {
     std::cerr << fmt::format(
         "campaign: {} flights{} × {} controllers = {} runs of {} s ({} already done) into {}{}\n",
         c.flights,
-        c.sweeps.empty() ? std::string() : fmt::format(" × {} sweep values", points.size()), nc,
-        total, c.duration, done.size(), out.string(),
+        c.sweeps.empty() ? std::string() : fmt::format(" × {} sweep values", plan.points().size()),
+        nc, total, c.duration, done.size(), out.string(),
         ranks.size > 1 ? fmt::format(" on {} MPI ranks", ranks.size) : std::string());
   }
   const fs::path part_path = out / partial_name(ranks);
@@ -338,24 +301,17 @@ int cmd_campaign(const CampaignArgs& a) {
   if (!before.empty() && before.back() != '\n') std::fputc('\n', part);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  std::mutex m;
   std::vector<std::string> mine;  // records finished by this rank in this session
   Progress progress(total, static_cast<std::int64_t>(done.size()) / ranks.size, a.quiet || !root,
                     ranks.size);
-  study::parallel_for(todo.size(), a.jobs, [&](std::size_t t) {
-    const std::int64_t i = todo[t];
-    const campaign::FlightDraw d = unit_draw(i);
-    for (const std::string& ctl : c.controllers) {
-      if (g_stop.load()) return;
-      if (done.count({i, ctl}) > 0) continue;
-      const FlightRecord r = fly(c, d, ctl);
-      const std::string line = record_json(r);
-      std::lock_guard lock(m);
-      std::fputs((line + "\n").c_str(), part);
-      std::fflush(part);
-      mine.push_back(line);
-      progress.tick();
-    }
+  study::DoneSet skip;
+  for (const auto& [key, r] : done) skip.insert(key);
+  study::fly_units(plan, todo, {a.jobs, &skip, &g_stop}, [&](const FlightRecord& r) {
+    const std::string line = record_json(r);
+    std::fputs((line + "\n").c_str(), part);
+    std::fflush(part);
+    mine.push_back(line);
+    progress.tick();
   });
   progress.finish();
   std::fclose(part);

@@ -1,4 +1,6 @@
-// quadtwist CLI — `campaign`: Monte Carlo campaigns on threads and MPI ranks (docs/campaigns.md).
+// quadtwist CLI — `campaign`: Monte Carlo campaigns on threads and MPI ranks (docs/campaigns.md),
+// --resume and its signal handling, over the library's runner (study/campaign_run.hpp) and
+// writers (report/campaign.hpp); and the names `reproduce` and `tune` reuse.
 #pragma once
 
 #include <cstdint>
@@ -30,12 +32,13 @@ struct CampaignArgs {
 };
 int cmd_campaign(const CampaignArgs& a);
 
-/// Runs a campaign without files (for `reproduce`): every record, sorted by flight then
-/// controller. Progress on stderr unless `quiet`.
+/// study::run_campaign_in_memory (for `reproduce`): every record, sorted by (sweep point,
+/// flight, controller). Progress on stderr unless `quiet`.
 [[nodiscard]] std::vector<FlightRecord> run_campaign_in_memory(const campaign::Campaign& c,
                                                                int jobs, bool quiet);
 
-/// Writes flights.csv, summary.json, report.md, worst/ and figures/ for sorted records.
+/// report::write_campaign_outputs with its warnings on stderr: flights.csv, summary.json,
+/// report.md, worst/ and figures/ for sorted records.
 void write_campaign_outputs(const std::filesystem::path& dir, const campaign::Campaign& c,
                             const std::vector<FlightRecord>& records, bool plots);
 

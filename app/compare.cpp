@@ -1,27 +1,18 @@
 // quadtwist compare — every controller on the identical scenario (issue: baselines).
 #include <fmt/format.h>
 
-#include <atomic>
-#include <cmath>
 #include <fstream>
 #include <iostream>
-#include <limits>
-#include <mutex>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "commands.hpp"
 #include "quadtwist/html/report.hpp"
-#include "quadtwist/io/plot.hpp"
 #include "quadtwist/io/results.hpp"
-#include "quadtwist/io/run_output.hpp"
-#include "quadtwist/study/controller_name.hpp"
-#include "quadtwist/study/executor.hpp"
+#include "quadtwist/report/figures.hpp"
 
 namespace quadtwist::app {
 
 namespace fs = std::filesystem;
-using json = nlohmann::ordered_json;  // columns keep the order they are written in
 
 std::string read_text_file(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -90,36 +81,11 @@ std::uintmax_t drop_figure_extras(const std::vector<fs::path>& dirs) {
 std::vector<std::string> plot_comparison_safe(const fs::path& dir, const std::string& prefix,
                                               const std::string& title,
                                               const std::vector<RunRecord>& runs) {
-  std::vector<ComparedRun> cr;
-  for (const RunRecord& r : runs) {
-    const RunMetrics& m = r.result.metrics;
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    const double rn = steady_rmse_norm(r);
-    cr.push_back({r.label,
-                  r.colour_key.empty() ? std::string(to_string(r.loaded.scenario.controller.type))
-                                       : r.colour_key,
-                  r.dir, m.settling_time.value_or(nan), std::isfinite(rn) ? rn : nan,
-                  m.chattering[0], m.chattering[1]});
-  }
-  try {
-    plot_comparison(dir, prefix, title, cr);
-  } catch (const PlotError& e) {
-    std::cerr << "warning: no comparison figures: " << e.what() << "\n";
-    return {};
-  }
-  std::vector<std::string> stems;
-  for (const char* s : {"trajectory3d", "position", "error", "inputs", "inputs_zoom", "metrics"}) {
-    stems.push_back(prefix + "_" + s);
-  }
-  return stems;
+  return report::comparison_figures(dir, prefix, title, runs, &std::cerr);
 }
 
 bool plot_runs_parallel(const std::vector<const RunRecord*>& runs, int jobs) {
-  std::atomic<bool> all{true};
-  study::parallel_for(runs.size(), jobs, [&](std::size_t i) {
-    if (!plot_run_safe(runs[i]->dir)) all = false;
-  });
-  return all;
+  return report::run_figures_parallel(runs, jobs, &std::cerr);
 }
 
 bool plot_runs_parallel(const std::vector<RunRecord>& runs, int jobs) {
@@ -144,15 +110,7 @@ void print_html_line(const html::ReportResult& page) {
              page.plotting ? "open it in a browser" : "no plots: the plotting library is missing");
 }
 
-bool plot_run_safe(const fs::path& dir) {
-  try {
-    plot_run(dir);
-    return true;
-  } catch (const PlotError& e) {
-    std::cerr << "warning: no figures for " << dir.string() << ": " << e.what() << "\n";
-    return false;
-  }
-}
+bool plot_run_safe(const fs::path& dir) { return report::run_figures(dir, &std::cerr); }
 
 int cmd_compare(const CompareArgs& a) {
   const LoadedScenario base = load_scenario(a.scenario, a.sets);

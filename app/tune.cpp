@@ -1,7 +1,5 @@
-// quadtwist CLI — `tune` (docs/tuning.md): the optimization of each controller on oneTBB threads,
-// progress, Ctrl-C, and the runs made after it (default against tuned, on the nominal
-// scenario, the evaluation set and the held-back validation set). The files are written by
-// tune_report.cpp.
+// quadtwist CLI — `tune` (docs/tuning.md): progress on stderr, Ctrl-C and the console lines
+// around the library's tuning driver (study/tuning.hpp) and its writers (report/tuning.hpp).
 #include "tune.hpp"
 
 #include <fmt/format.h>
@@ -10,14 +8,9 @@
 #include <chrono>
 #include <csignal>
 #include <iostream>
-#include <memory>
-#include <mutex>
-#include <nlohmann/json.hpp>
 
-#include "quadtwist/io/run_output.hpp"
-#include "quadtwist/metrics/named.hpp"
-#include "quadtwist/study/executor.hpp"
-#include "quadtwist/study/stats.hpp"
+#include "quadtwist/io/scenario_io.hpp"
+#include "quadtwist/report/tuning.hpp"
 
 namespace quadtwist::app {
 
@@ -61,123 +54,28 @@ class TuneProgress {
   std::chrono::steady_clock::time_point t0_, last_{};
 };
 
-std::size_t metric_index(const std::string& name) {
-  const auto& n = metric_names();
-  return static_cast<std::size_t>(std::find(n.begin(), n.end(), name) - n.begin());
-}
-
 }  // namespace
 
-tune::Executor study_executor(int jobs) {
-  return [jobs](std::size_t n, const std::function<void(std::size_t)>& task) {
-    study::parallel_for(n, jobs, task);
-  };
-}
-
-campaign::Campaign campaign_variant(
-    const campaign::Campaign& c,
-    const std::vector<std::pair<std::string, std::vector<std::string>>>& controllers) {
-  campaign::Campaign v = c;
-  v.controllers.clear();
-  v.controller_sets.clear();
-  nlohmann::ordered_json sets = nlohmann::ordered_json::object();
-  for (const auto& [ctl, s] : controllers) {
-    v.controllers.push_back(ctl);
-    if (!s.empty()) v.controller_sets[ctl] = s;
-    sets[ctl] = s;
-  }
-  auto man = nlohmann::ordered_json::parse(c.manifest);
-  man["controllers"] = v.controllers;
-  man["controller_sets"] = sets;
-  v.manifest = man.dump();
-  return v;
-}
-
-double records_objective(const tune::Tuning& t, const std::vector<FlightRecord>& recs,
-                         double duration) {
-  std::vector<double> values;
-  for (const FlightRecord& r : recs) {
-    std::vector<double> parts;
-    for (const std::string& m : t.objective.part_names())
-      parts.push_back(r.metrics[metric_index(m)]);
-    values.push_back(tune::score(t.objective, r.ok, r.diverged_at, duration, parts).value);
-  }
-  return tune::aggregate(t.aggregate_by, values);
-}
-
-SetStats set_stats(const tune::Tuning& t, const std::vector<FlightRecord>& recs, double duration) {
-  SetStats s = study::flight_stats(recs, "", duration);
-  s.objective = records_objective(t, recs, duration);
-  return s;
-}
+tune::Executor study_executor(int jobs) { return study::tuning_executor(jobs); }
 
 TunedController run_tuning(const tune::Tuning& t, const tune::ControllerTuning& ct, int jobs,
                            bool quiet, const std::atomic<bool>* stop) {
-  TunedController tc;
-  tc.ct = ct;
-  tc.default_x = tune::base_values(ct);
-  const tune::Executor ex = study_executor(jobs);
   TuneProgress progress(ct.controller, t.optimizer.max_evaluations, quiet);
-  const auto t0 = std::chrono::steady_clock::now();
-  double best = std::numeric_limits<double>::infinity();
-  tc.opt = tune::minimize(
-      ct.parameters, tc.default_x, t.optimizer,
-      [&](const std::vector<double>& x) {
-        tc.history.push_back(tune::evaluate(t, t.evaluation, ct, x, ex));
-        return tc.history.back().objective;
-      },
-      [&] { return stop != nullptr && stop->load(); },
-      [&](std::size_t i) {
-        best = std::min(best, tc.history.back().objective);
-        progress.tick(i + 1, best);
-      });
+  TunedController tc = study::run_tuning(
+      t, ct, jobs, [&](std::size_t done, double best) { progress.tick(done, best); }, stop);
   progress.finish();
-  tc.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  tc.interrupted = tc.opt.stopped;
-  tc.best_x = tc.opt.f.empty() ? tc.default_x : tc.opt.x[tc.opt.best];
   return tc;
 }
 
-void measure(const tune::Tuning& t, TunedController& tc, const fs::path& dir, bool timeseries,
-             int jobs) {
-  const std::string& ctl = tc.ct.controller;
-  // Nominal: the base scenario with its own gains, and with the tuned values.
-  std::vector<std::string> def_sets = t.sets;
-  def_sets.push_back("controller.type=" + ctl);
-  RunRecord* recs[2] = {&tc.nominal_default, &tc.nominal_tuned};
-  const Scenario scs[2] = {parse_scenario(t.base_text, t.base_source, def_sets),
-                           tune::tuned_scenario(t, tc.ct, tc.best_x)};
-  for (int k = 0; k < 2; ++k) {
-    RunRecord& r = *recs[k];
-    r.label = fmt::format("{} {}", ctl, k == 0 ? "default" : "tuned");
-    r.colour_key = k == 0 ? std::string("default") : ctl;
-    r.scenario = fs::path(t.base).stem().string();
-    r.loaded = LoadedScenario{scs[k], t.base_source, r.scenario};
-    r.dir = dir / "nominal" / (k == 0 ? "default" : "tuned");
-  }
-  study::parallel_for(2, jobs, [&](std::size_t k) {
-    RunRecord& r = *recs[k];
-    r.result = run_and_write(r.loaded, r.dir, timeseries, &r.windows);
-  });
-  tc.nominal_default_objective =
-      tune::score(t.objective, tc.nominal_default.result, scs[0].duration).value;
-  tc.nominal_tuned_objective =
-      tune::score(t.objective, tc.nominal_tuned.result, scs[1].duration).value;
-  // The flight sets: the same draws with the default and with the tuned values.
-  const std::vector<std::string> tuned_sets = tune::parameter_sets(t, tc.ct, tc.best_x);
-  auto fly_set = [&](const tune::FlightSet& fs_, SetComparison& sc) {
-    if (fs_.nominal) return;
-    sc.present = true;
-    sc.def = campaign_variant(fs_.campaign, {{ctl, {}}});
-    sc.tuned = campaign_variant(fs_.campaign, {{ctl, tuned_sets}});
-    sc.def_runs = run_campaign_in_memory(sc.def, jobs, true);
-    sc.tuned_runs = run_campaign_in_memory(sc.tuned, jobs, true);
-    sc.def_objective = records_objective(t, sc.def_runs, fs_.campaign.duration);
-    sc.tuned_objective = records_objective(t, sc.tuned_runs, fs_.campaign.duration);
-  };
-  fly_set(t.evaluation, tc.evaluation);
-  fly_set(t.validation, tc.validation);
-  tc.measured = true;
+void write_tune_outputs(const fs::path& dir, const tune::Tuning& t, const TunedController& tc,
+                        bool plots, int jobs) {
+  report::write_tune_outputs(dir, t, tc, plots, jobs, &std::cerr);
+}
+
+void write_tuned_comparison(const fs::path& dir, const tune::Tuning& t,
+                            const std::vector<TunedController>& tcs, bool plots, int jobs) {
+  (void)jobs;
+  report::write_tuned_comparison(dir, t, tcs, plots, &std::cerr);
 }
 
 int cmd_tune(const TuneArgs& a) {

@@ -1,6 +1,6 @@
-// quadtwist CLI — `tune` (docs/tuning.md): NLopt over a fixed set of flights, the outputs
-// (tuned.yaml, history.csv, convergence figure, before/after comparisons, report.md,
-// summary.json), several controllers with one budget, and what `reproduce` reuses.
+// quadtwist CLI — `tune` (docs/tuning.md): the command's wiring (Ctrl-C, progress on stderr,
+// the console lines) over the library's tuning driver (study/tuning.hpp) and writers
+// (report/tuning.hpp), and the names `reproduce` reuses.
 #pragma once
 
 #include <atomic>
@@ -12,6 +12,7 @@
 #include "campaign.hpp"
 #include "commands.hpp"
 #include "quadtwist/study/stats.hpp"
+#include "quadtwist/study/tuning.hpp"
 #include "quadtwist/tune/tune.hpp"
 
 namespace quadtwist::app {
@@ -28,27 +29,13 @@ struct TuneArgs {
 };
 int cmd_tune(const TuneArgs& a);
 
-/// The flights of one set flown with the default and the tuned values.
-struct SetComparison {
-  bool present = false;  ///< false for a nominal evaluation set (the nominal runs cover it)
-  campaign::Campaign def, tuned;
-  std::vector<FlightRecord> def_runs, tuned_runs;
-  double def_objective = 0.0, tuned_objective = 0.0;
-};
-
-/// One controller's tuning and what was measured afterwards.
-struct TunedController {
-  tune::ControllerTuning ct;
-  tune::OptimizationResult opt;
-  std::vector<tune::Evaluation> history;  ///< one per evaluation, in order
-  std::vector<double> default_x, best_x;
-  double seconds = 0.0;
-  bool interrupted = false;
-  bool measured = false;  ///< the comparisons below were made
-  RunRecord nominal_default, nominal_tuned;
-  double nominal_default_objective = 0.0, nominal_tuned_objective = 0.0;
-  SetComparison evaluation, validation;
-};
+/// The tuning driver and its records (study/tuning.hpp); the files (report/tuning.hpp).
+using study::campaign_variant;
+using study::measure;
+using study::records_objective;
+using study::set_stats;
+using study::SetComparison;
+using study::TunedController;
 
 /// Flights on `jobs` oneTBB threads (0 = all cores); tasks write their own slots.
 [[nodiscard]] tune::Executor study_executor(int jobs);
@@ -58,36 +45,17 @@ struct TunedController {
 [[nodiscard]] TunedController run_tuning(const tune::Tuning& t, const tune::ControllerTuning& ct,
                                          int jobs, bool quiet, const std::atomic<bool>* stop);
 
-/// Flies the default and tuned values on the nominal scenario (run folders under
-/// dir/nominal, with time series when `timeseries`), the evaluation set and the validation
-/// set.
-void measure(const tune::Tuning& t, TunedController& tc, const std::filesystem::path& dir,
-             bool timeseries, int jobs);
-
-/// A copy of campaign c flown by `controllers`, each with its own extra --set (tuned values).
-[[nodiscard]] campaign::Campaign campaign_variant(
-    const campaign::Campaign& c,
-    const std::vector<std::pair<std::string, std::vector<std::string>>>& controllers);
-
-/// J aggregated over records of one controller (the tuning objective, from their metrics).
-[[nodiscard]] double records_objective(const tune::Tuning& t, const std::vector<FlightRecord>& r,
-                                       double duration);
-
-/// Writes dir/{tuned.yaml, history.csv, summary.json, report.md, figures/convergence.*} and,
-/// when measured, the comparisons' outputs under dir/{nominal,evaluation,validation}.
+/// report::write_tune_outputs with its warnings on stderr.
 void write_tune_outputs(const std::filesystem::path& dir, const tune::Tuning& t,
                         const TunedController& tc, bool plots, int jobs);
 
-/// Writes the comparison of several tuned controllers into dir (comparison.*, figures,
-/// validation/, report.md, summary.json).
+/// report::write_tuned_comparison with its warnings on stderr.
 void write_tuned_comparison(const std::filesystem::path& dir, const tune::Tuning& t,
                             const std::vector<TunedController>& tcs, bool plots, int jobs);
 
 /// Per controller on a set of records: what the tables show (study/stats.hpp), with the
 /// tuning objective aggregated over the set.
 using SetStats = study::FlightStats;
-[[nodiscard]] SetStats set_stats(const tune::Tuning& t, const std::vector<FlightRecord>& r,
-                                 double duration);
 
 }  // namespace quadtwist::app
 

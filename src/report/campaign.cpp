@@ -1,39 +1,37 @@
-// quadtwist CLI — the outputs of a campaign (docs/campaigns.md): flights.csv, summary.json,
-// report.md, worst/ (resolved scenario files that `quadtwist run` re-runs to the same numbers) and
-// figures (metric CDFs, success and RMSE against each varied key, box plots), all from the
-// records sorted by (flight, controller).
+// quadtwist — the files of a campaign (report/campaign.hpp): flights.csv, summary.json,
+// report.md and worst/; the figures are campaign_figures.cpp's, the envelope's files
+// envelope.cpp's.
+#include "quadtwist/report/campaign.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 
-#include "campaign.hpp"
-#include "campaign_envelope.hpp"
-#include "quadtwist/io/plot.hpp"
+#include "campaign_internal.hpp"
+#include "envelope.hpp"
 #include "quadtwist/io/results.hpp"
-#include "quadtwist/metrics/named.hpp"
+#include "quadtwist/report/number.hpp"
 #include "quadtwist/study/controller_name.hpp"
+#include "quadtwist/study/envelope.hpp"
+#include "quadtwist/study/stats.hpp"
 
-namespace quadtwist::app {
+namespace quadtwist::report {
 
 namespace fs = std::filesystem;
+using campaign::FlightRecord;
+using detail::bin_edges;
+using detail::bin_of;
+using detail::Column;
+using detail::kBins;
+using detail::metric_index;
 using nlohmann::json;
 
 namespace {
 
-constexpr int kBins = 5;
 constexpr int kWorst = 5;
-
-std::string cell(double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string(); }
-std::string g4(double v) { return std::isfinite(v) ? fmt::format("{:.4g}", v) : "—"; }
-
-std::size_t metric_index(const std::string& name) {
-  const auto& n = metric_names();
-  return static_cast<std::size_t>(std::find(n.begin(), n.end(), name) - n.begin());
-}
 
 /// Worst first: diverged (earliest first), then the largest steady RMSE.
 bool worse(const FlightRecord& a, const FlightRecord& b) {
@@ -51,178 +49,10 @@ std::string worst_name(const FlightRecord& r) {
                      : fmt::format("flight-{}-sweep{}-{}.yaml", r.flight, r.sweep, r.sweep_index);
 }
 
-struct Column {
-  std::string name;
-  std::size_t index;  // into FlightRecord::values
-};
-
-/// Equal-count bins of a drawn column (edges from the sorted values).
-std::vector<double> bin_edges(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  std::vector<double> e;
-  for (int b = 0; b <= kBins; ++b) e.push_back(campaign::percentile_sorted(v, b / double(kBins)));
-  return e;
-}
-
-int bin_of(double x, const std::vector<double>& e) {
-  for (int b = 0; b < kBins - 1; ++b) {
-    if (x < e[static_cast<std::size_t>(b + 1)]) return b;
-  }
-  return kBins - 1;
-}
-
-std::string gq(const std::string& s) { return plot::quote(s); }
-
-/// Figures with gnuplot; returns the stems drawn (empty when gnuplot is missing or fails).
-std::vector<std::string> draw_figures(const fs::path& dir, const campaign::Campaign& c,
-                                      const std::vector<FlightRecord>& recs,
-                                      const std::vector<Column>& cols) {
-  const auto gp = find_gnuplot();
-  if (!gp) {
-    std::cerr << "warning: gnuplot not found (install gnuplot-nox): campaign figures skipped\n";
-    return {};
-  }
-  const fs::path fig = dir / "figures";
-  std::error_code ec;
-  fs::remove_all(fig, ec);
-  fs::create_directories(fig, ec);
-  const std::size_t k = metric_index("steady_rmse_p");
-  const std::size_t nc = c.controllers.size();
-  // Data: one file per controller (CDF of steady RMSE; drawn values with RMSE and success).
-  for (std::size_t ci = 0; ci < nc; ++ci) {
-    std::vector<double> rmse;
-    std::string pts = "# value columns, steady_rmse_p, success\n";
-    for (const FlightRecord& r : recs) {
-      if (r.controller != c.controllers[ci]) continue;
-      if (std::isfinite(r.metrics[k])) rmse.push_back(r.metrics[k]);
-      for (double v : r.values) pts += fmt::format("{} ", v);
-      pts += fmt::format(
-          "{} {}\n",
-          std::isfinite(r.metrics[k]) ? fmt::format("{}", r.metrics[k]) : std::string("NaN"),
-          r.success ? 1 : 0);
-    }
-    std::sort(rmse.begin(), rmse.end());
-    std::string cdf;
-    // Every run of this controller (flights × sweep points; the flights without sweeps).
-    std::size_t runs = 0;
-    for (const FlightRecord& r : recs) runs += r.controller == c.controllers[ci] ? 1 : 0;
-    const std::size_t n = std::max<std::size_t>(1, runs);
-    for (std::size_t i = 0; i < rmse.size(); ++i)
-      cdf += fmt::format("{} {}\n", rmse[i], (i + 1.0) / n);
-    write_file_atomic(fig / fmt::format("cdf_{}.dat", ci), cdf.empty() ? "NaN NaN\n" : cdf);
-    write_file_atomic(fig / fmt::format("points_{}.dat", ci), pts);
-  }
-  std::string s = "set datafile missing 'NaN'\nset key outside right top noenhanced\nset grid\n";
-  std::vector<std::string> stems;
-  auto term = [&](const std::string& stem, bool png) {
-    return png ? fmt::format("set terminal pngcairo size 1000,600 font ',11'\nset output {}\n",
-                             gq((fig / (stem + ".png")).string()))
-               : fmt::format("set terminal svg size 1000,600 dynamic\nset output {}\n",
-                             gq((fig / (stem + ".svg")).string()));
-  };
-  // One script per figure: a figure without data (every flight diverged, say) fails alone.
-  std::vector<std::string> failed;
-  auto both = [&](const std::string& stem, const std::string& body) {
-    std::string one = s;
-    for (bool png : {true, false}) one += term(stem, png) + body + "unset output\n";
-    const fs::path script = fig / (stem + ".gp");
-    write_file_atomic(script, one);
-    if (plot::run_gnuplot(*gp, one).ok()) {
-      stems.push_back(stem);
-    } else {
-      failed.push_back(stem);
-      fs::remove(fig / (stem + ".png"), ec);
-      fs::remove(fig / (stem + ".svg"), ec);
-    }
-  };
-  auto colour = [&](std::size_t ci) { return std::string(controller_colour(c.controllers[ci])); };
-  {
-    std::string b =
-        "set title 'Steady RMSE ‖e_p‖: cumulative share of flights (diverged never reach 1)' "
-        "noenhanced\n"
-        "set logscale x\nset xlabel 'steady RMSE [m]'\nset ylabel 'share of flights'\nset yrange "
-        "[0:1]\nplot ";
-    for (std::size_t ci = 0; ci < nc; ++ci) {
-      b += fmt::format("{}{} using 1:2 with steps lw 2 lc rgb '{}' title {}", ci ? ", " : "",
-                       gq((fig / fmt::format("cdf_{}.dat", ci)).string()), colour(ci),
-                       gq(c.controllers[ci]));
-    }
-    both("cdf_steady_rmse", b + "\nunset logscale x\nset yrange [*:*]\n");
-  }
-  {
-    std::string b =
-        "set title 'Steady RMSE ‖e_p‖ per controller (non-diverged flights)' noenhanced\n"
-        "set style data boxplot\nset style boxplot outliers pointtype 7\nset logscale y\n"
-        "set ylabel 'steady RMSE [m]'\nset xtics (";
-    for (std::size_t ci = 0; ci < nc; ++ci)
-      b += fmt::format("{}{} {}", ci ? ", " : "", gq(c.controllers[ci]), ci + 1);
-    b += ")\nunset key\nplot ";
-    const std::size_t col = cols.size() + 1;
-    for (std::size_t ci = 0; ci < nc; ++ci) {
-      b += fmt::format("{}{} using ({}):{} lc rgb '{}'", ci ? ", " : "",
-                       gq((fig / fmt::format("points_{}.dat", ci)).string()), ci + 1, col,
-                       colour(ci));
-    }
-    both("box_steady_rmse",
-         b + "\nunset logscale y\nset key\nset xtics auto\nset style data lines\n");
-  }
-  for (std::size_t j = 0; j < cols.size(); ++j) {
-    std::string safe;
-    for (char ch : cols[j].name) safe += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
-    std::string b = fmt::format(
-        "set title {}\nset logscale y\nset xlabel {}\nset ylabel 'steady RMSE [m]'\nplot ",
-        gq(std::string("Steady RMSE against ").append(cols[j].name)), gq(cols[j].name));
-    for (std::size_t ci = 0; ci < nc; ++ci) {
-      b += fmt::format("{}{} using {}:{} with points pt 7 ps 0.5 lc rgb '{}' title {}",
-                       ci ? ", " : "", gq((fig / fmt::format("points_{}.dat", ci)).string()), j + 1,
-                       cols.size() + 1, colour(ci), gq(c.controllers[ci]));
-    }
-    both("scatter_" + safe, b + "\nunset logscale y\n");
-    // Success rate per equal-count bin.
-    std::vector<double> all;
-    for (const FlightRecord& r : recs) all.push_back(r.values[cols[j].index]);
-    const std::vector<double> e = bin_edges(all);
-    std::string dat;
-    for (int bi = 0; bi < kBins; ++bi) {
-      dat += fmt::format(
-          "{}", 0.5 * (e[static_cast<std::size_t>(bi)] + e[static_cast<std::size_t>(bi + 1)]));
-      for (std::size_t ci = 0; ci < nc; ++ci) {
-        int n = 0, ok = 0;
-        for (const FlightRecord& r : recs) {
-          if (r.controller != c.controllers[ci] || bin_of(r.values[cols[j].index], e) != bi)
-            continue;
-          ++n;
-          ok += r.success ? 1 : 0;
-        }
-        dat += fmt::format(" {}", n ? static_cast<double>(ok) / n : std::nan(""));
-      }
-      dat += "\n";
-    }
-    write_file_atomic(fig / fmt::format("success_{}.dat", safe), dat);
-    std::string sb = fmt::format(
-        "set title {}\nset xlabel {}\nset ylabel 'success rate'\nset yrange [-0.02:1.02]\nplot ",
-        gq(std::string("Success rate against ")
-               .append(cols[j].name)
-               .append(" (5 equal-count bins)")),
-        gq(cols[j].name));
-    for (std::size_t ci = 0; ci < nc; ++ci) {
-      sb += fmt::format("{}{} using 1:{} with linespoints lw 2 pt 7 lc rgb '{}' title {}",
-                        ci ? ", " : "", gq((fig / fmt::format("success_{}.dat", safe)).string()),
-                        ci + 2, colour(ci), gq(c.controllers[ci]));
-    }
-    both("success_" + safe, sb + "\nset yrange [*:*]\n");
-  }
-  if (!failed.empty()) {
-    std::cerr << fmt::format("note: no data to draw for {} (e.g. every flight diverged)\n",
-                             fmt::join(failed, ", "));
-  }
-  return stems;
-}
-
 }  // namespace
 
 void write_campaign_outputs(const fs::path& dir, const campaign::Campaign& c,
-                            const std::vector<FlightRecord>& recs, bool plots) {
+                            const std::vector<FlightRecord>& recs, bool plots, std::ostream* log) {
   std::error_code dir_ec;
   fs::create_directories(dir, dir_ec);
   const std::vector<std::string> drawn = campaign::drawn_columns(c);
@@ -246,14 +76,14 @@ void write_campaign_outputs(const fs::path& dir, const campaign::Campaign& c,
       csv += fmt::format("{},{},", sw.label, campaign::sweep_value_text(sw, r.sweep_index));
     }
     csv += fmt::format("{},{},{}", r.flight, r.controller, r.seed);
-    for (double v : r.values) csv.append(",").append(cell(v));
+    for (double v : r.values) csv.append(",").append(csv_number(v));
     csv += fmt::format(",{},{},{}", r.ok ? "ok" : "diverged",
-                       r.ok ? std::string() : cell(r.diverged_at), r.success ? 1 : 0);
+                       r.ok ? std::string() : csv_number(r.diverged_at), r.success ? 1 : 0);
     for (bool k : r.criteria) csv += k ? ",1" : ",0";
-    for (double v : r.metrics) csv.append(",").append(cell(v));
+    for (double v : r.metrics) csv.append(",").append(csv_number(v));
     for (const auto* g : {&r.lambda1_final, &r.lambda1_max}) {
       for (int i = 0; i < 6; ++i)
-        csv.append(",").append(*g ? cell((**g)[static_cast<std::size_t>(i)]) : std::string());
+        csv.append(",").append(*g ? csv_number((**g)[static_cast<std::size_t>(i)]) : std::string());
     }
     csv += "\n";
   }
@@ -262,7 +92,7 @@ void write_campaign_outputs(const fs::path& dir, const campaign::Campaign& c,
   // Statistics.
   std::vector<Column> cols;
   for (std::size_t j = 0; j < drawn.size(); ++j) cols.push_back({drawn[j], j});
-  const std::vector<ControllerStats> stats = controller_stats(c, recs);
+  const std::vector<study::FlightStats> stats = study::controller_stats(c, recs);
   json summary;
   summary["campaign"] = json::parse(c.manifest);
   summary["runs"] = recs.size();
@@ -270,7 +100,7 @@ void write_campaign_outputs(const fs::path& dir, const campaign::Campaign& c,
   std::map<std::string, std::vector<const FlightRecord*>> worst;
   for (std::size_t ci = 0; ci < c.controllers.size(); ++ci) {
     const std::string& ctl = c.controllers[ci];
-    const ControllerStats& s = stats[ci];
+    const study::FlightStats& s = stats[ci];
     json j;
     j["flights"] = s.flights;
     j["successes"] = s.successes;
@@ -343,7 +173,7 @@ void write_campaign_outputs(const fs::path& dir, const campaign::Campaign& c,
     per[ctl] = j;
   }
   summary["controllers"] = per;
-  const Envelope env = envelope(c, recs);
+  const study::Envelope env = study::envelope(c, recs);
   if (!c.criteria.empty()) summary["criteria"] = criteria_json(c, recs);
   if (swept) {
     summary["envelope"] = envelope_json(c, env);
@@ -427,13 +257,14 @@ void write_campaign_outputs(const fs::path& dir, const campaign::Campaign& c,
   md +=
       "## Per controller\n\n| controller | success | 95 % Wilson interval | diverged | steady RMSE "
       "median [m] | p95 | max | mean |\n|---|---|---|---|---|---|---|---|\n";
-  for (const ControllerStats& s : stats) {
+  for (const study::FlightStats& s : stats) {
     md += fmt::format(
         "| {} | {}/{} ({:.1f} %) | {:.1f}–{:.1f} % | {} | {} | {} | {} | {} |\n", s.controller,
         s.successes, s.flights,
         s.flights ? 100.0 * static_cast<double>(s.successes) / static_cast<double>(s.flights) : 0.0,
-        100.0 * s.wilson.low, 100.0 * s.wilson.high, s.divergences, g4(s.rmse_median),
-        g4(s.rmse_p95), g4(s.rmse_max), g4(s.rmse_mean));
+        100.0 * s.wilson.low, 100.0 * s.wilson.high, s.divergences,
+        table_number(s.rmse_median, kNoValue), table_number(s.rmse_p95, kNoValue),
+        table_number(s.rmse_max, kNoValue), table_number(s.rmse_mean, kNoValue));
   }
   md +=
       "\nThe RMSE statistics are over the flights that did not diverge. Every metric's mean, "
@@ -485,7 +316,7 @@ void write_campaign_outputs(const fs::path& dir, const campaign::Campaign& c,
     }
   }
   if (plots) {
-    std::vector<std::string> figs = draw_figures(dir, c, recs, cols);
+    std::vector<std::string> figs = detail::draw_campaign_figures(dir, c, recs, cols, log);
     for (std::string& f : draw_envelope_figures(dir, c, env)) figs.push_back(std::move(f));
     if (!figs.empty()) {
       md += "## Figures\n\n";
@@ -496,4 +327,4 @@ void write_campaign_outputs(const fs::path& dir, const campaign::Campaign& c,
   write_file_atomic(dir / "report.md", md);
 }
 
-}  // namespace quadtwist::app
+}  // namespace quadtwist::report

@@ -1,28 +1,33 @@
-// quadtwist CLI — the files of `tune` (docs/tuning.md): tuned.yaml, history.csv, the convergence
-// figure, summary.json, report.md, and the before/after comparisons, reusing the comparison
-// (compare) and campaign report writers. Every number is printed round-trip exact.
+// quadtwist — the files of one controller's tuning (report/tuning.hpp): tuned.yaml,
+// history.csv, the convergence figure, summary.json, report.md, and the before/after
+// comparisons written as `compare` and `campaign` write theirs.
+#include "quadtwist/report/tuning.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
-#include <cstdlib>
-#include <iostream>
-#include <nlohmann/json.hpp>
+#include <fstream>
+#include <limits>
+#include <sstream>
 
 #include "quadtwist/io/plot.hpp"
 #include "quadtwist/io/results.hpp"
-#include "tune.hpp"
+#include "quadtwist/report/campaign.hpp"
+#include "quadtwist/report/comparison.hpp"
+#include "quadtwist/report/figures.hpp"
+#include "quadtwist/report/number.hpp"
+#include "tuning_internal.hpp"
 
-namespace quadtwist::app {
+namespace quadtwist::report {
 
 namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
+using study::FlightStats;
+using study::RunRecord;
+using study::SetComparison;
+using study::TunedController;
 
-namespace {
-
-std::string num(double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string(); }
-std::string g4(double v) { return std::isfinite(v) ? fmt::format("{:.4g}", v) : "∞"; }
-json nn(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-std::string gq(const std::string& s) { return plot::quote(s); }
+namespace detail {
 
 std::string objective_text(const tune::Tuning& t) {
   std::string s = fmt::format("`{}`", t.objective.metric);
@@ -30,11 +35,58 @@ std::string objective_text(const tune::Tuning& t) {
   return s;
 }
 
+tjson stats_json(const FlightStats& s) {
+  return {{"objective", nn(s.objective)},
+          {"flights", s.flights},
+          {"successes", s.successes},
+          {"wilson_95", {s.wilson.low, s.wilson.high}},
+          {"diverged", s.divergences},
+          {"steady_rmse_p_median", nn(s.rmse_median_all)},
+          {"steady_rmse_p_p95", nn(s.rmse_p95_all)},
+          {"settling_time_median", nn(s.settling_median)},
+          {"chattering_median",
+           {nn(s.chattering_median[0]), nn(s.chattering_median[1]), nn(s.chattering_median[2]),
+            nn(s.chattering_median[3])}}};
+}
+
+std::string stats_row(const std::string& a, const std::string& b, const FlightStats& s) {
+  return fmt::format(
+      "| {} | {} | {} | {}/{} | {:.1f}–{:.1f} % | {} | {} | {} | {} | {} |\n", a, b,
+      table_number(s.objective, kInfinite), s.successes, s.flights, 100.0 * s.wilson.low,
+      100.0 * s.wilson.high, s.divergences, table_number(s.rmse_median_all, kInfinite),
+      table_number(s.rmse_p95_all, kInfinite), table_number(s.settling_median, kInfinite),
+      table_number(s.chattering_median[0], kInfinite));
+}
+
+const char* const kStatsHeader =
+    "| flights | gains | objective | success | 95 % Wilson | diverged | steady RMSE median [m] | "
+    "p95 | settling median [s] | chattering u1 median [N/s] |\n"
+    "|---|---|---|---|---|---|---|---|---|---|\n";
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace detail
+
+using detail::nn;
+using detail::objective_text;
+using detail::stats_json;
+using detail::stats_row;
+
+namespace {
+
+std::string gq(const std::string& s) { return plot::quote(s); }
+
 /// figures/convergence.{png,svg}: the objective of each evaluation and the best so far.
-bool plot_convergence(const fs::path& dir, const TunedController& tc) {
+bool plot_convergence(const fs::path& dir, const TunedController& tc, std::ostream* log) {
   const auto gp = find_gnuplot();
   if (!gp) {
-    std::cerr << "warning: gnuplot not found (install gnuplot-nox): convergence figure skipped\n";
+    if (log != nullptr)
+      *log << "warning: gnuplot not found (install gnuplot-nox): convergence figure skipped\n";
     return false;
   }
   const fs::path fig = dir / "figures";
@@ -66,47 +118,16 @@ bool plot_convergence(const fs::path& dir, const TunedController& tc) {
   }
   write_file_atomic(fig / "convergence.gp", s);
   if (!plot::run_gnuplot(*gp, s).ok()) {
-    std::cerr << "warning: gnuplot failed: convergence figure skipped\n";
+    if (log != nullptr) *log << "warning: gnuplot failed: convergence figure skipped\n";
     return false;
   }
   return true;
 }
 
-json stats_json(const SetStats& s) {
-  return {{"objective", nn(s.objective)},
-          {"flights", s.flights},
-          {"successes", s.successes},
-          {"wilson_95", {s.wilson.low, s.wilson.high}},
-          {"diverged", s.divergences},
-          {"steady_rmse_p_median", nn(s.rmse_median_all)},
-          {"steady_rmse_p_p95", nn(s.rmse_p95_all)},
-          {"settling_time_median", nn(s.settling_median)},
-          {"chattering_median",
-           {nn(s.chattering_median[0]), nn(s.chattering_median[1]), nn(s.chattering_median[2]),
-            nn(s.chattering_median[3])}}};
-}
-
-std::string stats_row(const std::string& a, const std::string& b, const SetStats& s) {
-  return fmt::format("| {} | {} | {} | {}/{} | {:.1f}–{:.1f} % | {} | {} | {} | {} | {} |\n", a, b,
-                     g4(s.objective), s.successes, s.flights, 100.0 * s.wilson.low,
-                     100.0 * s.wilson.high, s.divergences, g4(s.rmse_median_all),
-                     g4(s.rmse_p95_all), g4(s.settling_median), g4(s.chattering_median[0]));
-}
-
-const char* kStatsHeader =
-    "| flights | gains | objective | success | 95 % Wilson | diverged | steady RMSE median [m] | "
-    "p95 | settling median [s] | chattering u1 median [N/s] |\n"
-    "|---|---|---|---|---|---|---|---|---|---|\n";
-
 }  // namespace
 
-void write_tune_outputs(const fs::path& dir, const tune::Tuning& t, const TunedController& tc,
-                        bool plots, int jobs) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
+std::string tuning_history_csv(const tune::Tuning& t, const TunedController& tc) {
   const tune::ControllerTuning& ct = tc.ct;
-  const Scenario tuned = tune::tuned_scenario(t, ct, tc.best_x);
-  write_file_atomic(dir / "tuned.yaml", to_yaml(tuned));
   // history.csv: every evaluation, in the order NLopt asked for it.
   const std::vector<std::string> parts = t.objective.part_names();
   std::string csv = "evaluation";
@@ -119,40 +140,19 @@ void write_tune_outputs(const fs::path& dir, const tune::Tuning& t, const TunedC
     const tune::Evaluation& e = tc.history[i];
     best = std::min(best, e.objective);
     csv += fmt::format("{}", i);
-    for (double x : tc.opt.x[i]) csv.append(",").append(num(x));
-    csv.append(",").append(num(e.objective));
-    for (double v : e.parts) csv.append(",").append(num(v));
+    for (double x : tc.opt.x[i]) csv.append(",").append(csv_number(x));
+    csv.append(",").append(csv_number(e.objective));
+    for (double v : e.parts) csv.append(",").append(csv_number(v));
     csv += fmt::format(",{},{},{},{}\n", tune::to_string(t.aggregate_by), e.diverged, e.failed,
-                       num(best));
+                       csv_number(best));
   }
-  write_file_atomic(dir / "history.csv", csv);
-  const bool have_fig = plots && !tc.opt.f.empty() && plot_convergence(dir, tc);
+  return csv;
+}
 
-  // Comparisons (when measured): nominal runs as `compare` writes them, flight sets as
-  // `campaign` writes them.
-  std::vector<std::string> nominal_figs;
-  SetStats sets[2][2];  // [evaluation, validation][default, tuned]
+std::string tuning_summary_json(const tune::Tuning& t, const TunedController& tc) {
+  const tune::ControllerTuning& ct = tc.ct;
+  const std::vector<std::string> parts = t.objective.part_names();
   const SetComparison* comps[2] = {&tc.evaluation, &tc.validation};
-  if (tc.measured) {
-    const std::vector<RunRecord> runs = {tc.nominal_default, tc.nominal_tuned};
-    const std::string title = fmt::format("{}: {} with default and tuned gains",
-                                          tc.nominal_default.scenario, ct.controller);
-    write_comparison(dir / "nominal", title, runs);
-    if (plots) {
-      plot_runs_parallel(runs, jobs);
-      nominal_figs = plot_comparison_safe(dir / "nominal", "compare", title, runs);
-    }
-    const char* names[2] = {"evaluation", "validation"};
-    for (int s = 0; s < 2; ++s) {
-      const SetComparison& c = *comps[s];
-      if (!c.present) continue;
-      write_campaign_outputs(dir / names[s] / "default", c.def, c.def_runs, plots);
-      write_campaign_outputs(dir / names[s] / "tuned", c.tuned, c.tuned_runs, plots);
-      sets[s][0] = set_stats(t, c.def_runs, c.def.duration);
-      sets[s][1] = set_stats(t, c.tuned_runs, c.tuned.duration);
-    }
-  }
-
   // summary.json
   json j;
   j["file"] = t.file;
@@ -209,10 +209,52 @@ void write_tune_outputs(const fs::path& dir, const tune::Tuning& t, const TunedC
     const char* names[2] = {"evaluation", "validation"};
     for (int s = 0; s < 2; ++s) {
       if (comps[s]->present)
-        j[names[s]] = {{"default", stats_json(sets[s][0])}, {"tuned", stats_json(sets[s][1])}};
+        j[names[s]] = {
+            {"default",
+             stats_json(study::set_stats(t, comps[s]->def_runs, comps[s]->def.duration))},
+            {"tuned",
+             stats_json(study::set_stats(t, comps[s]->tuned_runs, comps[s]->tuned.duration))}};
     }
   }
-  write_file_atomic(dir / "summary.json", j.dump(2) + "\n");
+  return j.dump(2) + "\n";
+}
+
+void write_tune_outputs(const fs::path& dir, const tune::Tuning& t, const TunedController& tc,
+                        bool plots, int jobs, std::ostream* log) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  const tune::ControllerTuning& ct = tc.ct;
+  const Scenario tuned = tune::tuned_scenario(t, ct, tc.best_x);
+  write_file_atomic(dir / "tuned.yaml", to_yaml(tuned));
+  write_file_atomic(dir / "history.csv", tuning_history_csv(t, tc));
+  const bool have_fig = plots && !tc.opt.f.empty() && plot_convergence(dir, tc, log);
+
+  // Comparisons (when measured): nominal runs as `compare` writes them, flight sets as
+  // `campaign` writes them.
+  std::vector<std::string> nominal_figs;
+  FlightStats sets[2][2];  // [evaluation, validation][default, tuned]
+  const SetComparison* comps[2] = {&tc.evaluation, &tc.validation};
+  if (tc.measured) {
+    const std::vector<RunRecord> runs = {tc.nominal_default, tc.nominal_tuned};
+    const std::string title = fmt::format("{}: {} with default and tuned gains",
+                                          tc.nominal_default.scenario, ct.controller);
+    write_comparison(dir / "nominal", title, runs);
+    if (plots) {
+      run_figures_parallel({&runs[0], &runs[1]}, jobs, log);
+      nominal_figs = comparison_figures(dir / "nominal", "compare", title, runs, log);
+    }
+    const char* names[2] = {"evaluation", "validation"};
+    for (int s = 0; s < 2; ++s) {
+      const SetComparison& c = *comps[s];
+      if (!c.present) continue;
+      write_campaign_outputs(dir / names[s] / "default", c.def, c.def_runs, plots, log);
+      write_campaign_outputs(dir / names[s] / "tuned", c.tuned, c.tuned_runs, plots, log);
+      sets[s][0] = study::set_stats(t, c.def_runs, c.def.duration);
+      sets[s][1] = study::set_stats(t, c.tuned_runs, c.tuned.duration);
+    }
+  }
+
+  write_file_atomic(dir / "summary.json", tuning_summary_json(t, tc));
 
   // report.md
   std::string md = fmt::format("# Tuning `{}`: {}\n\n", t.file, ct.controller);
@@ -239,7 +281,7 @@ void write_tune_outputs(const fs::path& dir, const tune::Tuning& t, const TunedC
   for (std::size_t k = 0; k < ct.parameters.size(); ++k) {
     const tune::Parameter& p = ct.parameters[k];
     md += fmt::format("| `{}` | [{}, {}] | {} | {} | {:.6g} |\n", p.path, p.lower, p.upper,
-                      p.log ? "log" : "linear", std::isnan(p.base) ? "null" : num(p.base),
+                      p.log ? "log" : "linear", std::isnan(p.base) ? "null" : csv_number(p.base),
                       tc.best_x[k]);
   }
   if (!tc.opt.f.empty()) {
@@ -258,7 +300,7 @@ void write_tune_outputs(const fs::path& dir, const tune::Tuning& t, const TunedC
         tc.nominal_tuned_objective,
         tc.nominal_tuned.result.status == RunStatus::kOk ? "ok" : "diverged");
     if (tc.evaluation.present || tc.validation.present) {
-      md += kStatsHeader;
+      md += detail::kStatsHeader;
       const char* names[2] = {"evaluation", "validation (held back)"};
       for (int s = 0; s < 2; ++s) {
         if (!comps[s]->present) continue;
@@ -271,7 +313,7 @@ void write_tune_outputs(const fs::path& dir, const tune::Tuning& t, const TunedC
           "statistics and figures: `evaluation/{default,tuned}/report.md`, "
           "`validation/{default,tuned}/report.md`.\n\n";
     }
-    md += read_text_file(dir / "nominal" / "comparison.md").substr(0) + "\n";
+    md += detail::read_text(dir / "nominal" / "comparison.md").substr(0) + "\n";
     for (const std::string& f : nominal_figs)
       md += fmt::format("![{}](nominal/figures/{}.png)\n", f, f);
     md += "\n";
@@ -279,69 +321,4 @@ void write_tune_outputs(const fs::path& dir, const tune::Tuning& t, const TunedC
   write_file_atomic(dir / "report.md", md);
 }
 
-void write_tuned_comparison(const fs::path& dir, const tune::Tuning& t,
-                            const std::vector<TunedController>& tcs, bool plots, int jobs) {
-  (void)jobs;
-  // The nominal scenario, as `compare` shows it: every controller with its tuned values.
-  std::vector<RunRecord> runs;
-  for (const TunedController& tc : tcs) runs.push_back(tc.nominal_tuned);
-  const std::string title =
-      fmt::format("{}: tuned controllers (equal budgets)", runs.front().scenario);
-  write_comparison(dir, title, runs);
-  std::vector<std::string> figs;
-  std::error_code fec;
-  if (plots && fs::exists(runs.front().dir / "timeseries.csv", fec))
-    figs = plot_comparison_safe(dir, "compare", title, runs);
-  // The validation set: one campaign, each controller with its own tuned values.
-  std::vector<std::pair<std::string, std::vector<std::string>>> ctl_sets;
-  for (const TunedController& tc : tcs)
-    ctl_sets.emplace_back(tc.ct.controller, tune::parameter_sets(t, tc.ct, tc.best_x));
-  const campaign::Campaign val = campaign_variant(t.validation.campaign, ctl_sets);
-  std::vector<FlightRecord> recs;
-  for (std::int64_t i = 0; i < val.flights; ++i) {
-    for (const TunedController& tc : tcs)
-      recs.push_back(tc.validation.tuned_runs[static_cast<std::size_t>(i)]);
-  }
-  write_campaign_outputs(dir / "validation", val, recs, plots);
-  json j;
-  j["file"] = t.file;
-  j["budget"] = t.optimizer.max_evaluations;
-  std::string md = fmt::format("# Tuned against tuned: `{}`\n\n", t.file);
-  md += fmt::format(
-      "Each controller tuned with the same budget ({} evaluations of NLopt `{}`, seed {}) on the "
-      "same evaluation set, objective {} ({}). Compared on {} held-back validation flights "
-      "(campaign seed {}) that tuning never saw.\n\n",
-      t.optimizer.max_evaluations, t.optimizer.algorithm, t.optimizer.seed, objective_text(t),
-      tune::to_string(t.aggregate_by), val.flights, val.seed);
-  md +=
-      "| controller | gains | objective | success | 95 % Wilson | diverged | steady RMSE median "
-      "[m] | "
-      "p95 | settling median [s] | chattering u1 median [N/s] |\n"
-      "|---|---|---|---|---|---|---|---|---|---|\n";
-  json cj = json::object();
-  for (const TunedController& tc : tcs) {
-    const SetStats d = set_stats(t, tc.validation.def_runs, val.duration);
-    const SetStats s = set_stats(t, tc.validation.tuned_runs, val.duration);
-    md += stats_row(tc.ct.controller, "default", d);
-    md += stats_row(tc.ct.controller, "tuned", s);
-    json pj = json::object();
-    for (std::size_t k = 0; k < tc.ct.parameters.size(); ++k)
-      pj[tc.ct.parameters[k].path] = tc.best_x[k];
-    cj[tc.ct.controller] = {{"parameters", pj},
-                            {"evaluations", tc.opt.f.size()},
-                            {"tuned_file", (fs::path(tc.ct.controller) / "tuned.yaml").string()},
-                            {"validation_default", stats_json(d)},
-                            {"validation_tuned", stats_json(s)}};
-  }
-  j["controllers"] = cj;
-  write_file_atomic(dir / "summary.json", j.dump(2) + "\n");
-  md +=
-      "\nEvery validation flight of the tuned controllers: `validation/flights.csv` and "
-      "`validation/report.md` (figures, worst flights as re-runnable files). Each controller's "
-      "own tuning: `<controller>/report.md`.\n\n## Nominal scenario\n\n";
-  md += read_text_file(dir / "comparison.md") + "\n";
-  for (const std::string& f : figs) md += fmt::format("![{}](figures/{}.png)\n", f, f);
-  write_file_atomic(dir / "report.md", md);
-}
-
-}  // namespace quadtwist::app
+}  // namespace quadtwist::report

@@ -1,73 +1,29 @@
-// quadtwist CLI — the robustness envelope of a campaign with `sweep` (docs/campaigns.md#envelopes):
-// per sweep, grid value, criterion and controller the success rate with its 95 % Wilson
-// interval, the margins, envelope.csv, the summary's `envelope` and `criteria`, the margin table
-// at the top of report.md and the envelope figures.
-#include "campaign_envelope.hpp"
+// quadtwist — the files of a campaign's robustness envelope (docs/campaigns.md#envelopes):
+// envelope.csv, the summary's `envelope` and `criteria`, the margin table at the top of
+// report.md and the envelope figures, from study::envelope.
+#include "envelope.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
-#include <nlohmann/json.hpp>
 
-#include "campaign.hpp"
 #include "quadtwist/io/plot.hpp"
 #include "quadtwist/io/results.hpp"
-#include "quadtwist/metrics/named.hpp"
+#include "quadtwist/report/number.hpp"
 
-namespace quadtwist::app {
+namespace quadtwist::report {
 
 namespace fs = std::filesystem;
+using campaign::FlightRecord;
 using nlohmann::json;
+using study::Envelope;
+using study::EnvelopeCurve;
+using study::passed;
 
 namespace {
 
-std::size_t metric_index(const std::string& name) {
-  const auto& n = metric_names();
-  return static_cast<std::size_t>(std::find(n.begin(), n.end(), name) - n.begin());
-}
-
-std::string cell(double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string(); }
 json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-
-/// One grid value of one sweep, one controller, one criterion.
-struct Point {
-  std::int64_t flights = 0, successes = 0, diverged = 0;
-  campaign::Interval wilson;
-  double rate = 0.0, rmse_median = NAN, rmse_p95 = NAN, u2_median = NAN;
-};
-
-double median_of(std::vector<double> v, double p = 0.5) {
-  std::sort(v.begin(), v.end());
-  return campaign::percentile_sorted(v, p);
-}
-
-/// Criterion k's success of a record (k = 0 is the first named criterion, or `success`).
-bool passed(const FlightRecord& r, std::size_t k) {
-  return r.criteria.empty() ? r.success : static_cast<bool>(r.criteria[k]);
-}
-
-Point point_of(const std::vector<FlightRecord>& recs, int sweep, int index, const std::string& ctl,
-               std::size_t k) {
-  Point p;
-  std::vector<double> rmse, u2;
-  const std::size_t kr = metric_index("steady_rmse_p"), ku = metric_index("chattering_u2");
-  for (const FlightRecord& r : recs) {
-    if (r.sweep != sweep || r.sweep_index != index || r.controller != ctl) continue;
-    ++p.flights;
-    p.successes += passed(r, k) ? 1 : 0;
-    p.diverged += r.ok ? 0 : 1;
-    // The medians are over the flights that did not diverge (finite metrics), as elsewhere.
-    if (std::isfinite(r.metrics[kr])) rmse.push_back(r.metrics[kr]);
-    if (std::isfinite(r.metrics[ku])) u2.push_back(r.metrics[ku]);
-  }
-  p.wilson = campaign::wilson_interval(p.successes, p.flights);
-  p.rate = p.flights ? static_cast<double>(p.successes) / static_cast<double>(p.flights) : 0.0;
-  p.rmse_median = median_of(rmse);
-  p.rmse_p95 = median_of(rmse, 0.95);
-  p.u2_median = median_of(u2);
-  return p;
-}
 
 json value_json(const campaign::Sweep& s, int index) {
   if (index < 0) return "none";
@@ -76,38 +32,6 @@ json value_json(const campaign::Sweep& s, int index) {
 }
 
 }  // namespace
-
-Envelope envelope(const campaign::Campaign& c, const std::vector<FlightRecord>& recs) {
-  Envelope e;
-  const std::size_t ncrit = std::max<std::size_t>(1, c.criteria.size());
-  for (std::size_t s = 0; s < c.sweeps.size(); ++s) {
-    const campaign::Sweep& sw = c.sweeps[s];
-    for (std::size_t k = 0; k < ncrit; ++k) {
-      for (const std::string& ctl : c.controllers) {
-        EnvelopeCurve curve;
-        curve.sweep = s;
-        curve.criterion = k;
-        curve.controller = ctl;
-        std::vector<double> low, rate;
-        for (std::size_t v = 0; v < sw.values.size(); ++v) {
-          const Point p = point_of(recs, static_cast<int>(s), static_cast<int>(v), ctl, k);
-          curve.flights.push_back(p.flights);
-          curve.successes.push_back(p.successes);
-          curve.diverged.push_back(p.diverged);
-          curve.rate.push_back(p.rate);
-          curve.low.push_back(p.wilson.low);
-          curve.high.push_back(p.wilson.high);
-          curve.rmse_median.push_back(p.rmse_median);
-          curve.rmse_p95.push_back(p.rmse_p95);
-          curve.u2_median.push_back(p.u2_median);
-        }
-        curve.m = campaign::margins(curve.low, curve.rate, c.target);
-        e.curves.push_back(std::move(curve));
-      }
-    }
-  }
-  return e;
-}
 
 std::string envelope_csv(const campaign::Campaign& c, const Envelope& e) {
   const bool named = !c.criteria.empty();
@@ -125,7 +49,8 @@ std::string envelope_csv(const campaign::Campaign& c, const Envelope& e) {
         if (named) csv += c.criteria[k.criterion].name + ",";
         csv += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", k.controller, k.flights[v],
                            k.successes[v], k.rate[v], k.low[v], k.high[v], k.diverged[v],
-                           cell(k.rmse_median[v]), cell(k.rmse_p95[v]), cell(k.u2_median[v]));
+                           csv_number(k.rmse_median[v]), csv_number(k.rmse_p95[v]),
+                           csv_number(k.u2_median[v]));
       }
     }
   }
@@ -263,8 +188,7 @@ std::vector<std::string> draw_envelope_figures(const fs::path& dir, const campai
       for (std::size_t v = 0; v < sw.values.size(); ++v) {
         const double x = scalar ? sw.values[v][0] : static_cast<double>(v);
         dat += fmt::format("{} {} {} {} {}\n", x, cv.rate[v], cv.low[v], cv.high[v],
-                           std::isfinite(cv.rmse_median[v]) ? fmt::format("{}", cv.rmse_median[v])
-                                                            : std::string("NaN"));
+                           data_number(cv.rmse_median[v]));
       }
       const std::size_t ci = static_cast<std::size_t>(
           std::find(c.controllers.begin(), c.controllers.end(), cv.controller) -
@@ -319,4 +243,4 @@ std::vector<std::string> draw_envelope_figures(const fs::path& dir, const campai
   return stems;
 }
 
-}  // namespace quadtwist::app
+}  // namespace quadtwist::report
