@@ -36,7 +36,8 @@ set_target_properties(quadtwist_pic PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(quadtwist_pic PRIVATE -fno-semantic-interposition)
 
 # NO_EXTRAS: no LTO or stripping (the library it links is built without LTO).
-pybind11_add_module(quadtwist_python MODULE NO_EXTRAS module.cpp)
+pybind11_add_module(quadtwist_python MODULE NO_EXTRAS module.cpp convert.cpp runs.cpp studies.cpp
+                    controller.cpp)
 set_target_properties(quadtwist_python PROPERTIES
   OUTPUT_NAME quadtwist
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
