@@ -43,11 +43,16 @@ add_library(quadtwist
   src/metrics/metrics.cpp
   src/control/theory.cpp
   src/io/scenario_io.cpp
+  src/io/scenario_sections.cpp
+  src/io/scenario_yaml.cpp
+  src/io/scenario_print.cpp
   src/io/schema.cpp
   src/io/presets.cpp
   src/io/results.cpp
   src/io/run_output.cpp
   src/io/plot.cpp
+  src/io/plot_script.cpp
+  src/io/plot_layers.cpp
   src/metrics/windows.cpp
   src/io/scenario_layers.cpp
   src/random/streams.cpp

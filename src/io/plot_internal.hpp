@@ -1,0 +1,98 @@
+// quadtwist — what the figure writers of io/plot.hpp share (src/io/plot*.cpp): the figure
+// record, the gnuplot terminals and the script runner, gnuplot quoting and column lookup, the
+// decimated copy of a run's CSV the figures read, and the figures of the realistic-world
+// layers.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <initializer_list>
+#include <limits>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "quadtwist/io/plot.hpp"
+#include "quadtwist/sim/scenario.hpp"
+
+namespace quadtwist::plot_detail {
+
+namespace fs = std::filesystem;
+
+inline constexpr std::string_view kInstallHint =
+    "install it with 'apt-get install gnuplot-nox' (or bash scripts/setup.sh), or pass --no-plots";
+
+/// gnuplot single-quoted string: a quote is written twice.
+inline std::string gq(const std::string& s) { return plot::quote(s); }
+
+/// Per-axis curves within a run.
+inline const char* const kAxisColour[3] = {"#1f77b4", "#d62728", "#2ca02c"};
+/// Rotors 1..4.
+inline const char* const kRotorColour[4] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd"};
+
+/// A figure: its file stem, its size class and the gnuplot commands that draw it.
+struct Figure {
+  std::string name;
+  bool tall = false;  ///< multi-panel
+  std::string body;
+  bool extra_tall = false;  ///< a grid of many panels (measured)
+};
+
+/// The rows gnuplot reads: a copy of the run's CSV lines (header, every `stride`-th row and
+/// the last row) and, for the zoomed figures, every row with t in [z0, z1]. Whole lines are
+/// copied, so the layer columns at the end of a row (wind, rotors, measured state) come along.
+struct PlotData {
+  fs::path thin, zoom;
+  std::int64_t rows = 0, thin_rows = 0;
+  double t_first = 0.0, t_last = 0.0, z0 = 0.0, z1 = 0.0;
+  /// End of the short zoom [z0, z_short] (~0.1 s, at least 10 rows; z1 when the rows are
+  /// too sparse): sensor hold and delay are a few samples wide.
+  double z_short = 0.0;
+  std::vector<std::string> columns;  ///< the CSV's header
+};
+
+/// gnuplot terminal and output lines (sizes suit a paper column and a README).
+std::string terminal(bool png, const Figure& f, const fs::path& out);
+/// Writes the script, runs gnuplot on it, moves the figures into `figures_dir`. Column names
+/// in the bodies become numbers of `columns` (the header of the CSV the figures read); with
+/// no header they stay names, which gnuplot looks up in each file's own header.
+std::vector<fs::path> render(const fs::path& figures_dir, const std::string& tag,
+                             const std::string& preamble, const std::vector<Figure>& figures,
+                             const std::vector<std::string>* columns);
+std::string common_preamble();
+std::string csv_ref(const fs::path& p);
+/// User text inside a gnuplot single-quoted string: quotes doubled, control characters dropped.
+std::string esc(const std::string& s);
+/// gnuplot column number of a column of the CSV's header, or the quoted name.
+std::string col(const std::string& name, const std::vector<std::string>* columns);
+/// Rewrites every 'name' inside a `using` clause and every column('name') into numbers.
+std::string numeric_columns(std::string body, const std::vector<std::string>* columns);
+bool has_columns(const std::vector<std::string>& header,
+                 std::initializer_list<std::string_view> names);
+/// t of the last row of a CSV (reads only its tail); NaN when there is none.
+double last_time(const fs::path& csv);
+/// The decimated and zoomed copies of `csv` into figures_dir/STEM*.csv.
+PlotData prepare_data(const fs::path& csv, const fs::path& figures_dir, const std::string& stem,
+                      std::optional<std::pair<double, double>> zoom);
+/// A 1-2-5 tick step that puts at most about `ticks` labels on a span (narrow panels).
+double tick_step(double span, int ticks);
+/// The smallest and largest finite value of the named columns of a CSV written by
+/// prepare_data, over the rows with t in [t0, t1]; NaN, NaN when there is none.
+std::pair<double, double> column_range(const fs::path& csv, const std::vector<std::string>& header,
+                                       std::initializer_list<std::string_view> names,
+                                       double t0 = -std::numeric_limits<double>::infinity(),
+                                       double t1 = std::numeric_limits<double>::infinity());
+/// `set ytics` for about `ticks` labels over [lo, hi]; automatic tics for an empty range.
+std::string ytics_over(std::pair<double, double> range, int ticks);
+
+/// The figures of the realistic-world layers, each drawn when the CSV has its columns:
+/// wind, rotors (thrusts and their limits), wrench (commanded, allocated, actual) and
+/// measured (true against measured state, whole run and a ~0.1 s zoom).
+void add_layer_figures(std::vector<Figure>& figs, const Scenario& sc, const PlotData& pd,
+                       const std::string& title, const std::string& run_colour);
+/// Every figure over t shades the spans in which a fault is active.
+void shade_faults(std::vector<Figure>& figs, const Scenario& sc);
+
+}  // namespace quadtwist::plot_detail
