@@ -1,7 +1,7 @@
 // quadtwist — the one number formatter of the writers (campaign, tuning, envelope): finite
 // numbers as the shortest text that reads back to the same double (fmt's `{}`), or with a
 // fixed format in Markdown tables; a non-finite value is written one way per kind of file
-// (docs/decisions.md#the-experiment-layer-in-the-library-study-plot):
+// (docs/decisions.md#the-campaign-runner-and-the-tuning-driver-in-the-library-study-report):
 //   CSV cell      empty
 //   JSON          null (the writers' own json helpers)
 //   gnuplot data  NaN  (the scripts say `set datafile missing 'NaN'`)
