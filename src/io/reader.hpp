@@ -1,5 +1,5 @@
 // quadtwist — internal: typed reading of scenario YAML with the key path in every error
-// (docs/scenario-reference.md). Shared by the scenario sections (scenario_io.cpp,
+// (docs/scenario-reference.md). Shared by the scenario sections (scenario_sections.cpp,
 // scenario_layers.cpp); not installed, not part of the public API. The `key_*` readers and
 // `check_section` take the allowed keys, shapes, ranges and enum words from the schema
 // (quadtwist/io/schema.hpp).

@@ -1,6 +1,7 @@
 // quadtwist — Monte Carlo campaigns (docs/campaigns.md): the campaign file, the draws of each
-// flight, the flight's scenario, and the statistics of the outcome. The runner (threads, MPI,
-// resume, outputs) is in app/campaign.cpp; everything here is deterministic and pure.
+// flight, the flight's scenario, and the statistics of the outcome. The runner on threads is
+// study/campaign_run.hpp, the files report/campaign.hpp, MPI and resume app/campaign.cpp;
+// everything here is deterministic and pure.
 //
 // Draws. Flight i's value of a varied key (element j of a vector key, j = 0 for a scalar)
 // comes from Philox4x32-10 under the campaign seed with counter

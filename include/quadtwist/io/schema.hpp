@@ -7,7 +7,7 @@
 // doc. The parser takes its allowed keys, range checks and enum words from this table;
 // `--set` and campaign `vary` resolve paths through it; `quadtwist show --keys` prints it
 // and docs/scenario-reference.md's key table is generated from it. A new key is added here
-// (and read into its struct in src/io/scenario_io.cpp or scenario_layers.cpp).
+// (and read into its struct in src/io/scenario_sections.cpp or scenario_layers.cpp).
 //
 // Paths. Maps nest with dots (`wind.turbulence.w20`); an element of a list of maps is `[i]`
 // (`disturbance[i].amplitude`, `wind.gusts[i].rise`), and `--set`, campaign `vary` and tune

@@ -1,6 +1,8 @@
 // quadtwist — tuning (docs/tuning.md): the tuning file, the mapping from the optimizer's variables
-// to scenario keys, the objective over a fixed set of flights, and the NLopt driver. The CLI
-// (outputs, progress, Ctrl-C, several controllers) is app/tune.cpp; everything here is
+// to scenario keys, the objective over a fixed set of flights, and the NLopt driver. The
+// tuning driver (one controller's optimization and the comparisons after it) is
+// study/tuning.hpp, the files report/tuning.hpp, progress and Ctrl-C app/tune.cpp; everything
+// here is
 // deterministic: the same file and optimizer seed give the same evaluations, bit for bit,
 // whatever the executor's thread count.
 //
