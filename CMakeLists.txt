@@ -66,6 +66,7 @@ add_library(quadtwist
   src/campaign/flight.cpp
   src/campaign/sweep.cpp
   src/tune/tune.cpp
+  src/tune/parameters.cpp
   src/tune/optimize.cpp
   src/study/controller_name.cpp
   src/study/executor.cpp
