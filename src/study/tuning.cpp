@@ -98,8 +98,8 @@ TunedController run_tuning(const tune::Tuning& t, const tune::ControllerTuning& 
   return tc;
 }
 
-void measure(const tune::Tuning& t, TunedController& tc, const fs::path& dir, bool timeseries,
-             int jobs) {
+void measure_nominal(const tune::Tuning& t, TunedController& tc, const fs::path& dir,
+                     bool timeseries, int jobs) {
   const std::string& ctl = tc.ct.controller;
   // Nominal: the base scenario with its own gains, and with the tuned values.
   std::vector<std::string> def_sets = t.sets;
@@ -124,6 +124,12 @@ void measure(const tune::Tuning& t, TunedController& tc, const fs::path& dir, bo
       tune::score(t.objective, tc.nominal_default.result, scs[0].duration).value;
   tc.nominal_tuned_objective =
       tune::score(t.objective, tc.nominal_tuned.result, scs[1].duration).value;
+}
+
+void measure(const tune::Tuning& t, TunedController& tc, const fs::path& dir, bool timeseries,
+             int jobs) {
+  const std::string& ctl = tc.ct.controller;
+  measure_nominal(t, tc, dir, timeseries, jobs);
   // The flight sets: the same draws with the default and with the tuned values.
   const std::vector<std::string> tuned_sets = tune::parameter_sets(t, tc.ct, tc.best_x);
   auto fly_set = [&](const tune::FlightSet& fs_, SetComparison& sc) {

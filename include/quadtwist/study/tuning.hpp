@@ -61,6 +61,11 @@ using TuneProgress = std::function<void(std::size_t done, double best)>;
 void measure(const tune::Tuning& t, TunedController& tc, const std::filesystem::path& dir,
              bool timeseries, int jobs);
 
+/// Only the nominal runs of `measure` (what a record measured earlier needs to be written into
+/// a folder again: the flight sets do not change).
+void measure_nominal(const tune::Tuning& t, TunedController& tc, const std::filesystem::path& dir,
+                     bool timeseries, int jobs);
+
 /// A copy of campaign c flown by `controllers`, each with its own extra --set (tuned values).
 [[nodiscard]] campaign::Campaign campaign_variant(
     const campaign::Campaign& c,

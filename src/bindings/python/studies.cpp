@@ -93,10 +93,11 @@ std::string write_tune_report(const py::object& self, const fs::path& dir, bool 
   {
     py::gil_scoped_release nogil;
     make_dir(dir);
-    // As `quadtwist tune`: the nominal runs are flown again into their folders.
+    // As `quadtwist tune`: the nominal runs are flown again into their folders (the flight
+    // sets' records are kept).
     for (study::TunedController& tc : data->tcs) {
       const fs::path d = data->several ? dir / tc.ct.controller : dir;
-      study::measure(data->t, tc, d, plots, jobs);
+      study::measure_nominal(data->t, tc, d, plots, jobs);
       report::write_tune_outputs(d, data->t, tc, plots, jobs, &warn);
     }
     if (data->several) report::write_tuned_comparison(dir, data->t, data->tcs, plots, &warn);
