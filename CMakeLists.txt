@@ -42,11 +42,16 @@ add_library(quadtwist
   src/metrics/metrics.cpp
   src/control/theory.cpp
   src/io/scenario_io.cpp
+  src/io/scenario_sections.cpp
+  src/io/scenario_yaml.cpp
+  src/io/scenario_print.cpp
   src/io/schema.cpp
   src/io/presets.cpp
   src/io/results.cpp
   src/io/run_output.cpp
   src/io/plot.cpp
+  src/io/plot_script.cpp
+  src/io/plot_layers.cpp
   src/metrics/windows.cpp
   src/io/scenario_layers.cpp
   src/random/streams.cpp
@@ -61,6 +66,7 @@ add_library(quadtwist
   src/campaign/sweep.cpp
   src/campaign/contenders.cpp
   src/tune/tune.cpp
+  src/tune/parameters.cpp
   src/tune/optimize.cpp
   src/study/controller_name.cpp
   src/study/survival.cpp
@@ -69,6 +75,16 @@ add_library(quadtwist
   src/study/compare.cpp
   src/report/comparison.cpp
   src/study/stats.cpp
+  src/study/campaign_run.cpp
+  src/study/envelope.cpp
+  src/study/tuning.cpp
+  src/report/number.cpp
+  src/report/figures.cpp
+  src/report/campaign.cpp
+  src/report/campaign_figures.cpp
+  src/report/envelope.cpp
+  src/report/tuning.cpp
+  src/report/tuned_comparison.cpp
 )
 add_library(quadtwist::quadtwist ALIAS quadtwist)
 target_include_directories(quadtwist PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -85,8 +101,8 @@ target_compile_options(quadtwist PRIVATE -fno-math-errno)
 include(src/html/html.cmake)  # report.html
 
 add_executable(quadtwist_cli app/main.cpp app/compare.cpp app/reproduce.cpp app/reproduce_realistic.cpp
-  app/campaign.cpp app/campaign_report.cpp app/campaign_envelope.cpp app/reproduce_campaign.cpp
-  app/tune.cpp app/tune_report.cpp app/reproduce_tuned.cpp app/reproduce_survival.cpp)
+  app/campaign.cpp app/reproduce_campaign.cpp app/tune.cpp app/reproduce_tuned.cpp
+  app/reproduce_survival.cpp)
 set_target_properties(quadtwist_cli PROPERTIES OUTPUT_NAME quadtwist)
 # `reproduce` section 9 flies campaigns/envelope-laws.yaml and tunings/envelope-laws.yaml as
 # written (docs/campaigns.md#which-law-survives): their text is compiled in.
