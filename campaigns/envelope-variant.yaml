@@ -1,8 +1,8 @@
 # A lag-aware dual-layer setting (docs/controller.md#lag-aware-dual-layer): the layout of
 # campaigns/envelope-laws.yaml (same base, draws, criteria and sweeps) with this project's
-# dual-layer setting as a labelled contender beside the dual-layer defaults, stsmc, smc and pid.
-# The full study (100 flights per point, 20-s flights; 5 contenders × 35 points × 100 flights =
-# 17 500 runs):
+# dual-layer settings as labelled contenders beside the dual-layer defaults, stsmc, smc and pid.
+# The full study (100 flights per point, 20-s flights; 6 contenders × 35 points × 100 flights =
+# 21 000 runs):
 #   quadtwist campaign campaigns/envelope-variant.yaml --out results/envelope-variant
 # Its small form (40 flights per point, 10-s flights, steady window from 5 s) is the same file
 # with `flights: 40` and `--set duration=10`, as docs/controller.md#lag-aware-dual-layer shows.
@@ -21,6 +21,11 @@ campaign:
     # floors under L (position 0.5, attitude 3) and a position margin of 0.1
     - {name: lag-aware dual-layer, set: {controller.type: astsmc, controller.adaptation: dual_layer,
         controller.dual_layer.l_min: [0.5, 0.5, 0.5, 3, 3, 3],
+        controller.dual_layer.margin: [0.1, 0.1, 0.1, 1, 1, 1]}}
+    # the same with stsmc's attitude gains as the attitude floor (λ2 ≥ 20, λ1 = √5 √L ≥ 10)
+    - {name: floored dual-layer, set: {controller.type: astsmc, controller.adaptation: dual_layer,
+        controller.dual_layer.l_min: [0.5, 0.5, 0.5, 20, 20, 20],
+        controller.dual_layer.a0: [2, 2, 2, 2.2360679775, 2.2360679775, 2.2360679775],
         controller.dual_layer.margin: [0.1, 0.1, 0.1, 1, 1, 1]}}
     - stsmc
     - smc
