@@ -106,7 +106,6 @@ std::vector<fs::path> render(const fs::path& figures_dir, const std::string& tag
   return written;
 }
 
-
 std::string common_preamble() {
   return "set datafile separator ','\n"
          "set datafile missing ''\n"

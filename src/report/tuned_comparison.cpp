@@ -48,12 +48,14 @@ std::string tuned_comparison_summary_json(const tune::Tuning& t,
     json pj = json::object();
     for (std::size_t k = 0; k < tc.ct.parameters.size(); ++k)
       pj[tc.ct.parameters[k].path] = tc.best_x[k];
-    cj[tc.ct.controller] = {{"parameters", pj},
-                            {"evaluations", tc.opt.f.size()},
-                            {"tuned_file",
- (fs::path(study::ControllerName::controller_file_name(tc.ct.controller)) / "tuned.yaml").string()},
-                            {"validation_default", stats_json(d)},
-                            {"validation_tuned", stats_json(s)}};
+    cj[tc.ct.controller] = {
+        {"parameters", pj},
+        {"evaluations", tc.opt.f.size()},
+        {"tuned_file",
+         (fs::path(study::ControllerName::controller_file_name(tc.ct.controller)) / "tuned.yaml")
+             .string()},
+        {"validation_default", stats_json(d)},
+        {"validation_tuned", stats_json(s)}};
   }
   j["controllers"] = cj;
   return j.dump(2) + "\n";
