@@ -15,7 +15,7 @@ std::int64_t delay_samples(const SensorChannel& c, double ts) noexcept {
   return std::max<std::int64_t>(0, std::llround(c.delay / ts));
 }
 
-Sensors::Sensors(const SensorParams& p, double ts, std::uint64_t seed) : seed_(seed) {
+Sensors::Sensors(const SensorParams& p, double ts, std::uint64_t seed) {
   using random::Stream;
   struct Def {
     const SensorChannel* c;

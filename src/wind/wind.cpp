@@ -101,7 +101,6 @@ DrydenTurbulence::Second DrydenTurbulence::make_second(double sigma, double tau,
 DrydenTurbulence::DrydenTurbulence(const TurbulenceParams& p, const Vec3& mean, double ts,
                                    std::uint64_t seed) noexcept
     : sc_(dryden_scales(p, mean)),
-      seed_(seed),
       draws_u_(seed, random::Stream::kTurbulenceU),
       draws_v_(seed, random::Stream::kTurbulenceV),
       draws_w_(seed, random::Stream::kTurbulenceW) {

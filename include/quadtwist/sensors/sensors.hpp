@@ -69,7 +69,6 @@ class Sensors {
     Vec3 held = Vec3::Zero();
     random::PhiloxBlocks draws{0, random::Stream::kNoisePosition};  // counters j, j + n_s, …
   };
-  std::uint64_t seed_;
   std::array<Channel, 4> ch_;
   std::vector<Vec12> history_;  // ring buffer of true states, indexed k mod size
 };

@@ -98,7 +98,6 @@ class DrydenTurbulence {
   };
   static Second make_second(double sigma, double tau, double ts) noexcept;
   DrydenScales sc_;
-  std::uint64_t seed_;
   random::PhiloxBlocks draws_u_, draws_v_, draws_w_;  // streams 1–3, four samples ahead
   double a_u_ = 0, s_u_ = 0, x_u_ = 0;
   Second v_, w_;
