@@ -84,7 +84,13 @@ const KeyInfo* find_key(std::string_view path) {
 std::string nearest(const std::string& word, const std::vector<std::string>& candidates) {
   std::string best;
   std::size_t best_d = std::numeric_limits<std::size_t>::max();
+  const std::size_t accept = std::max<std::size_t>(3, word.size() / 3);
   for (const std::string& c : candidates) {
+    // The distance is at least the difference in length: a candidate farther than the
+    // acceptance bound can never be the answer (and a very long word costs nothing).
+    const std::size_t len_diff =
+        word.size() > c.size() ? word.size() - c.size() : c.size() - word.size();
+    if (len_diff > accept) continue;
     // Levenshtein distance, one row at a time.
     std::vector<std::size_t> prev(c.size() + 1), cur(c.size() + 1);
     std::iota(prev.begin(), prev.end(), 0);
@@ -101,7 +107,7 @@ std::string nearest(const std::string& word, const std::vector<std::string>& can
       best = c;
     }
   }
-  return best_d <= std::max<std::size_t>(3, word.size() / 3) ? best : std::string();
+  return best_d <= accept ? best : std::string();
 }
 
 std::string nearest_key(std::string_view path, bool (*accept)(const KeyInfo&)) {
