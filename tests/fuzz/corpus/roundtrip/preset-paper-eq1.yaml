@@ -22,7 +22,7 @@ controller:
   beta1: [1, 1, 1, 10, 10, 10]
   beta2: [2, 2, 2, 20, 20, 20]
   beta3: [1, 1, 1, 100, 100, 100]
-  # astsmc (SPEC 4.3)
+  # astsmc (docs/controller.md)
   omega1: [5, 5, 5, 10, 10, 5]
   gamma1: [2, 2, 2, 2, 2, 2]
   chi: [1, 1, 1, 1, 1, 1]
@@ -33,17 +33,17 @@ controller:
   lambda1_min: [0.01, 0.01, 0.01, 0.01, 0.01, 0.01]
   eta: [0.1, 0.1, 0.1, 0.1, 0.1, 0.1]
   switching_form: integral
-  # stsmc (SPEC 4.4)
+  # stsmc (docs/controller.md)
   lambda1: [2, 2, 2, 10, 10, 10]
   lambda2: [1, 1, 1, 20, 20, 20]
-  # smc (SPEC 4.5)
+  # smc (docs/controller.md)
   k: [2, 2, 2, 2, 2, 2]
   boundary_layer: [0, 0, 0, 0, 0, 0]
-  # pid (SPEC 4.6)
+  # pid (docs/controller.md)
   kp: [6, 6, 6, 100, 100, 100]
   ki: [2, 2, 2, 0, 0, 0]
   kd: [4, 4, 4, 20, 20, 20]
-  # attitude-command path (SPEC 4.2), all controllers
+  # attitude-command path (docs/controller.md), all controllers
   command_filter: {omega_n: 50, zeta: 1}
   thrust_floor: 0.9810000000000001
   max_tilt: null  # none

@@ -1,5 +1,5 @@
 # Figure-eight (lemniscate) tracking with the fixed-gain super-twisting controller
-# (SPEC §3, §4.4). x_d = a sin(w t), y_d = (a/2) sin(2 w t), z_d = z0, started from rest at
+# (docs/scenario-reference.md). x_d = a sin(w t), y_d = (a/2) sin(2 w t), z_d = z0, started from rest at
 # the origin, under the paper's sinusoidal disturbance. The fixed gains keep the position
 # lambda1 small (2), well below the level at which the position/attitude cascade starts to
 # oscillate (docs/cascade-finding.md), so this run is stable (exit 0).
@@ -16,5 +16,5 @@ reference:
   yaw: {type: constant, value: 0.0}
 controller:
   type: stsmc
-  lambda1: [2, 2, 2, 10, 10, 10]   # the SPEC §4.4 defaults, written out
+  lambda1: [2, 2, 2, 10, 10, 10]   # the docs/controller.md defaults, written out
   lambda2: [1, 1, 1, 20, 20, 20]

@@ -1,4 +1,4 @@
-# Model mismatch (SPEC §4.1, §6): the plant (`vehicle`) is 30 % heavier, has 30 % more
+# Model mismatch (docs/controller.md): the plant (`vehicle`) is 30 % heavier, has 30 % more
 # inertia and 2.5 times the drag of the nominal model that the controller believes
 # (`controller.model`, here the paper's values written out in full — absent keys would
 # take the vehicle's values). The equivalent control (eq. 10) is therefore wrong by

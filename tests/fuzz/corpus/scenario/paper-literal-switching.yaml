@@ -1,4 +1,4 @@
-# The paper's eq. (11) read literally (SPEC §4.3 switching_form: literal):
+# The paper's eq. (11) read literally (docs/controller.md switching_form: literal):
 # u_sw = M(−λ1 sig(s)^½ − λ2 w), ẇ = sign(s), with λ2 = χ + ε²/4 + λ1 ε/4 multiplying the
 # whole integral — unlike the default integral form ż = −λ2 sign(s) that the paper's proof
 # (eq. 15) needs. Everything else is the `paper` preset (adaptation paper, μ = 0,

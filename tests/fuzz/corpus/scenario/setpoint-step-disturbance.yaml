@@ -1,12 +1,12 @@
-# Step response to a setpoint, then rejection of step disturbances (SPEC §3 setpoint,
-# SPEC §6 step terms), with the paper's controller and the dead-band adaptation fix
+# Step response to a setpoint, then rejection of step disturbances (docs/scenario-reference.md setpoint,
+# docs/realistic-world.md step terms), with the paper's controller and the dead-band adaptation fix
 # (adaptation: shtessel, mu: 0.05 — the `paper-deadband` preset). From rest at the origin the
 # vehicle flies to (1, -1, 2) m; at t = 6 s a 1 m/s² push along x and a -0.5 m/s² push
 # along y start and stop at t = 12 s; from t = 8 s a constant 2 rad/s² roll-acceleration
 # disturbance acts to the end (t_off absent = never off). The disturbance list replaces the
 # default sine term, so only these steps act. Exit 0.
 # `quadtwist check` reports an unbounded delta on the stepped axes: a step has no bounded
-# derivative, so the eq. (24) bound does not apply there (SPEC §8).
+# derivative, so the eq. (24) bound does not apply there (docs/controller.md).
 #   quadtwist run scenarios/setpoint-step-disturbance.yaml --out results/setpoint-step
 name: setpoint-step-disturbance
 duration: 20.0

@@ -1,4 +1,4 @@
-# The paper's comparison controller, traditional sliding mode (SPEC §4.5), with and without
+# The paper's comparison controller, traditional sliding mode (docs/controller.md), with and without
 # chattering suppression: u_sw = −M k sat(s/Φ) with a boundary layer Φ = 0.05 (set
 # boundary_layer: 0 for the pure sign law and compare summary.json metrics.chattering).
 # Same surface (eqs. 8–9) and equivalent control (eq. 10) as astsmc. Both exit 0; the u1
