@@ -12,6 +12,7 @@
 #include "quadtwist/report/comparison.hpp"
 #include "quadtwist/sim/simulator.hpp"
 #include "quadtwist/study/compare.hpp"
+#include "quadtwist/study/reproduce_options.hpp"
 
 namespace quadtwist::app {
 
@@ -90,5 +91,8 @@ std::uintmax_t thin_timeseries(const std::vector<std::filesystem::path>& dirs, i
 /// under each `dir/figures`. Returns the bytes saved.
 std::uintmax_t drop_figure_extras(const std::vector<std::filesystem::path>& dirs);
 int cmd_reproduce(const ReproduceArgs& a);
+
+/// The library's options of `reproduce` from the CLI's (out = "results/reproduce" when empty).
+[[nodiscard]] study::ReproduceOptions reproduce_options(const ReproduceArgs& a);
 
 }  // namespace quadtwist::app

@@ -131,6 +131,20 @@ bool less_chattering(const RunRecord& a, const RunRecord& b, double factor) {
 
 }  // namespace
 
+study::ReproduceOptions reproduce_options(const ReproduceArgs& a) {
+  study::ReproduceOptions o;
+  o.sets = a.sets;
+  o.out = a.out.empty() ? fs::path("results/reproduce") : fs::path(a.out);
+  o.plots = !a.no_plots;
+  o.jobs = a.jobs;
+  o.timeseries_every = a.timeseries_every;
+  o.full = a.full;
+  o.flights = a.flights;
+  o.tune_budget = a.tune_budget;
+  o.survival_flights = a.survival_flights;
+  return o;
+}
+
 int cmd_reproduce(const ReproduceArgs& a) {
   const fs::path out = a.out.empty() ? fs::path("results/reproduce") : fs::path(a.out);
   struct Plan {
