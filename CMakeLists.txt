@@ -62,10 +62,12 @@ add_library(quadtwist
   src/io/scenario_faults.cpp
   src/metrics/named.cpp
   src/campaign/campaign.cpp
+  src/campaign/draws.cpp
   src/campaign/flight.cpp
   src/campaign/sweep.cpp
   src/campaign/contenders.cpp
   src/tune/tune.cpp
+  src/tune/read_parameters.cpp
   src/tune/parameters.cpp
   src/tune/optimize.cpp
   src/study/controller_name.cpp

@@ -41,6 +41,10 @@ set(fw_flags -std=c++20 -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=ha
 set(fw_link -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -nostartfiles
     -T${fw_src}/mps2_an386.ld --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections)
 set(fw_headers ${PROJECT_SOURCE_DIR}/include/quadtwist/embedded/law.hpp
+    ${PROJECT_SOURCE_DIR}/include/quadtwist/embedded/params.hpp
+    ${PROJECT_SOURCE_DIR}/include/quadtwist/embedded/attitude_command.hpp
+    ${PROJECT_SOURCE_DIR}/include/quadtwist/embedded/axis_laws.hpp
+    ${PROJECT_SOURCE_DIR}/include/quadtwist/embedded/cascade.hpp
     ${PROJECT_SOURCE_DIR}/include/quadtwist/embedded/adaptation.hpp
     ${PROJECT_SOURCE_DIR}/include/quadtwist/embedded/scalar.hpp ${fw_src}/law_step.hpp
     ${fw_src}/semihost.hpp ${fw_src}/trajectory.hpp ${fw_data})

@@ -21,8 +21,9 @@ step "$bin" reproduce --flights 4 --tune-budget 2 --set duration=4 --out "$out/r
 sed -i "s#$bin#BIN#g" "$log"
 find "$out" -type f ! -name '*.png' ! -name '*.svg' -print0 |
   xargs -0 sed -i -E 's/"seconds": [0-9.e+-]+/"seconds": T/g; s/[0-9]+\.[0-9]+ s([.)])/T s\1/g; s/[0-9.]+ s wall/T s wall/g'
-# Progress lines come in completion order: drop their counters, compare the output sorted.
-sed -i -E 's#^( *)\[[0-9]+/([0-9]+)\]#\1[_/\2]#' "$log"
+# Progress lines come in completion order: drop their counters, compare the output sorted;
+# a campaign's rate lines (flights/s, ETA) depend on the machine's speed: drop them.
+sed -i -E 's#^( *)\[[0-9]+/([0-9]+)\]#\1[_/\2]#; /flights\/s, ETA/d' "$log"
 sort "$log" -o "$log"
 mv "$out" "$dest"
 if [[ -n "$base" ]]; then

@@ -1,7 +1,7 @@
 // quadtwist — tuning parameters and objectives (tune/tune.hpp): the optimizer's unit variable
 // y ∈ [0, 1] to a value and back (linear or log scale), the aggregates, the algorithm names,
 // the built-in parameters of each controller type, and the `--set` lines that put values
-// into a scenario. The tuning file is read in tune.cpp.
+// into a scenario. The tuning file is read in tune.cpp, its parameters in read_parameters.cpp.
 #include <fmt/format.h>
 
 #include <algorithm>

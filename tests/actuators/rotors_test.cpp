@@ -260,7 +260,8 @@ TEST(AllocatePx4, YawHeadroomCanCostRollThroughTheFinalThrustStep) {
   // leaves rotor 2 at 5.43 (inside the 15 % headroom); the reduce-only thrust step then pushes
   // rotors 1 and 3 below 0, its half step lifts them back part way and the final clip costs roll:
   // the result is f = (0, 5, 0, 4.1429), U = (9.1429, −0.1, −0.1, −0.18286). (Values traced by hand
-  // and with an independent implementation of the spec's algorithm.)
+  // and with an independent implementation of the documented algorithm
+  // (docs/realistic-world.md#rotors-and-motors).)
   const Mixer b(RotorLayout::kX, kArm, kC);
   const Vec4 f = allocate_px4(b, Vec4(10.0, -0.15, -0.1, -0.6), 0.0, 5.0);
   expect_vec_near(f, Vec4(0.0, 5.0, 0.0, 4.142900871289032), 1e-12, "thrusts");

@@ -157,7 +157,8 @@ TEST(EmbeddedLaw, FloatCornerCasesStayFinite) {
   }
 }
 
-// sig(v)^a in float keeps the spec's special cases: sign(0) = 0, a = 0 → sign, a = ½ → sqrt.
+// sig(v)^a in float keeps the documented special cases (docs/controller.md): sign(0) = 0, a = 0 →
+// sign, a = ½ → sqrt.
 TEST(EmbeddedLaw, FloatSigSpecialCases) {
   EXPECT_EQ(em::sign(0.0f), 0.0f);
   EXPECT_EQ(em::sign(-0.0f), 0.0f);

@@ -104,8 +104,8 @@ TEST(Sensors, DefaultChannelsMatchTheSpec) {
   for (const SensorChannel* c : {&p.position, &p.velocity, &p.attitude}) EXPECT_EQ(c->bias, 0.0);
 }
 
-// With the spec defaults (position/velocity/attitude 200 Hz, 5 ms; rates 1 kHz, no delay),
-// a ramp state shows each channel's hold and delay.
+// With the documented defaults (docs/realistic-world.md#sensors) (position/velocity/attitude 200
+// Hz, 5 ms; rates 1 kHz, no delay), a ramp state shows each channel's hold and delay.
 TEST(Sensors, DefaultRatesAndDelaysOnARamp) {
   SensorParams p;
   p.model = SensorModel::kNoisy;

@@ -1,0 +1,125 @@
+// quadtwist — the embeddable law's attitude command (docs/controller.md#attitude-command):
+// eq. (2) with its floor, clamp, tilt limit and event counts, and the second-order command
+// filter of φ_d, θ_d. Header-only, no heap, no exceptions, no C++ standard library
+// (docs/embedded.md).
+#pragma once
+
+#include "quadtwist/embedded/params.hpp"
+#include "quadtwist/embedded/scalar.hpp"
+
+namespace quadtwist::embedded {
+
+// ---- eq. (2): position command → attitude command (docs/controller.md#attitude-command)
+// -------------------------
+
+/// How often eq. (2) had to be guarded (docs/controller.md#attitude-command,
+/// docs/metrics.md#outputs-of-a-run): one count per sample and event.
+struct EventCounts {
+  int64_t thrust_floor = 0;    ///< u_z floored
+  int64_t asin_clamp = 0;      ///< |asin argument| > 1 clamped
+  int64_t max_tilt_phi = 0;    ///< |φ_d| limited by max_tilt
+  int64_t max_tilt_theta = 0;  ///< |θ_d| limited by max_tilt
+};
+
+template <class T>
+struct AttitudeCommand {
+  T force[3] = {};  ///< (u_x, u_y, u_z) after the floor [N]
+  T u1 = T(0);      ///< total thrust [N]
+  T phi = T(0);     ///< raw φ_d [rad]
+  T theta = T(0);   ///< raw θ_d [rad]
+};
+
+/// Eq. (2) with the floor, the asin clamp and the optional tilt limit
+/// (docs/controller.md#attitude-command):
+///   u_z ← max(u_z, thrust_floor),  u1 = ‖u_p‖,
+///   φ_d = asin(clamp((u_x sin ψ_d − u_y cos ψ_d)/u1, −1, 1)),
+///   θ_d = atan((u_x cos ψ_d + u_y sin ψ_d)/u_z),  |φ_d|, |θ_d| ≤ max_tilt if max_tilt > 0.
+/// Counts every guard that fired into `ev`.
+template <class T>
+[[nodiscard]] inline AttitudeCommand<T> attitude_command_sc(const T (&u_p)[3], T sp, T cp,
+                                                            T thrust_floor, T max_tilt,
+                                                            EventCounts& ev) noexcept;
+template <class T>
+[[nodiscard]] inline AttitudeCommand<T> attitude_command(const T (&u_p)[3], T psi_d, T thrust_floor,
+                                                         T max_tilt, EventCounts& ev) noexcept {
+  return attitude_command_sc(u_p, math::sin(psi_d), math::cos(psi_d), thrust_floor, max_tilt, ev);
+}
+
+/// attitude_command with sin ψ_d, cos ψ_d given (the cascade keeps them while ψ_d stays).
+template <class T>
+[[nodiscard]] inline AttitudeCommand<T> attitude_command_sc(const T (&u_p)[3], T sp, T cp,
+                                                            T thrust_floor, T max_tilt,
+                                                            EventCounts& ev) noexcept {
+  AttitudeCommand<T> c;
+  c.force[0] = u_p[0];
+  c.force[1] = u_p[1];
+  c.force[2] = u_p[2];
+  if (c.force[2] <
+      thrust_floor) {  // docs/controller.md#attitude-command [decision]: floor u_z before eq. (2)
+    c.force[2] = thrust_floor;
+    ++ev.thrust_floor;
+  }
+  const T ux = c.force[0], uy = c.force[1], uz = c.force[2];
+  c.u1 = math::sqrt((ux * ux + uy * uy) + uz * uz);
+  T arg = (ux * sp - uy * cp) / c.u1;
+  if (arg > T(1) || arg < T(-1)) {
+    arg = arg > T(1) ? T(1) : T(-1);
+    ++ev.asin_clamp;
+  }
+  c.phi = math::asin(arg);
+  c.theta = math::atan((ux * cp + uy * sp) / uz);
+  if (max_tilt > T(0) && math::isfinite(max_tilt)) {
+    if (math::abs(c.phi) > max_tilt) {
+      c.phi = math::copysign(max_tilt, c.phi);
+      ++ev.max_tilt_phi;
+    }
+    if (math::abs(c.theta) > max_tilt) {
+      c.theta = math::copysign(max_tilt, c.theta);
+      ++ev.max_tilt_theta;
+    }
+  }
+  return c;
+}
+
+// ---- command filter (docs/controller.md#attitude-command)
+// --------------------------------------------------------
+
+/// Two second-order filters (φ, θ channels), state (p, q): Θ_d = p, Θ̇_d = q,
+/// Θ̈_d = ωn²(r − p) − 2ζωn q, p(0) = r(0), q(0) = 0; forward Euler
+/// (docs/model.md#discrete-time-execution step 7).
+template <class T>
+class CommandFilter {
+ public:
+  explicit CommandFilter(const CommandFilterParams<T>& p = {}) noexcept : p_(p) {}
+  void reset() noexcept { initialized_ = false; }
+  /// Sets the input r at the current sample; on the first call p = r, q = 0.
+  void set_input(T r0, T r1) noexcept {
+    const T r[2] = {r0, r1};
+    if (!initialized_) {
+      pos_[0] = r0;
+      pos_[1] = r1;
+      vel_[0] = vel_[1] = T(0);
+      initialized_ = true;
+    }
+    const T wn2 = p_.omega_n * p_.omega_n;
+    const T damp = T(2) * p_.zeta * p_.omega_n;
+    for (int c = 0; c < 2; ++c) acc_[c] = wn2 * (r[c] - pos_[c]) - damp * vel_[c];
+  }
+  [[nodiscard]] const T (&value() const noexcept)[2] { return pos_; }  ///< Θ_d
+  [[nodiscard]] const T (&rate() const noexcept)[2] { return vel_; }   ///< Θ̇_d
+  [[nodiscard]] const T (&accel() const noexcept)[2] { return acc_; }  ///< Θ̈_d
+  /// (p, q) += Ts (q, q̇).
+  void advance(T ts) noexcept {
+    for (int c = 0; c < 2; ++c) {
+      pos_[c] += ts * vel_[c];
+      vel_[c] += ts * acc_[c];
+    }
+  }
+
+ private:
+  CommandFilterParams<T> p_;
+  T pos_[2] = {}, vel_[2] = {}, acc_[2] = {};
+  bool initialized_ = false;
+};
+
+}  // namespace quadtwist::embedded
