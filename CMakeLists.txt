@@ -78,6 +78,9 @@ add_library(quadtwist
   src/study/campaign_run.cpp
   src/study/envelope.cpp
   src/study/tuning.cpp
+  src/study/reproduce_realistic.cpp
+  src/study/reproduce_tuned.cpp
+  src/study/reproduce_survival.cpp
   src/report/number.cpp
   src/report/figures.cpp
   src/report/campaign.cpp
@@ -85,6 +88,9 @@ add_library(quadtwist
   src/report/envelope.cpp
   src/report/tuning.cpp
   src/report/tuned_comparison.cpp
+  src/report/reproduce_realistic.cpp
+  src/report/reproduce_tuned.cpp
+  src/report/reproduce_survival.cpp
 )
 add_library(quadtwist::quadtwist ALIAS quadtwist)
 target_include_directories(quadtwist PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -98,20 +104,21 @@ target_link_libraries(quadtwist
 target_compile_definitions(quadtwist PUBLIC QUADTWIST_VERSION="${PROJECT_VERSION}")
 # errno is never read: let sqrt inline (results are unchanged, IEEE sqrt is exact).
 target_compile_options(quadtwist PRIVATE -fno-math-errno)
+# `reproduce` section 9 (src/study/reproduce_survival.cpp) flies campaigns/envelope-laws.yaml and
+# tunings/envelope-laws.yaml as written (docs/campaigns.md#which-law-survives): their text is
+# compiled into the library.
+file(READ ${PROJECT_SOURCE_DIR}/campaigns/envelope-laws.yaml QUADTWIST_ENVELOPE_LAWS_CAMPAIGN)
+file(READ ${PROJECT_SOURCE_DIR}/tunings/envelope-laws.yaml QUADTWIST_ENVELOPE_LAWS_TUNING)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/campaigns/envelope-laws.yaml ${PROJECT_SOURCE_DIR}/tunings/envelope-laws.yaml)
+configure_file(src/study/study_files.hpp.in ${PROJECT_BINARY_DIR}/generated/study_files.hpp @ONLY)
+target_include_directories(quadtwist PRIVATE $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 include(src/html/html.cmake)  # report.html
 
 add_executable(quadtwist_cli app/main.cpp app/compare.cpp app/reproduce.cpp app/reproduce_realistic.cpp
   app/campaign.cpp app/reproduce_campaign.cpp app/tune.cpp app/reproduce_tuned.cpp
   app/reproduce_survival.cpp)
 set_target_properties(quadtwist_cli PROPERTIES OUTPUT_NAME quadtwist)
-# `reproduce` section 9 flies campaigns/envelope-laws.yaml and tunings/envelope-laws.yaml as
-# written (docs/campaigns.md#which-law-survives): their text is compiled in.
-file(READ ${PROJECT_SOURCE_DIR}/campaigns/envelope-laws.yaml QUADTWIST_ENVELOPE_LAWS_CAMPAIGN)
-file(READ ${PROJECT_SOURCE_DIR}/tunings/envelope-laws.yaml QUADTWIST_ENVELOPE_LAWS_TUNING)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-  ${PROJECT_SOURCE_DIR}/campaigns/envelope-laws.yaml ${PROJECT_SOURCE_DIR}/tunings/envelope-laws.yaml)
-configure_file(app/study_files.hpp.in ${PROJECT_BINARY_DIR}/generated/study_files.hpp @ONLY)
-target_include_directories(quadtwist_cli PRIVATE ${PROJECT_BINARY_DIR}/generated)
 # MPI campaigns (docs/campaigns.md): when OpenMPI is found the one binary shares flights among the
 # ranks of `mpirun -np K quadtwist campaign ...`; without mpirun it runs as before.
 option(QUADTWIST_MPI "Build campaigns with MPI when found" ON)
