@@ -78,6 +78,8 @@ add_library(quadtwist
   src/study/campaign_run.cpp
   src/study/envelope.cpp
   src/study/tuning.cpp
+  src/study/reproduce_paper.cpp
+  src/study/reproduce_claim6.cpp
   src/report/number.cpp
   src/report/figures.cpp
   src/report/campaign.cpp
@@ -85,6 +87,9 @@ add_library(quadtwist
   src/report/envelope.cpp
   src/report/tuning.cpp
   src/report/tuned_comparison.cpp
+  src/report/reproduce_paper.cpp
+  src/report/reproduce_finding.cpp
+  src/report/reproduce_claim6.cpp
 )
 add_library(quadtwist::quadtwist ALIAS quadtwist)
 target_include_directories(quadtwist PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
