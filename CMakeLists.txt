@@ -80,6 +80,8 @@ add_library(quadtwist
   src/study/campaign_run.cpp
   src/study/envelope.cpp
   src/study/tuning.cpp
+  src/study/reproduce_paper.cpp
+  src/study/reproduce_claim6.cpp
   src/study/reproduce_realistic.cpp
   src/study/reproduce_tuned.cpp
   src/study/reproduce_survival.cpp
@@ -90,6 +92,9 @@ add_library(quadtwist
   src/report/envelope.cpp
   src/report/tuning.cpp
   src/report/tuned_comparison.cpp
+  src/report/reproduce_paper.cpp
+  src/report/reproduce_finding.cpp
+  src/report/reproduce_claim6.cpp
   src/report/reproduce_realistic.cpp
   src/report/reproduce_tuned.cpp
   src/report/reproduce_survival.cpp
