@@ -48,6 +48,7 @@ add_library(quadtwist
   src/io/schema.cpp
   src/io/presets.cpp
   src/io/results.cpp
+  src/io/series.cpp
   src/io/run_output.cpp
   src/io/plot.cpp
   src/io/plot_script.cpp

@@ -30,6 +30,7 @@ using study::steady_rmse_norm;
 
 /// study::run_all with one progress line per finished run on stderr.
 void run_with_progress(std::vector<RunRecord>& runs, bool timeseries, int jobs);
+void run_with_progress(std::vector<RunRecord>& runs, const study::RunOptions& options, int jobs);
 
 /// Draws the comparison figures; a missing gnuplot is one warning line. Returns the
 /// figure stems written (without extension), empty when none.
@@ -39,6 +40,9 @@ std::vector<std::string> plot_comparison_safe(const std::filesystem::path& dir,
 
 /// Draws a run's figures; a missing gnuplot is one warning line. True when drawn.
 bool plot_run_safe(const std::filesystem::path& dir);
+/// The same from memory: the run's logged rows and the scenario it flew.
+bool plot_run_safe(const std::filesystem::path& dir, const Scenario& sc,
+                   const SeriesColumns& series);
 
 /// Writes dir/report.html (docs/report-html.md) unless `no_html`; a failure, or the plotting
 /// library missing (said once per process), is one warning line on stderr, never a lost

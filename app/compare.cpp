@@ -22,7 +22,13 @@ std::string read_text_file(const fs::path& p) {
 }
 
 void run_with_progress(std::vector<RunRecord>& runs, bool timeseries, int jobs) {
-  study::run_all(runs, timeseries, jobs, [&](const RunRecord& r, std::size_t n) {
+  study::RunOptions o;
+  o.timeseries = timeseries;
+  run_with_progress(runs, o, jobs);
+}
+
+void run_with_progress(std::vector<RunRecord>& runs, const study::RunOptions& options, int jobs) {
+  study::run_all(runs, options, jobs, [&](const RunRecord& r, std::size_t n) {
     std::cerr << fmt::format("  [{}/{}] {:<28} {}\n", n, runs.size(), r.label,
                              r.result.status == RunStatus::kOk
                                  ? std::string("ok")
@@ -112,6 +118,10 @@ void print_html_line(const html::ReportResult& page) {
 
 bool plot_run_safe(const fs::path& dir) { return report::run_figures(dir, &std::cerr); }
 
+bool plot_run_safe(const fs::path& dir, const Scenario& sc, const SeriesColumns& series) {
+  return report::run_figures(dir, sc, series, &std::cerr);
+}
+
 int cmd_compare(const CompareArgs& a) {
   const LoadedScenario base = load_scenario(a.scenario, a.sets);
   const fs::path out =
@@ -123,13 +133,18 @@ int cmd_compare(const CompareArgs& a) {
     throw InputError("--out " + out.string(), "", "cannot create the directory");
   }
   std::cerr << fmt::format("compare: {} controllers on {}\n", runs.size(), base.name);
-  run_with_progress(runs, !a.no_timeseries, a.jobs);
+  const bool figures = !a.no_plots && !a.no_timeseries;
+  study::RunOptions options;
+  options.timeseries = !a.no_timeseries;
+  options.keep_series = figures;  // the figures are drawn from memory
+  run_with_progress(runs, options, a.jobs);
   const std::string title = fmt::format("{}: controller comparison", base.name);
   write_comparison(out, title, runs);
-  if (!a.no_plots && !a.no_timeseries) {
+  if (figures) {
     std::cerr << "compare: drawing figures\n";
     plot_runs_parallel(runs, a.jobs);
     plot_comparison_safe(out, "compare", title, runs);
+    for (RunRecord& r : runs) r.series.reset();
   }
   fmt::print("{}", read_text_file(out / "comparison.md"));
   fmt::print(

@@ -128,17 +128,23 @@ int cmd_run(const std::string& spec, const std::vector<std::string>& sets,
   }
   const bool long_run =
       static_cast<double>(ls.scenario.samples()) * static_cast<double>(ls.scenario.substeps) > 4e6;
-  const RunResult r =
-      run_and_write(ls, dir, !no_timeseries, nullptr, long_run ? &progress : nullptr);
+  // The figures are drawn from the rows kept in memory (docs/figures.md#from-memory).
+  const bool figures = !no_plots && !no_timeseries;
+  SeriesColumns series;
+  RunOutputOptions options;
+  options.timeseries = !no_timeseries;
+  options.series = figures ? &series : nullptr;
+  const RunResult r = run_and_write(ls, dir, options, nullptr, long_run ? &progress : nullptr);
   if (long_run && tty) std::cerr << "\r" << std::string(40, ' ') << "\r";
   print_summary(ls, r, dir, !no_timeseries);
   if (!no_plots) {
     if (no_timeseries) {
       fmt::print("  figures         none (--no-timeseries: figures need the time series)\n");
-    } else if (plot_run_safe(dir)) {
+    } else if (plot_run_safe(dir, ls.scenario, series)) {
       fmt::print("  figures         {}/figures/ (PNG and SVG)\n", dir.string());
     }
   }
+  series = SeriesColumns{};  // drawn: free the rows
   // Also after a divergence (exit 3): the page shows the samples up to it.
   print_html_line(write_html_safe(dir, no_html));
   return r.status == RunStatus::kOk ? kExitOk : kExitDiverged;

@@ -1,6 +1,6 @@
 // quadtwist — the figures of a run and of a comparison (io/plot.hpp), drawn by gnuplot from the
-// run's own timeseries.csv; the scripts are plot_script.cpp's, the layer figures
-// plot_layers.cpp's.
+// run's series (in memory or read from its timeseries.csv); the scripts are plot_script.cpp's,
+// the layer figures plot_layers.cpp's.
 #include "quadtwist/io/plot.hpp"
 
 #include <fmt/format.h>
@@ -32,18 +32,54 @@ std::string_view controller_colour(std::string_view c) {
   return "#555555";
 }
 
-std::vector<fs::path> plot_run(const fs::path& run_dir) {
+namespace {
+
+/// A run's timeseries.csv read into memory; PlotError when it cannot be read.
+SeriesColumns read_csv(const fs::path& csv) {
+  try {
+    return read_series(csv);
+  } catch (const std::runtime_error& e) {
+    throw PlotError(e.what());
+  }
+}
+
+/// Removes the data files gnuplot read unless they are to be kept, also when drawing fails.
+struct DataFiles {
+  const PlotOptions& options;
+  std::vector<PlotData> data;
+  std::vector<fs::path> extra;
+  ~DataFiles() {
+    if (options.keep_data) return;
+    for (const PlotData& pd : data) remove_data(pd);
+    std::error_code ec;
+    for (const fs::path& p : extra) fs::remove(p, ec);
+  }
+};
+
+}  // namespace
+
+std::vector<fs::path> plot_run(const fs::path& run_dir, const PlotOptions& options) {
   const fs::path csv = run_dir / "timeseries.csv";
   if (!fs::exists(csv)) {
     throw PlotError(fmt::format(
         "{} not found: figures need the time series (run without --no-timeseries)", csv.string()));
   }
   const LoadedScenario ls = load_scenario((run_dir / "scenario.yaml").string());
-  const Scenario& sc = ls.scenario;
+  const SeriesColumns series = read_csv(csv);
+  return plot_run(run_dir, ls.scenario, series, options);
+}
+
+std::vector<fs::path> plot_run(const fs::path& run_dir, const Scenario& sc,
+                               const SeriesColumns& series, const PlotOptions& options) {
+  // scenario.yaml keeps the name; a scenario without one reads back named after the file.
+  const std::string name = sc.name.empty() ? std::string("scenario") : sc.name;
   const std::string ctrl(to_string(sc.controller.type));
   const std::string col(controller_colour(ctrl));
-  const std::string title = esc(fmt::format("{} — {}", ls.name, ctrl));
-  const PlotData pd = prepare_data(csv, run_dir / "figures", "plot_data", std::nullopt);
+  const std::string title = esc(fmt::format("{} — {}", name, ctrl));
+  DataFiles files{options, {}, {}};
+  files.data.push_back(prepare_data(series, (run_dir / "timeseries.csv").string(),
+                                    run_dir / "figures", "plot_data", std::nullopt));
+  const PlotData& pd = files.data.back();
   const std::string data = csv_ref(pd.thin);
   const std::string full = data;
   const std::string zoom_data = csv_ref(pd.zoom);
@@ -204,12 +240,13 @@ std::vector<fs::path> plot_run(const fs::path& run_dir) {
   }
   add_layer_figures(figs, sc, pd, title, col);
   shade_faults(figs, sc);
-  return render(run_dir / "figures", "plot", common_preamble(), figs, &pd.columns);
+  return render(run_dir / "figures", "plot", common_preamble(), figs, &pd.columns, options);
 }
 
 std::vector<fs::path> plot_comparison(const fs::path& out_dir, const std::string& prefix,
                                       const std::string& title_text,
-                                      const std::vector<ComparedRun>& runs_in) {
+                                      const std::vector<ComparedRun>& runs_in,
+                                      const PlotOptions& options) {
   const std::string title = esc(title_text);
   std::vector<ComparedRun> runs = runs_in;
   std::vector<std::string> bar_labels;
@@ -227,10 +264,21 @@ std::vector<fs::path> plot_comparison(const fs::path& out_dir, const std::string
     for (std::size_t i = 0; i < runs.size(); ++i) s += (i ? ", \\\n  " : "") + fn(runs[i], i);
     return s;
   };
+  // Each run's series: from memory, or read from its folder.
+  std::vector<SeriesColumns> read(runs.size());
+  std::vector<const SeriesColumns*> series(runs.size());
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    series[i] = runs[i].series;
+    if (series[i] == nullptr) {
+      read[i] = read_csv(runs[i].run_dir / "timeseries.csv");
+      series[i] = &read[i];
+    }
+  }
   // One zoom window for all: 0.2 s from the middle of the shortest run.
   double t_min = std::numeric_limits<double>::infinity();
-  for (const ComparedRun& r : runs)
-    t_min = std::min(t_min, last_time(r.run_dir / "timeseries.csv"));
+  for (const SeriesColumns* s : series) {
+    if (s->rows() > 0) t_min = std::min(t_min, s->values.front().back());
+  }
   if (!std::isfinite(t_min)) t_min = 0.0;
   const double zoom0 = 0.5 * t_min, zoom1 = zoom0 + std::min(0.2, std::max(0.5 * t_min, 1e-3));
   std::vector<std::string> data, zoom_data;
@@ -238,10 +286,12 @@ std::vector<fs::path> plot_comparison(const fs::path& out_dir, const std::string
   // Column numbers when every run has the same header; otherwise gnuplot reads the names.
   std::vector<std::string> header;
   bool same_header = true;
+  DataFiles files{options, {}, {}};
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    const PlotData pd =
-        prepare_data(runs[i].run_dir / "timeseries.csv", out_dir / "figures",
-                     fmt::format("{}_data_{}", prefix, i), std::make_pair(zoom0, zoom1));
+    files.data.push_back(prepare_data(*series[i], (runs[i].run_dir / "timeseries.csv").string(),
+                                      out_dir / "figures", fmt::format("{}_data_{}", prefix, i),
+                                      std::make_pair(zoom0, zoom1)));
+    const PlotData& pd = files.data.back();
     if (i == 0) {
       zoom_from = pd.z0;
       zoom_to = pd.z1;
@@ -332,6 +382,7 @@ std::vector<fs::path> plot_comparison(const fs::path& out_dir, const std::string
     std::error_code ec;
     fs::create_directories(out_dir / "figures", ec);
     write_file_atomic(dat, table);
+    files.extra.push_back(dat);
     std::string b = fmt::format(
         "set multiplot layout 2,2 title '{}: metrics (no settling/RMSE bar: never settled or "
         "diverged)' "
@@ -364,7 +415,7 @@ std::vector<fs::path> plot_comparison(const fs::path& out_dir, const std::string
     figs.push_back({prefix + "_metrics", true, b});
   }
   return render(out_dir / "figures", prefix, common_preamble(), figs,
-                same_header ? &header : nullptr);
+                same_header ? &header : nullptr, options);
 }
 
 }  // namespace quadtwist

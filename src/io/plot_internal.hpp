@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "quadtwist/io/plot.hpp"
+#include "quadtwist/io/series.hpp"
 #include "quadtwist/sim/scenario.hpp"
 
 namespace quadtwist::plot_detail {
@@ -41,8 +42,10 @@ struct Figure {
 };
 
 /// The rows gnuplot reads: a copy of the run's CSV lines (header, every `stride`-th row and
-/// the last row) and, for the zoomed figures, every row with t in [z0, z1]. Whole lines are
+/// the last row) and, for the zoomed figures, every row with t in [z0, z1]. Whole rows are
 /// copied, so the layer columns at the end of a row (wind, rotors, measured state) come along.
+/// The lines are formatted from the series in memory (io/series.hpp), which are the lines of
+/// the run's timeseries.csv.
 struct PlotData {
   fs::path thin, zoom;
   std::int64_t rows = 0, thin_rows = 0;
@@ -50,7 +53,9 @@ struct PlotData {
   /// End of the short zoom [z0, z_short] (~0.1 s, at least 10 rows; z1 when the rows are
   /// too sparse): sensor hold and delay are a few samples wide.
   double z_short = 0.0;
-  std::vector<std::string> columns;  ///< the CSV's header
+  std::vector<std::string> columns;                 ///< the CSV's header
+  const SeriesColumns* series = nullptr;            ///< the rows (outlives this record)
+  std::vector<std::size_t> thin_index, zoom_index;  ///< the rows of `thin` and `zoom`
 };
 
 /// gnuplot terminal and output lines (sizes suit a paper column and a README).
@@ -58,9 +63,10 @@ std::string terminal(bool png, const Figure& f, const fs::path& out);
 /// Writes the script, runs gnuplot on it, moves the figures into `figures_dir`. Column names
 /// in the bodies become numbers of `columns` (the header of the CSV the figures read); with
 /// no header they stay names, which gnuplot looks up in each file's own header.
+/// Without `options.svg` only the PNG figures are drawn.
 std::vector<fs::path> render(const fs::path& figures_dir, const std::string& tag,
                              const std::string& preamble, const std::vector<Figure>& figures,
-                             const std::vector<std::string>* columns);
+                             const std::vector<std::string>* columns, const PlotOptions& options);
 std::string common_preamble();
 std::string csv_ref(const fs::path& p);
 /// User text inside a gnuplot single-quoted string: quotes doubled, control characters dropped.
@@ -71,16 +77,18 @@ std::string col(const std::string& name, const std::vector<std::string>* columns
 std::string numeric_columns(std::string body, const std::vector<std::string>* columns);
 bool has_columns(const std::vector<std::string>& header,
                  std::initializer_list<std::string_view> names);
-/// t of the last row of a CSV (reads only its tail); NaN when there is none.
-double last_time(const fs::path& csv);
-/// The decimated and zoomed copies of `csv` into figures_dir/STEM*.csv.
-PlotData prepare_data(const fs::path& csv, const fs::path& figures_dir, const std::string& stem,
+/// The decimated and zoomed copies of `series` into figures_dir/STEM.csv and STEM_zoom.csv.
+/// `what` names the series in messages (its timeseries.csv).
+PlotData prepare_data(const SeriesColumns& series, const std::string& what,
+                      const fs::path& figures_dir, const std::string& stem,
                       std::optional<std::pair<double, double>> zoom);
+/// Removes the data files of `pd` (PlotOptions::keep_data off).
+void remove_data(const PlotData& pd);
 /// A 1-2-5 tick step that puts at most about `ticks` labels on a span (narrow panels).
 double tick_step(double span, int ticks);
-/// The smallest and largest finite value of the named columns of a CSV written by
-/// prepare_data, over the rows with t in [t0, t1]; NaN, NaN when there is none.
-std::pair<double, double> column_range(const fs::path& csv, const std::vector<std::string>& header,
+/// The smallest and largest finite value of the named columns over the rows of pd.thin (or
+/// pd.zoom) with t in [t0, t1]; NaN, NaN when there is none.
+std::pair<double, double> column_range(const PlotData& pd, bool zoom,
                                        std::initializer_list<std::string_view> names,
                                        double t0 = -std::numeric_limits<double>::infinity(),
                                        double t1 = std::numeric_limits<double>::infinity());

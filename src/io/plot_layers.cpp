@@ -82,7 +82,7 @@ void add_layer_figures(std::vector<Figure>& figs, const Scenario& sc, const Plot
     for (int i = 0; i < 4; ++i) {
       const int u = i + 1;
       const std::string alloc = fmt::format("u{}_alloc", u), act = fmt::format("u{}_act", u);
-      const auto [lo, hi] = column_range(pd.thin, h, {alloc, act});
+      const auto [lo, hi] = column_range(pd, false, {alloc, act});
       if (std::isfinite(lo)) {
         const double pad = hi - lo > 1e-9 ? 0.08 * (hi - lo) : 1e-3 + 0.05 * std::abs(hi);
         b += fmt::format("set yrange [{}:{}]\n", lo - pad, hi + pad) +
@@ -128,7 +128,7 @@ void add_layer_figures(std::vector<Figure>& figs, const Scenario& sc, const Plot
         const int i = 3 * c + r;
         const double y1 = top - r * (row + gap);
         b += cell(c, y1 - row, y1) + whole_tics +
-             ytics_over(column_range(pd.thin, h, {name[i], std::string("y_") + name[i]}), 4);
+             ytics_over(column_range(pd, false, {name[i], std::string("y_") + name[i]}), 4);
         b += fmt::format("set ylabel '{}'\n", label[i]);
         b += r == 0 ? fmt::format("set title '{}, whole run'\n", c == 0 ? "position" : "attitude")
                     : "unset title\n";
@@ -144,10 +144,10 @@ void add_layer_figures(std::vector<Figure>& figs, const Scenario& sc, const Plot
                      pd.z0, pd.z_short, tick_step(pd.z_short - pd.z0, 5));
     for (int c = 0; c < 2; ++c) {
       const int i = 3 * c;
-      b += cell(c, z_bottom, z_top) +
-           ytics_over(
-               column_range(pd.zoom, h, {name[i], std::string("y_") + name[i]}, pd.z0, pd.z_short),
-               5);
+      b +=
+          cell(c, z_bottom, z_top) +
+          ytics_over(
+              column_range(pd, true, {name[i], std::string("y_") + name[i]}, pd.z0, pd.z_short), 5);
       b += fmt::format("set ylabel '{}'\nset title '{}, zoom {:.3f}–{:.3f} s'\n", label[i],
                        c == 0 ? "x" : "{/Symbol f}", pd.z0, pd.z_short);
       b += fmt::format(

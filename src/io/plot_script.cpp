@@ -1,5 +1,6 @@
 // quadtwist — the gnuplot scripts of the figures (plot_internal.hpp): terminals, the runner,
-// quoting, column lookup and the decimated data the figures read.
+// quoting, column lookup and the decimated data the figures read (formatted from the series
+// in memory, docs/figures.md#from-memory).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -39,7 +40,7 @@ std::string terminal(bool png, const Figure& f, const fs::path& out) {
 /// no header they stay names, which gnuplot looks up in each file's own header.
 std::vector<fs::path> render(const fs::path& figures_dir, const std::string& tag,
                              const std::string& preamble, const std::vector<Figure>& figures,
-                             const std::vector<std::string>* columns) {
+                             const std::vector<std::string>* columns, const PlotOptions& options) {
   const auto gnuplot = find_gnuplot();
   if (!gnuplot) throw PlotError(fmt::format("gnuplot not found: {}", kInstallHint));
   std::error_code ec;
@@ -53,6 +54,7 @@ std::vector<fs::path> render(const fs::path& figures_dir, const std::string& tag
   std::vector<std::pair<fs::path, fs::path>> moves;
   for (const Figure& f : figures) {
     for (const bool png : {true, false}) {
+      if (!png && !options.svg) continue;
       const std::string file = f.name + (png ? ".png" : ".svg");
       script += terminal(png, f, tmp / file);
       script += numeric_columns(f.body, columns);
@@ -181,46 +183,18 @@ bool has_columns(const std::vector<std::string>& header,
   return true;
 }
 
-/// t of the last row of a CSV (reads only its tail); NaN when there is none.
-double last_time(const fs::path& csv) {
-  std::ifstream in(csv, std::ios::binary | std::ios::ate);
-  if (!in) return std::numeric_limits<double>::quiet_NaN();
-  const std::streamoff size = in.tellg();
-  const std::streamoff from = std::max<std::streamoff>(0, size - 8192);
-  in.seekg(from);
-  std::string tail(static_cast<std::size_t>(size - from), '\0');
-  in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
-  while (!tail.empty() && (tail.back() == '\n' || tail.back() == '\r')) tail.pop_back();
-  const std::size_t nl = tail.rfind('\n');
-  const std::string last = nl == std::string::npos ? tail : tail.substr(nl + 1);
-  if (last.empty() || !(std::isdigit(static_cast<unsigned char>(last[0])) || last[0] == '-')) {
-    return std::numeric_limits<double>::quiet_NaN();
-  }
-  return std::atof(last.c_str());
-}
-
-PlotData prepare_data(const fs::path& csv, const fs::path& figures_dir, const std::string& stem,
+PlotData prepare_data(const SeriesColumns& series, const std::string& what,
+                      const fs::path& figures_dir, const std::string& stem,
                       std::optional<std::pair<double, double>> zoom) {
-  std::ifstream in(csv, std::ios::binary);
-  if (!in) throw PlotError(fmt::format("cannot read {}", csv.string()));
-  std::vector<std::string> lines;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (!line.empty()) lines.push_back(line);
-  }
   PlotData d;
-  d.rows = static_cast<std::int64_t>(lines.size()) - 1;
-  if (d.rows < 2)
-    throw PlotError(fmt::format("{} has fewer than 2 rows: nothing to plot", csv.string()));
-  d.t_first = std::atof(lines[1].c_str());
-  d.t_last = std::atof(lines.back().c_str());
-  {
-    std::string h = lines[0];
-    if (!h.empty() && h.back() == '\r') h.pop_back();
-    std::stringstream ss(h);
-    std::string name;
-    while (std::getline(ss, name, ',')) d.columns.push_back(name);
-  }
+  d.series = &series;
+  d.columns = series.names;
+  d.rows = static_cast<std::int64_t>(series.rows());
+  if (d.rows < 2) throw PlotError(fmt::format("{} has fewer than 2 rows: nothing to plot", what));
+  const std::vector<double>& time = series.values.front();  // t is the first column
+  auto t_of = [&](std::int64_t k) { return time[static_cast<std::size_t>(k)]; };
+  d.t_first = t_of(0);
+  d.t_last = t_of(d.rows - 1);
   if (zoom) {
     d.z0 = zoom->first;
     d.z1 = zoom->second;
@@ -233,39 +207,51 @@ PlotData prepare_data(const fs::path& csv, const fs::path& figures_dir, const st
   // rows from the middle instead.
   std::int64_t in_window = 0;
   for (std::int64_t k = 0; k < d.rows; ++k) {
-    const double t = std::atof(lines[static_cast<std::size_t>(k + 1)].c_str());
+    const double t = t_of(k);
     if (t >= d.z0 && t <= d.z1) ++in_window;
   }
   if (in_window < 3) {
     const std::int64_t i0 = d.rows / 2, i1 = std::min(d.rows - 1, i0 + 200);
-    d.z0 = std::atof(lines[static_cast<std::size_t>(i0 + 1)].c_str());
-    d.z1 = std::atof(lines[static_cast<std::size_t>(i1 + 1)].c_str());
+    d.z0 = t_of(i0);
+    d.z1 = t_of(i1);
     if (i0 == i1) {
-      d.z0 = std::atof(lines[1].c_str());
+      d.z0 = t_of(0);
       d.z1 = d.t_last;
     }
   }
-  std::string thin = lines[0] + "\n", zoomed = lines[0] + "\n";
   std::int64_t in_short = 0;
   const double short_end = std::min(d.z1, d.z0 + 0.1);
   for (std::int64_t k = 0; k < d.rows; ++k) {
-    const std::string& l = lines[static_cast<std::size_t>(k + 1)];
     if (k % stride == 0 || k == d.rows - 1) {
-      thin += l + "\n";
+      d.thin_index.push_back(static_cast<std::size_t>(k));
       ++d.thin_rows;
     }
-    const double t = std::atof(l.c_str());
-    if (t >= d.z0 && t <= d.z1) zoomed += l + "\n";
+    const double t = t_of(k);
+    if (t >= d.z0 && t <= d.z1) d.zoom_index.push_back(static_cast<std::size_t>(k));
     if (t >= d.z0 && t <= short_end) ++in_short;
   }
   d.z_short = in_short >= 10 ? short_end : d.z1;
+  auto text = [&](const std::vector<std::size_t>& rows) {
+    std::string out = series.header_line() + "\n";
+    for (std::size_t k : rows) {
+      out += series.row_line(k);
+      out += '\n';
+    }
+    return out;
+  };
   std::error_code ec;
   fs::create_directories(figures_dir, ec);
   d.thin = figures_dir / (stem + ".csv");
   d.zoom = figures_dir / (stem + "_zoom.csv");
-  write_file_atomic(d.thin, thin);
-  write_file_atomic(d.zoom, zoomed);
+  write_file_atomic(d.thin, text(d.thin_index));
+  write_file_atomic(d.zoom, text(d.zoom_index));
   return d;
+}
+
+void remove_data(const PlotData& pd) {
+  std::error_code ec;
+  fs::remove(pd.thin, ec);
+  fs::remove(pd.zoom, ec);
 }
 
 /// A 1-2-5 tick step that puts at most about `ticks` labels on a span (narrow panels).
@@ -277,32 +263,24 @@ double tick_step(double span, int ticks) {
   return (r <= 1.0 + tol ? 1.0 : r <= 2.0 + tol ? 2.0 : r <= 5.0 + tol ? 5.0 : 10.0) * mag;
 }
 
-/// The smallest and largest finite value of the named columns of a CSV written by
-/// prepare_data, over the rows with t in [t0, t1]; NaN, NaN when there is none.
-std::pair<double, double> column_range(const fs::path& csv, const std::vector<std::string>& header,
+/// The smallest and largest finite value of the named columns over the rows of pd.thin (or
+/// pd.zoom) with t in [t0, t1]; NaN, NaN when there is none.
+std::pair<double, double> column_range(const PlotData& pd, bool zoom,
                                        std::initializer_list<std::string_view> names, double t0,
                                        double t1) {
-  std::vector<std::size_t> idx;
+  const SeriesColumns& s = *pd.series;
+  std::vector<const std::vector<double>*> cols;
   for (std::string_view n : names) {
-    const auto it = std::find(header.begin(), header.end(), n);
-    if (it != header.end()) idx.push_back(static_cast<std::size_t>(it - header.begin()));
+    const auto it = std::find(pd.columns.begin(), pd.columns.end(), n);
+    if (it != pd.columns.end())
+      cols.push_back(&s.values[static_cast<std::size_t>(it - pd.columns.begin())]);
   }
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  std::ifstream in(csv, std::ios::binary);
-  std::string line;
-  std::getline(in, line);  // header
-  std::vector<std::string_view> cells;
-  while (std::getline(in, line)) {
-    cells.clear();
-    std::size_t from = 0;
-    for (std::size_t at; (at = line.find(',', from)) != std::string::npos; from = at + 1)
-      cells.emplace_back(line.data() + from, at - from);
-    cells.emplace_back(line.data() + from, line.size() - from);
-    const double t = std::atof(line.c_str());
+  for (std::size_t k : zoom ? pd.zoom_index : pd.thin_index) {
+    const double t = s.values.front()[k];
     if (!(t >= t0 && t <= t1)) continue;
-    for (std::size_t k : idx) {
-      if (k >= cells.size() || cells[k].empty()) continue;
-      const double v = std::strtod(std::string(cells[k]).c_str(), nullptr);
+    for (const std::vector<double>* c : cols) {
+      const double v = (*c)[k];  // an empty cell is NaN
       if (!std::isfinite(v)) continue;
       lo = std::min(lo, v);
       hi = std::max(hi, v);

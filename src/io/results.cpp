@@ -4,6 +4,7 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstring>
@@ -13,6 +14,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "csv_row.hpp"
 #include "quadtwist/io/scenario_io.hpp"
 
 namespace quadtwist {
@@ -89,16 +91,25 @@ void row_values(double t, const Vec12& x, const ControlOutput& c, const LayerRow
   }
 }
 
+std::vector<bool> blank_columns(const LayerRow& layers, bool has_surface, bool has_gains) {
+  std::vector<bool> blank(timeseries_columns(layers).size(), false);
+  // t, x (12), desired (6), u1, torques (3), then s (6), lambda1 (6), lambda2 (6).
+  constexpr std::size_t kS = 23, kLambda = 29;
+  for (std::size_t i = 0; i < 6; ++i) blank[kS + i] = !has_surface;
+  for (std::size_t i = 0; i < 12; ++i) blank[kLambda + i] = !has_gains;
+  return blank;
+}
+
 ColumnRecorder::ColumnRecorder(const LayerRow& layers, bool has_surface, bool has_gains)
-    : layers_(layers),
-      has_surface_(has_surface),
-      has_gains_(has_gains),
-      names_(timeseries_columns(layers)),
-      columns_(names_.size()),
-      row_(names_.size()) {}
+    : layers_(layers), has_surface_(has_surface), has_gains_(has_gains) {
+  series_.names = timeseries_columns(layers);
+  series_.values.resize(series_.names.size());
+  series_.blank = blank_columns(layers, has_surface, has_gains);
+  row_.resize(series_.names.size());
+}
 
 void ColumnRecorder::reserve(std::size_t rows) {
-  for (auto& c : columns_) c.reserve(rows);
+  for (auto& c : series_.values) c.reserve(rows);
 }
 
 void ColumnRecorder::on_row(std::int64_t k, double t, const Vec12& x, const ControlOutput& c) {
@@ -112,15 +123,18 @@ void ColumnRecorder::on_sample(std::int64_t /*k*/, double t, const Vec12& x, con
   l.rotors_on = layers_.rotors_on;
   l.sensors_on = layers_.sensors_on;
   row_values(t, x, c, l, has_surface_, has_gains_, row_.data());
-  for (std::size_t i = 0; i < row_.size(); ++i) columns_[i].push_back(row_[i]);
+  for (std::size_t i = 0; i < row_.size(); ++i) series_.values[i].push_back(row_[i]);
 }
 
-CsvSink::CsvSink(const fs::path& path, bool has_surface, bool has_gains, const LayerRow& layers)
+CsvSink::CsvSink(const fs::path& path, bool has_surface, bool has_gains, const LayerRow& layers,
+                 std::int64_t every)
     : path_(path),
       tmp_(partial_name(path)),
       has_surface_(has_surface),
       has_gains_(has_gains),
-      layers_(layers) {
+      layers_(layers),
+      every_(std::max<std::int64_t>(1, every)),
+      blank_(blank_columns(layers, has_surface, has_gains)) {
   file_ = std::fopen(tmp_.c_str(), "wb");
   if (file_ == nullptr) {
     throw std::runtime_error(
@@ -128,6 +142,7 @@ CsvSink::CsvSink(const fs::path& path, bool has_surface, bool has_gains, const L
   }
   buf_.reserve(1 << 21);
   const auto cols = timeseries_columns(layers);
+  values_.resize(cols.size());
   for (std::size_t i = 0; i < cols.size(); ++i) {
     if (i) buf_.push_back(',');
     fmt::format_to(std::back_inserter(buf_), "{}", cols[i]);
@@ -149,51 +164,14 @@ void CsvSink::on_row(std::int64_t k, double t, const Vec12& x, const ControlOutp
 
 void CsvSink::on_sample(std::int64_t /*k*/, double t, const Vec12& x, const ControlOutput& c,
                         const LayerRow& layers) {
-  // Each number is formatted into a small array through a plain pointer (fmt's fast path,
-  // no per-character buffer checks) and appended at once: the same formatter and spec, so
-  // the same text as formatting into the buffer directly.
-  auto num = [&](double v) {
-    char tmp[48];  // ',' and the longest shortest-round-trip double (24 characters)
-    tmp[0] = ',';
-    char* end = fmt::format_to(tmp + 1, FMT_COMPILE("{}"), v);  // shortest round-trip form
-    buf_.append(tmp, end);
-  };
-  auto group = [&](const Vec6& v, bool present) {
-    for (int i = 0; i < 6; ++i) {
-      if (present) {
-        num(v[i]);
-      } else {
-        buf_.push_back(',');
-      }
-    }
-  };
-  {
-    char tmp[48];
-    char* end = fmt::format_to(tmp, FMT_COMPILE("{}"), t);
-    buf_.append(tmp, end);
-  }
-  for (int i = 0; i < 12; ++i) num(x[i]);
-  for (int i = 0; i < 6; ++i) num(c.desired[i]);
-  num(c.input.u1);
-  for (int i = 0; i < 3; ++i) num(c.input.torque[i]);
-  group(c.s, has_surface_);
-  group(c.lambda1, has_gains_);
-  group(c.lambda2, has_gains_);
-  num(c.phi_raw);
-  num(c.theta_raw);
-  for (int i = 0; i < 3; ++i) num(c.input.force[i]);
+  if (row_++ % every_ != 0) return;  // a row left out is not formatted
   // The layer groups this file was opened with (docs/metrics.md#outputs-of-a-run).
-  if (layers_.wind_on) {
-    for (int i = 0; i < 3; ++i) num(layers.wind[i]);
-  }
-  if (layers_.rotors_on) {
-    for (int i = 0; i < 4; ++i) num(layers.rotor_thrust[i]);
-    for (int i = 0; i < 4; ++i) num(layers.u_alloc[i]);
-    for (int i = 0; i < 4; ++i) num(layers.u_act[i]);
-  }
-  if (layers_.sensors_on) {
-    for (int i = 0; i < 12; ++i) num(layers.measured[i]);
-  }
+  LayerRow l = layers;
+  l.wind_on = layers_.wind_on;
+  l.rotors_on = layers_.rotors_on;
+  l.sensors_on = layers_.sensors_on;
+  row_values(t, x, c, l, has_surface_, has_gains_, values_.data());
+  detail::append_csv_values(buf_, values_.data(), blank_, values_.size());
   buf_.push_back('\n');
   if (buf_.size() > (1u << 20)) flush();
 }

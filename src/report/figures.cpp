@@ -25,9 +25,9 @@ void warn(std::ostream* log, const std::string& line) {
 
 }  // namespace
 
-bool run_figures(const fs::path& dir, std::ostream* log) {
+bool run_figures(const fs::path& dir, std::ostream* log, const PlotOptions& options) {
   try {
-    plot_run(dir);
+    plot_run(dir, options);
     return true;
   } catch (const PlotError& e) {
     warn(log, "warning: no figures for " + dir.string() + ": " + e.what() + "\n");
@@ -35,11 +35,27 @@ bool run_figures(const fs::path& dir, std::ostream* log) {
   }
 }
 
+bool run_figures(const fs::path& dir, const Scenario& sc, const SeriesColumns& series,
+                 std::ostream* log, const PlotOptions& options) {
+  try {
+    plot_run(dir, sc, series, options);
+    return true;
+  } catch (const PlotError& e) {
+    warn(log, "warning: no figures for " + dir.string() + ": " + e.what() + "\n");
+    return false;
+  }
+}
+
+bool run_figures(const study::RunRecord& r, std::ostream* log, const PlotOptions& options) {
+  if (!r.series) return run_figures(r.dir, log, options);
+  return run_figures(r.dir, r.loaded.scenario, *r.series, log, options);
+}
+
 bool run_figures_parallel(const std::vector<const study::RunRecord*>& runs, int jobs,
-                          std::ostream* log) {
+                          std::ostream* log, const PlotOptions& options) {
   std::atomic<bool> all{true};
   study::parallel_for(runs.size(), jobs, [&](std::size_t i) {
-    if (!run_figures(runs[i]->dir, log)) all = false;
+    if (!run_figures(*runs[i], log, options)) all = false;
   });
   return all;
 }
@@ -47,7 +63,7 @@ bool run_figures_parallel(const std::vector<const study::RunRecord*>& runs, int 
 std::vector<std::string> comparison_figures(const fs::path& dir, const std::string& prefix,
                                             const std::string& title,
                                             const std::vector<study::RunRecord>& runs,
-                                            std::ostream* log) {
+                                            std::ostream* log, const PlotOptions& options) {
   std::vector<ComparedRun> cr;
   for (const study::RunRecord& r : runs) {
     const RunMetrics& m = r.result.metrics;
@@ -57,10 +73,10 @@ std::vector<std::string> comparison_figures(const fs::path& dir, const std::stri
                   r.colour_key.empty() ? std::string(to_string(r.loaded.scenario.controller.type))
                                        : r.colour_key,
                   r.dir, m.settling_time.value_or(nan), std::isfinite(rn) ? rn : nan,
-                  m.chattering[0], m.chattering[1]});
+                  m.chattering[0], m.chattering[1], r.series.get()});
   }
   try {
-    plot_comparison(dir, prefix, title, cr);
+    plot_comparison(dir, prefix, title, cr, options);
   } catch (const PlotError& e) {
     warn(log, std::string("warning: no comparison figures: ") + e.what() + "\n");
     return {};

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <mutex>
 
 #include "quadtwist/io/run_output.hpp"
@@ -12,11 +13,23 @@
 namespace quadtwist::study {
 
 void run_all(std::vector<RunRecord>& runs, bool timeseries, int jobs, const RunDone& done) {
+  RunOptions o;
+  o.timeseries = timeseries;
+  run_all(runs, o, jobs, done);
+}
+
+void run_all(std::vector<RunRecord>& runs, const RunOptions& options, int jobs,
+             const RunDone& done) {
   std::atomic<std::size_t> finished{0};
   std::mutex m;
   parallel_for(runs.size(), jobs, [&](std::size_t i) {
     RunRecord& r = runs[i];
-    r.result = run_and_write(r.loaded, r.dir, timeseries, &r.windows);
+    std::shared_ptr<SeriesColumns> kept;
+    if (options.keep_series) kept = std::make_shared<SeriesColumns>();
+    r.result =
+        run_and_write(r.loaded, r.dir,
+                      RunOutputOptions{options.timeseries, options.every, kept.get()}, &r.windows);
+    r.series = std::move(kept);
     const std::size_t n = ++finished;
     if (done) {
       std::lock_guard lock(m);

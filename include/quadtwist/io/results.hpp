@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "quadtwist/io/series.hpp"
 #include "quadtwist/sim/simulator.hpp"
 
 namespace quadtwist {
@@ -26,35 +27,47 @@ namespace quadtwist {
 void row_values(double t, const Vec12& x, const ControlOutput& c, const LayerRow& layers,
                 bool has_surface, bool has_gains, double* out) noexcept;
 
-/// Keeps every logged row in memory, column by column (no CSV round trip): for the
-/// Python module and the tests. Memory grows with the rows logged.
+/// Keeps every logged row in memory, column by column (no CSV round trip): exactly the
+/// values CsvSink writes, in its columns, with the s and λ columns blank (NaN) when the
+/// controller has none. Memory grows with the rows logged: rows × columns × 8 B
+/// (io/series.hpp).
 class ColumnRecorder final : public RowSink {
  public:
   ColumnRecorder(const LayerRow& layers, bool has_surface, bool has_gains);
   void on_row(std::int64_t k, double t, const Vec12& x, const ControlOutput& c) override;
   void on_sample(std::int64_t k, double t, const Vec12& x, const ControlOutput& c,
                  const LayerRow& layers) override;
-  [[nodiscard]] const std::vector<std::string>& names() const noexcept { return names_; }
+  [[nodiscard]] const std::vector<std::string>& names() const noexcept { return series_.names; }
   [[nodiscard]] const std::vector<std::vector<double>>& columns() const noexcept {
-    return columns_;
+    return series_.values;
   }
+  [[nodiscard]] const SeriesColumns& series() const noexcept { return series_; }
+  /// Moves the columns out (the recorder is empty afterwards).
+  [[nodiscard]] SeriesColumns take() noexcept { return std::move(series_); }
   void reserve(std::size_t rows);
 
  private:
   LayerRow layers_;
   bool has_surface_, has_gains_;
-  std::vector<std::string> names_;
-  std::vector<std::vector<double>> columns_;
+  SeriesColumns series_;
   std::vector<double> row_;
 };
 
+/// Which columns of `timeseries_columns(layers)` are empty cells: the s columns without a
+/// surface, the λ columns without gains.
+[[nodiscard]] std::vector<bool> blank_columns(const LayerRow& layers, bool has_surface,
+                                              bool has_gains);
+
 /// Streams rows to `DIR/timeseries.csv` through a `.partial` file and a fixed-size buffer.
-/// Doubles are printed in the shortest form that round-trips exactly; NaN (a quantity the
-/// controller does not have) is an empty cell.
+/// Doubles are printed in the shortest form that round-trips exactly; the s and λ columns of a
+/// controller without them are empty cells. With `every` > 1 only the header and the logged
+/// rows k = 0, every, 2·every, … (k counts the rows this sink is given, from 0) are written —
+/// the same bytes as the full file with every other line dropped; the rows left out are not
+/// formatted.
 class CsvSink final : public RowSink {
  public:
   CsvSink(const std::filesystem::path& path, bool has_surface, bool has_gains,
-          const LayerRow& layers = {});
+          const LayerRow& layers = {}, std::int64_t every = 1);
   ~CsvSink() override;
   CsvSink(const CsvSink&) = delete;
   CsvSink& operator=(const CsvSink&) = delete;
@@ -71,6 +84,9 @@ class CsvSink final : public RowSink {
   fmt::memory_buffer buf_;
   bool has_surface_, has_gains_;
   LayerRow layers_;
+  std::int64_t every_ = 1, row_ = 0;
+  std::vector<double> values_;
+  std::vector<bool> blank_;
 };
 
 /// A fresh temporary name beside `path` (`path.partial-<pid>-<n>`).

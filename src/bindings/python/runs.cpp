@@ -143,7 +143,10 @@ std::string write_comparison_report(const py::object& self, const fs::path& dir,
     if (ec || !fs::is_directory(dir)) {
       throw InputError("write_report " + dir.string(), "", "cannot create the directory");
     }
-    study::run_all(runs, data->timeseries, data->jobs);
+    study::RunOptions options;
+    options.timeseries = data->timeseries;
+    options.keep_series = plots && data->timeseries;  // figures from memory
+    study::run_all(runs, options, data->jobs);
     const std::string title = data->base.name + ": controller comparison";
     report::write_comparison(dir, title, runs);
     if (plots && data->timeseries) {
