@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "quadtwist/html/report.hpp"
+#include "quadtwist/io/plot.hpp"
 #include "quadtwist/io/scenario_io.hpp"
 #include "quadtwist/metrics/windows.hpp"
 #include "quadtwist/report/comparison.hpp"
@@ -36,7 +37,8 @@ void run_with_progress(std::vector<RunRecord>& runs, const study::RunOptions& op
 /// figure stems written (without extension), empty when none.
 std::vector<std::string> plot_comparison_safe(const std::filesystem::path& dir,
                                               const std::string& prefix, const std::string& title,
-                                              const std::vector<RunRecord>& runs);
+                                              const std::vector<RunRecord>& runs,
+                                              const PlotOptions& options = {});
 
 /// Draws a run's figures; a missing gnuplot is one warning line. True when drawn.
 bool plot_run_safe(const std::filesystem::path& dir);
@@ -54,8 +56,11 @@ html::ReportResult write_html_safe(const std::filesystem::path& dir, bool no_htm
 void print_html_line(const html::ReportResult& page);
 
 /// Draws several runs' figures in parallel (each gnuplot is its own process). True when all drawn.
-bool plot_runs_parallel(const std::vector<RunRecord>& runs, int jobs);
-bool plot_runs_parallel(const std::vector<const RunRecord*>& runs, int jobs);
+/// Runs that kept their series (study::RunOptions::keep_series) are drawn from memory.
+bool plot_runs_parallel(const std::vector<RunRecord>& runs, int jobs,
+                        const PlotOptions& options = {});
+bool plot_runs_parallel(const std::vector<const RunRecord*>& runs, int jobs,
+                        const PlotOptions& options = {});
 
 struct CompareArgs {
   std::string scenario;

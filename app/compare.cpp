@@ -86,18 +86,20 @@ std::uintmax_t drop_figure_extras(const std::vector<fs::path>& dirs) {
 
 std::vector<std::string> plot_comparison_safe(const fs::path& dir, const std::string& prefix,
                                               const std::string& title,
-                                              const std::vector<RunRecord>& runs) {
-  return report::comparison_figures(dir, prefix, title, runs, &std::cerr);
+                                              const std::vector<RunRecord>& runs,
+                                              const PlotOptions& options) {
+  return report::comparison_figures(dir, prefix, title, runs, &std::cerr, options);
 }
 
-bool plot_runs_parallel(const std::vector<const RunRecord*>& runs, int jobs) {
-  return report::run_figures_parallel(runs, jobs, &std::cerr);
+bool plot_runs_parallel(const std::vector<const RunRecord*>& runs, int jobs,
+                        const PlotOptions& options) {
+  return report::run_figures_parallel(runs, jobs, &std::cerr, options);
 }
 
-bool plot_runs_parallel(const std::vector<RunRecord>& runs, int jobs) {
+bool plot_runs_parallel(const std::vector<RunRecord>& runs, int jobs, const PlotOptions& options) {
   std::vector<const RunRecord*> p;
   for (const RunRecord& r : runs) p.push_back(&r);
-  return plot_runs_parallel(p, jobs);
+  return plot_runs_parallel(p, jobs, options);
 }
 
 html::ReportResult write_html_safe(const fs::path& dir, bool no_html) {
