@@ -22,7 +22,13 @@ std::string read_text_file(const fs::path& p) {
 }
 
 void run_with_progress(std::vector<RunRecord>& runs, bool timeseries, int jobs) {
-  study::run_all(runs, timeseries, jobs, [&](const RunRecord& r, std::size_t n) {
+  study::RunOptions o;
+  o.timeseries = timeseries;
+  run_with_progress(runs, o, jobs);
+}
+
+void run_with_progress(std::vector<RunRecord>& runs, const study::RunOptions& options, int jobs) {
+  study::run_all(runs, options, jobs, [&](const RunRecord& r, std::size_t n) {
     std::cerr << fmt::format("  [{}/{}] {:<28} {}\n", n, runs.size(), r.label,
                              r.result.status == RunStatus::kOk
                                  ? std::string("ok")
@@ -80,18 +86,20 @@ std::uintmax_t drop_figure_extras(const std::vector<fs::path>& dirs) {
 
 std::vector<std::string> plot_comparison_safe(const fs::path& dir, const std::string& prefix,
                                               const std::string& title,
-                                              const std::vector<RunRecord>& runs) {
-  return report::comparison_figures(dir, prefix, title, runs, &std::cerr);
+                                              const std::vector<RunRecord>& runs,
+                                              const PlotOptions& options) {
+  return report::comparison_figures(dir, prefix, title, runs, &std::cerr, options);
 }
 
-bool plot_runs_parallel(const std::vector<const RunRecord*>& runs, int jobs) {
-  return report::run_figures_parallel(runs, jobs, &std::cerr);
+bool plot_runs_parallel(const std::vector<const RunRecord*>& runs, int jobs,
+                        const PlotOptions& options) {
+  return report::run_figures_parallel(runs, jobs, &std::cerr, options);
 }
 
-bool plot_runs_parallel(const std::vector<RunRecord>& runs, int jobs) {
+bool plot_runs_parallel(const std::vector<RunRecord>& runs, int jobs, const PlotOptions& options) {
   std::vector<const RunRecord*> p;
   for (const RunRecord& r : runs) p.push_back(&r);
-  return plot_runs_parallel(p, jobs);
+  return plot_runs_parallel(p, jobs, options);
 }
 
 html::ReportResult write_html_safe(const fs::path& dir, bool no_html) {
@@ -112,6 +120,10 @@ void print_html_line(const html::ReportResult& page) {
 
 bool plot_run_safe(const fs::path& dir) { return report::run_figures(dir, &std::cerr); }
 
+bool plot_run_safe(const fs::path& dir, const Scenario& sc, const SeriesColumns& series) {
+  return report::run_figures(dir, sc, series, &std::cerr);
+}
+
 int cmd_compare(const CompareArgs& a) {
   const LoadedScenario base = load_scenario(a.scenario, a.sets);
   const fs::path out =
@@ -123,13 +135,18 @@ int cmd_compare(const CompareArgs& a) {
     throw InputError("--out " + out.string(), "", "cannot create the directory");
   }
   std::cerr << fmt::format("compare: {} controllers on {}\n", runs.size(), base.name);
-  run_with_progress(runs, !a.no_timeseries, a.jobs);
+  const bool figures = !a.no_plots && !a.no_timeseries;
+  study::RunOptions options;
+  options.timeseries = !a.no_timeseries;
+  options.keep_series = figures;  // the figures are drawn from memory
+  run_with_progress(runs, options, a.jobs);
   const std::string title = fmt::format("{}: controller comparison", base.name);
   write_comparison(out, title, runs);
-  if (!a.no_plots && !a.no_timeseries) {
+  if (figures) {
     std::cerr << "compare: drawing figures\n";
     plot_runs_parallel(runs, a.jobs);
     plot_comparison_safe(out, "compare", title, runs);
+    for (RunRecord& r : runs) r.series.reset();
   }
   fmt::print("{}", read_text_file(out / "comparison.md"));
   fmt::print(
