@@ -91,10 +91,6 @@ struct ReproduceArgs {
   std::int64_t survival_flights = 40;
 };
 
-/// Keeps the header and every `every`-th data row of each `dir/timeseries.csv` (atomic
-/// rewrite); `every` ≤ 1 leaves them as they are. Returns the bytes saved.
-std::uintmax_t thin_timeseries(const std::vector<std::filesystem::path>& dirs, int every);
-
 /// Removes the SVG figures and the figures' data files (`*_data*.csv`, `plot_data*.csv`,
 /// `*.dat`)
 /// under each `dir/figures`. Returns the bytes saved.

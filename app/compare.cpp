@@ -36,31 +36,6 @@ void run_with_progress(std::vector<RunRecord>& runs, const study::RunOptions& op
   });
 }
 
-std::uintmax_t thin_timeseries(const std::vector<fs::path>& dirs, int every) {
-  if (every <= 1) return 0;
-  std::uintmax_t saved = 0;
-  for (const fs::path& d : dirs) {
-    const fs::path csv = d / "timeseries.csv";
-    std::error_code ec;
-    const std::uintmax_t before = fs::file_size(csv, ec);
-    if (ec) continue;  // a run without a series
-    std::ifstream in(csv, std::ios::binary);
-    std::string out, line;
-    out.reserve(before / static_cast<std::uintmax_t>(every) + 4096);
-    long long row = -1;  // the header is row -1
-    while (std::getline(in, line)) {
-      if (row < 0 || row % every == 0) {
-        out += line;
-        out += '\n';
-      }
-      ++row;
-    }
-    write_file_atomic(csv, out);
-    saved += before - out.size();
-  }
-  return saved;
-}
-
 std::uintmax_t drop_figure_extras(const std::vector<fs::path>& dirs) {
   std::uintmax_t saved = 0;
   for (const fs::path& d : dirs) {

@@ -316,8 +316,8 @@ int main(int argc, char** argv) {
   reproduce->add_flag("--no-html", rep.no_html, no_html_doc);
   reproduce
       ->add_option("--timeseries-every", rep.timeseries_every,
-                   "keep every N-th row of each run's timeseries.csv once its figures are "
-                   "drawn (metrics, report and figures always use every sample)")
+                   "write every N-th row of each run's timeseries.csv (metrics, report and "
+                   "figures always use every sample)")
       ->check(CLI::PositiveNumber)
       ->default_val(100);
   reproduce

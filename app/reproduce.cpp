@@ -38,11 +38,14 @@ int cmd_reproduce(const ReproduceArgs& a) {
   const fs::path& out = o.out;
   const study::LogFn log = [](const std::string& line) { std::cerr << line << '\n'; };
   // Sections 1–6: the nine runs, their figures and comparison.md, claim 6's campaigns.
-  const study::PaperStudy paper = study::reproduce_paper(o, log);
+  // The runs' CSVs are thinned as they are written (every n-th row unless --full); the figures
+  // are drawn from the series kept in memory, PNG only unless --full.
+  study::PaperStudy paper = study::reproduce_paper(o, log);
   report::PaperFigures figures;
   if (o.plots) {
     std::cerr << "reproduce: drawing figures\n";
-    figures = report::draw_paper_figures(paper, o.jobs, &std::cerr);
+    figures = report::draw_paper_figures(paper, o.jobs, &std::cerr, PlotOptions{o.full, o.full});
+    for (RunRecord& r : paper.runs) r.series.reset();  // drawn: free the full-rate rows
   }
   write_comparison(out, "quadtwist reproduce: every run", paper.runs);
   std::string md = report::paper_claims_markdown(paper);
@@ -58,20 +61,14 @@ int cmd_reproduce(const ReproduceArgs& a) {
   // 9. Which law survives (reproduce_survival.cpp).
   const SurvivalSection survival = survival_section(a, out);
   md += survival.markdown;
-  // Thin the time series once every figure is drawn: the report, the metrics and the figures
-  // saw every sample; the files keep every n-th row unless --full.
-  std::vector<fs::path> series = realistic.series;
-  for (const RunRecord& r : paper.runs) series.push_back(r.dir);
-  const int every = a.full ? 1 : a.timeseries_every;
-  std::uintmax_t saved = thin_timeseries(series, every);
+  // The campaigns' and tunings' figures keep only their PNGs unless --full.
   if (!a.full) {
-    series.push_back(out);
-    series.push_back(out / "campaign" / "paper-law");
-    series.push_back(out / "campaign" / "others");
-    series.push_back(out / "tuned" / "validation");
-    for (const fs::path& f : survival.folders) series.push_back(f);
-    saved += drop_figure_extras(series);
+    std::vector<fs::path> folders = {out, out / "campaign" / "paper-law",
+                                     out / "campaign" / "others", out / "tuned" / "validation"};
+    for (const fs::path& f : survival.folders) folders.push_back(f);
+    (void)drop_figure_extras(folders);
   }
+  const int every = a.full ? 1 : a.timeseries_every;
   md += "## Data\n\n";
   md +=
       a.full
@@ -79,14 +76,13 @@ int cmd_reproduce(const ReproduceArgs& a) {
                 "Everything is kept (`--full`): full-rate time series, PNG and SVG "
                 "figures, and the data files that `figures/plot.gp` reads.\n")
           : fmt::format(
-                "To keep the output small ({:.0f} MB saved), each run's `timeseries.csv` keeps "
-                "every {}th sample ({:g} ms apart), and only the PNG figures are kept. The "
-                "metrics, the window tables and the figures were computed from every sample "
-                "before. `quadtwist reproduce --full` keeps the full-rate series, the SVG "
+                "To keep the output small, each run's `timeseries.csv` holds every {}th sample "
+                "({:g} ms apart; the rows between are never written), and only the PNG figures "
+                "are kept. The metrics, the window tables and the figures are computed from "
+                "every sample. `quadtwist reproduce --full` keeps the full-rate series, the SVG "
                 "figures and their data; `quadtwist run runs/<preset>/<controller>/scenario.yaml` "
                 "re-runs one flight at full rate.\n",
-                static_cast<double>(saved) / 1e6, every,
-                1e3 * every * paper.scenario().sample_time);
+                every, 1e3 * every * paper.scenario().sample_time);
   write_file_atomic(out / "report.md", md);
   fmt::print("reproduce: {} runs; report {}\n", paper.runs.size(), (out / "report.md").string());
   for (const std::string& line : report::paper_console(paper)) fmt::print("{}\n", line);

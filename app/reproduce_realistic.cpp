@@ -18,12 +18,13 @@ RealisticSection realistic_section(const ReproduceArgs& a, const fs::path& out) 
   const study::RealisticRuns runs =
       study::run_realistic(o, [](const std::string& line) { std::cerr << line << "\n"; });
   report::RealisticFigures figures;
-  if (o.plots) figures = report::realistic_figures(runs, out, o.jobs, &std::cerr);
+  // Without --full only the PNGs are drawn (no SVG, no data files).
+  if (o.plots)
+    figures = report::realistic_figures(runs, out, o.jobs, &std::cerr, PlotOptions{o.full, o.full});
   report::SectionText text = report::realistic_text(runs, figures);
   RealisticSection res;
   res.markdown = std::move(text.markdown);
   res.console = std::move(text.console);
-  for (const study::RunRecord& r : runs.main) res.series.push_back(r.dir);
   return res;
 }
 

@@ -10,9 +10,8 @@
 namespace quadtwist::app {
 
 struct RealisticSection {
-  std::string markdown;                       ///< the report section
-  std::vector<std::string> console;           ///< one plain line per controller for the console
-  std::vector<std::filesystem::path> series;  ///< run folders that hold a timeseries.csv
+  std::string markdown;              ///< the report section
+  std::vector<std::string> console;  ///< one plain line per controller for the console
 };
 
 /// Runs every controller on paper-wind and paper-realistic, plus the one-layer ablations,

@@ -266,13 +266,14 @@ std::string plain(std::string s) {
   return s;
 }
 
-PaperFigures draw_paper_figures(const study::PaperStudy& p, int jobs, std::ostream* log) {
+PaperFigures draw_paper_figures(const study::PaperStudy& p, int jobs, std::ostream* log,
+                                const PlotOptions& options) {
   PaperFigures f;
   f.plots = true;
   f.runs = run_figures_parallel(
       {&p.run(study::kEq1Astsmc), &p.run(study::kPaperAstsmc), &p.run(study::kDeadbandAstsmc)},
-      jobs, log);
-  // The comparison figures read a run's label, colour, controller, folder and metrics only.
+      jobs, log, options);
+  // The comparison figures read a run's label, colour, controller, folder, metrics and series.
   auto entry = [&p](PaperRun i) {
     const RunRecord& r = p.run(i);
     RunRecord e;
@@ -282,6 +283,7 @@ PaperFigures draw_paper_figures(const study::PaperStudy& p, int jobs, std::ostre
     e.loaded = r.loaded;
     e.dir = r.dir;
     e.result = r.result;
+    e.series = r.series;
     return e;
   };
   std::vector<RunRecord> att;
@@ -293,9 +295,10 @@ PaperFigures draw_paper_figures(const study::PaperStudy& p, int jobs, std::ostre
   std::vector<RunRecord> none;
   for (PaperRun i : {study::kEq1Astsmc, study::kEq1Stsmc, study::kEq1Smc, study::kEq1Pid})
     none.push_back(entry(i));
-  f.attitude =
-      comparison_figures(p.out, "attitude", "coupling: attitude (physical cascade)", att, log);
-  f.none = comparison_figures(p.out, "none", "coupling: none (eq. 1 as printed)", none, log);
+  f.attitude = comparison_figures(p.out, "attitude", "coupling: attitude (physical cascade)", att,
+                                  log, options);
+  f.none =
+      comparison_figures(p.out, "none", "coupling: none (eq. 1 as printed)", none, log, options);
   return f;
 }
 

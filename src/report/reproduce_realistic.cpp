@@ -69,7 +69,7 @@ std::string join_labels(const std::vector<std::string>& v) {
 }  // namespace
 
 RealisticFigures realistic_figures(const study::RealisticRuns& runs, const fs::path& out, int jobs,
-                                   std::ostream* log) {
+                                   std::ostream* log, const PlotOptions& options) {
   RealisticFigures f;
   f.plots = true;
   if (log) *log << "reproduce: drawing the realistic-world figures\n";
@@ -81,10 +81,12 @@ RealisticFigures realistic_figures(const study::RealisticRuns& runs, const fs::p
     w[i].label = runs.controllers[i].label;
     r[i].label = runs.controllers[i].label;
   }
-  f.wind = comparison_figures(out, "wind", "paper-wind: every controller", w, log);
-  f.realistic = comparison_figures(out, "realistic", "paper-realistic: every controller", r, log);
+  f.wind = comparison_figures(out, "wind", "paper-wind: every controller", w, log, options);
+  f.realistic =
+      comparison_figures(out, "realistic", "paper-realistic: every controller", r, log, options);
   const RunRecord& db = main[nc + 1];  // paper-realistic, dead band
-  f.dead_band_drawn = run_figures_parallel(std::vector<const RunRecord*>{&main[1], &db}, jobs, log);
+  f.dead_band_drawn =
+      run_figures_parallel(std::vector<const RunRecord*>{&main[1], &db}, jobs, log, options);
   if (f.dead_band_drawn) {
     for (const char* n : {"wind", "rotors", "wrench", "measured", "position", "gains"}) {
       const fs::path p = db.dir / "figures" / (std::string(n) + ".png");

@@ -207,7 +207,12 @@ PaperStudy reproduce_paper(const ReproduceOptions& o, const LogFn& log) {
   if (ec || !fs::is_directory(o.out))
     throw InputError("--out " + o.out.string(), "", "cannot create the directory");
   log(fmt::format("reproduce: {} runs into {}", runs.size(), o.out.string()));
-  run_all(runs, true, o.jobs, [&](const RunRecord& r, std::size_t n) {
+  // Each CSV is thinned as it is written; the series stays in memory for the figures
+  // (docs/figures.md#from-memory).
+  RunOptions ro;
+  ro.every = o.full ? 1 : o.timeseries_every;
+  ro.keep_series = o.plots;
+  run_all(runs, ro, o.jobs, [&](const RunRecord& r, std::size_t n) {
     log(fmt::format(
         "  [{}/{}] {:<28} {}", n, runs.size(), r.label,
         ok(r) ? std::string("ok") : fmt::format("diverged at t = {:.3f} s", r.result.diverged_at)));

@@ -151,7 +151,13 @@ RealisticRuns run_realistic(const ReproduceOptions& o, const LogFn& log) {
   log(fmt::format("reproduce: the realistic world, {} runs and {} ablation runs", res.main.size(),
                   res.removed.size() + res.added.size()));
   auto run = [&](std::vector<RunRecord>& runs, bool timeseries) {
-    run_all(runs, timeseries, o.jobs, [&](const RunRecord& r, std::size_t n) {
+    // The CSVs thinned as they are written, the series kept for the figures
+    // (docs/figures.md#from-memory).
+    RunOptions ro;
+    ro.timeseries = timeseries;
+    ro.every = o.full ? 1 : o.timeseries_every;
+    ro.keep_series = timeseries && o.plots;
+    run_all(runs, ro, o.jobs, [&](const RunRecord& r, std::size_t n) {
       log(fmt::format("  [{}/{}] {:<28} {}", n, runs.size(), r.label,
                       r.result.status == RunStatus::kOk
                           ? std::string("ok")

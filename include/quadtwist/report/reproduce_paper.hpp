@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "quadtwist/io/plot.hpp"
 #include "quadtwist/study/reproduce_claim6.hpp"
 #include "quadtwist/study/reproduce_paper.hpp"
 
@@ -27,9 +28,11 @@ struct PaperFigures {
 
 /// Draws the figures of the as-printed, cascade and dead-band runs (in their folders, on up to
 /// `jobs` threads) and the comparison figures of each coupling (out/figures/attitude_*,
-/// none_*). A missing gnuplot is a warning line on `log` (when not null) and no figure.
+/// none_*). A missing gnuplot is a warning line on `log` (when not null) and no figure. Runs
+/// that kept their series are drawn from memory (docs/figures.md#from-memory); `options` says
+/// whether the SVGs and the figures' data files are kept.
 [[nodiscard]] PaperFigures draw_paper_figures(const study::PaperStudy& p, int jobs,
-                                              std::ostream* log);
+                                              std::ostream* log, const PlotOptions& options = {});
 
 /// A claim's verdict in Markdown: **holds** (in the cascade), **holds only in the as-printed
 /// model** (`coupling: none`), or **does not hold**.

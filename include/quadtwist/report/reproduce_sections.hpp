@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "quadtwist/io/plot.hpp"
 #include "quadtwist/study/reproduce_realistic.hpp"
 #include "quadtwist/study/reproduce_survival.hpp"
 #include "quadtwist/study/reproduce_tuned.hpp"
@@ -38,10 +39,12 @@ struct RealisticFigures {
 /// Draws every controller's comparison on paper-wind and on paper-realistic into
 /// out/figures/{wind,realistic}_*, and the dead band's run figures on both presets (on up to
 /// `jobs` threads). Returns what was drawn (`plots` true). Not called with `--no-plots`: a
-/// default RealisticFigures says the figures were not drawn.
+/// default RealisticFigures says the figures were not drawn. Runs that kept their series are
+/// drawn from memory; `options` says whether the SVGs and the figures' data files are kept.
 [[nodiscard]] RealisticFigures realistic_figures(const study::RealisticRuns& runs,
                                                  const std::filesystem::path& out, int jobs,
-                                                 std::ostream* log);
+                                                 std::ostream* log,
+                                                 const PlotOptions& options = {});
 
 /// Section 7 of report.md: the tables of both presets, the one-layer-at-a-time tables, what
 /// the runs say per controller (and its console line), the figures.
