@@ -16,6 +16,7 @@ import tempfile
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import crosscheck as C
 import spec_reference as R
+import ref_layers as L  # where the layers' functions live: patch them there
 
 QT = None
 cases = {c['name']: c for c in C.fixed_cases()}
@@ -145,7 +146,7 @@ def m11():
     def new(seed, k, stream):
         a = nm(seed, k, stream)
         return (a[1], a[0], a[3], a[2])
-    patch(R, 'normals', new)
+    patch(L, 'normals', new)
 M.append(('Box-Muller cos/sin swapped', m11, ['dryden defaults', 'sensors noisy defaults']))
 # 12. rotor speeds start at 0 thrust... start at hover
 def m12():
@@ -206,7 +207,7 @@ def n3():
     def br(y):
         ex = math.exp(-2 * y)
         return 1 - ex * (1 + 2 * y + 2 * y * y), 1 - ex * (1 - 2 * y + 2 * y * y)
-    patch(R, 'dryden_qd_brackets', br)
+    patch(L, 'dryden_qd_brackets', br)
 M.append(('naive Q_d (cancellation)', n3, ['dryden defaults', 'seed 2^64-1', 'alt 50']))
 # chattering of rotor thrusts from the commanded thrusts
 def n5():
@@ -225,11 +226,11 @@ def n6():
     ph = R.philox4x32_10
     def new(ctr, key):
         return ph(ctr, (key[1], key[0]))
-    patch(R, 'philox4x32_10', new)
+    patch(L, 'philox4x32_10', new)
 M.append(('seed words swapped', n6, ['large seed', 'seed 2^64-1']))
 # stream ids of v and w swapped
 def n7():
-    patch(R, 'STREAM_TURB', {'u': 1, 'v': 3, 'w': 2})
+    patch(L, 'STREAM_TURB', {'u': 1, 'v': 3, 'w': 2})
 M.append(('turbulence streams v/w swapped', n7, ['dryden defaults']))
 # heading rotation with the opposite sign
 def n8():
