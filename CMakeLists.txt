@@ -117,8 +117,12 @@ target_compile_options(quadtwist PRIVATE -fno-math-errno)
 # compiled into the library.
 file(READ ${PROJECT_SOURCE_DIR}/campaigns/envelope-laws.yaml QUADTWIST_ENVELOPE_LAWS_CAMPAIGN)
 file(READ ${PROJECT_SOURCE_DIR}/tunings/envelope-laws.yaml QUADTWIST_ENVELOPE_LAWS_TUNING)
+# The realistic uncertainty of claim 6 and section 8 is the `vary` block of
+# campaigns/realistic.yaml (study/reproduce_claim6.hpp).
+file(READ ${PROJECT_SOURCE_DIR}/campaigns/realistic.yaml QUADTWIST_REALISTIC_CAMPAIGN)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-  ${PROJECT_SOURCE_DIR}/campaigns/envelope-laws.yaml ${PROJECT_SOURCE_DIR}/tunings/envelope-laws.yaml)
+  ${PROJECT_SOURCE_DIR}/campaigns/envelope-laws.yaml ${PROJECT_SOURCE_DIR}/tunings/envelope-laws.yaml
+  ${PROJECT_SOURCE_DIR}/campaigns/realistic.yaml)
 configure_file(src/study/study_files.hpp.in ${PROJECT_BINARY_DIR}/generated/study_files.hpp @ONLY)
 target_include_directories(quadtwist PRIVATE $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 include(src/html/html.cmake)  # report.html

@@ -4,9 +4,11 @@
 
 #include <fmt/format.h>
 
+#include <sstream>
 #include <utility>
 
 #include "quadtwist/study/campaign_run.hpp"
+#include "study_files.hpp"
 
 namespace quadtwist::study {
 
@@ -28,21 +30,38 @@ Claim6Verdict claim6_verdict(const FlightStats& s) noexcept {
   return Claim6Verdict::kInconclusive;
 }
 
+std::string realistic_uncertainty_yaml(int indent) {
+  // campaigns/realistic.yaml: `campaign:` at column 0, `  vary:` at 2, its keys at 4.
+  std::istringstream in(kRealisticCampaign);
+  std::string line, out;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    const std::size_t hash = line.find(" #");
+    if (hash != std::string::npos) line.erase(hash);
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+    const std::size_t lead = line.find_first_not_of(' ');
+    if (lead == std::string::npos || line[lead] == '#') continue;  // blank or a comment line
+    if (line.substr(lead) == "vary:" && lead == 2) {
+      inside = true;
+      out += std::string(static_cast<std::size_t>(indent), ' ') + "vary:\n";
+      continue;
+    }
+    if (!inside) continue;
+    if (lead <= 2) break;
+    out += std::string(static_cast<std::size_t>(indent) + lead - 2, ' ') + line.substr(lead) + '\n';
+  }
+  return out;
+}
+
 std::string claim6_campaign_text(std::int64_t flights, const std::string& controllers) {
   return fmt::format(
-      "campaign:\n"
-      "  base: paper-realistic\n"
-      "  flights: {}\n"
-      "  seed: 2026\n"
-      "  controllers: [{}]\n"
-      "  vary:\n"
-      "    vehicle.mass: {{scale: {{uniform: [0.8, 1.2]}}}}\n"
-      "    vehicle.inertia: {{scale: {{uniform: [0.8, 1.2]}}}}\n"
-      "    vehicle.drag: {{uniform: [0.2, 0.6]}}\n"
-      "    wind.turbulence.w20: {{uniform: [0, 15.43]}}\n"
-      "    initial_state.position: {{uniform: [-0.5, 0.5]}}\n"
-      "  success: {{steady_rmse_p: 0.05, max_tilt_deg: 60}}\n",
-      flights, controllers);
+             "campaign:\n"
+             "  base: paper-realistic\n"
+             "  flights: {}\n"
+             "  seed: 2026\n"
+             "  controllers: [{}]\n",
+             flights, controllers) +
+         realistic_uncertainty_yaml(2) + "  success: {steady_rmse_p: 0.05, max_tilt_deg: 60}\n";
 }
 
 Claim6Study claim6_study(campaign::Campaign law, std::vector<campaign::FlightRecord> law_records,

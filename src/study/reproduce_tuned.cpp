@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "quadtwist/study/reproduce_claim6.hpp"
 #include "quadtwist/study/survival.hpp"
 
 namespace quadtwist::study {
@@ -22,8 +23,8 @@ const std::vector<std::string>& tuned_section_controllers() {
   return k;
 }
 
-// The claim-6 draws of section 3 (mass, inertia, drag, turbulence, start position), fewer
-// flights and other seeds: 4 to tune on, 8 held back.
+// The claim-6 draws (realistic_uncertainty_yaml: mass, inertia, drag, turbulence, start position),
+// fewer flights and other seeds: 4 to tune on, 8 held back.
 std::string tuned_section_tuning_text(std::int64_t budget) {
   return fmt::format(
       "tune:\n"
@@ -35,16 +36,11 @@ std::string tuned_section_tuning_text(std::int64_t budget) {
       "    campaign:\n"
       "      flights: 4\n"
       "      seed: 31\n"
-      "      vary:\n"
-      "        vehicle.mass: {{scale: {{uniform: [0.8, 1.2]}}}}\n"
-      "        vehicle.inertia: {{scale: {{uniform: [0.8, 1.2]}}}}\n"
-      "        vehicle.drag: {{uniform: [0.2, 0.6]}}\n"
-      "        wind.turbulence.w20: {{uniform: [0, 15.43]}}\n"
-      "        initial_state.position: {{uniform: [-0.5, 0.5]}}\n"
+      "{}"
       "      success: {{steady_rmse_p: 0.05, max_tilt_deg: 60}}\n"
       "  validate_on: {{flights: 8, seed: 32}}\n"
       "  optimizer: {{algorithm: bobyqa, max_evaluations: {}, seed: 1}}\n",
-      budget);
+      realistic_uncertainty_yaml(6), budget);
 }
 
 TunedRuns run_tuned(const ReproduceOptions& o, const LogFn& log) {

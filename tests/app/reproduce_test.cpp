@@ -151,8 +151,9 @@ TEST(Reproduce, ReportStatesAVerdictForEachClaimWithTheRunsNumbers) {
   EXPECT_TRUE(fs::exists(r.dir / "campaign/paper-law/flights.csv"));
 }
 
-// The time series are thinned after the figures (every 100th row by default, or as
-// --timeseries-every says); the metrics are those of the full-rate run; --full keeps all.
+// The time series are written thinned (every 100th row by default, or as --timeseries-every
+// says); the metrics are those of the full-rate run; --full keeps all. Without --full only the
+// PNG figures are written (no SVG, no data files), and they are those of the full-rate run.
 TEST(Reproduce, TimeSeriesAreThinnedButMetricsAreNot) {
   const Reproduction a = reproduce("reproduce_thin", "--set duration=2 --timeseries-every 20");
   const Reproduction b = reproduce("reproduce_full_rate", "--set duration=2 --full");
@@ -186,7 +187,21 @@ TEST(Reproduce, TimeSeriesAreThinnedButMetricsAreNot) {
   const json sa = json::parse(read_text(a.dir / run / "summary.json"));
   const json sb = json::parse(read_text(b.dir / run / "summary.json"));
   EXPECT_EQ(sa["metrics"], sb["metrics"]);
-  EXPECT_NE(a.report.find("keeps every 20th sample"), std::string::npos);
+  EXPECT_NE(a.report.find("holds every 20th sample"), std::string::npos);
+  EXPECT_NE(a.report.find("never written"), std::string::npos);
+  // The figures saw every sample: the thinned run's PNGs are the full-rate run's, byte for
+  // byte; only --full keeps the SVGs and the data files.
+  for (const char* f : {"position.png", "errors.png", "inputs.png"}) {
+    const fs::path fa = a.dir / run / "figures" / f, fb = b.dir / run / "figures" / f;
+    if (!fs::exists(fb)) continue;  // no gnuplot: no figures at all
+    ASSERT_TRUE(fs::exists(fa)) << f;
+    EXPECT_EQ(read_text(fa), read_text(fb)) << f;
+  }
+  if (fs::exists(b.dir / run / "figures" / "position.png")) {
+    EXPECT_TRUE(fs::exists(b.dir / run / "figures" / "position.svg"));
+    EXPECT_FALSE(fs::exists(a.dir / run / "figures" / "position.svg"));
+    EXPECT_FALSE(fs::exists(a.dir / run / "figures" / "plot_data.csv"));
+  }
   EXPECT_NE(b.report.find("Everything is kept"), std::string::npos);
 }
 

@@ -8,7 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <string>
 #include <vector>
@@ -173,6 +175,33 @@ TEST(ReproduceClaim6, TheCampaignFileParses) {
   ASSERT_EQ(c.controllers.size(), 2u);
   EXPECT_EQ(c.controllers[1], "smc");
   EXPECT_EQ(c.vary.size(), 5u);
+}
+
+// Claim 6 draws exactly what campaigns/realistic.yaml draws: the same keys in the same order
+// with the same distributions (the file is the one source).
+TEST(ReproduceClaim6, TheDrawsAreThoseOfTheRealisticCampaignFile) {
+  const campaign::Campaign mine =
+      campaign::parse_campaign(claim6_campaign_text(7, "astsmc"), "claim 6", {}, false);
+  std::ifstream in(std::string(QUADTWIST_SOURCE_DIR) + "/campaigns/realistic.yaml");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const campaign::Campaign file =
+      campaign::parse_campaign(text, "campaigns/realistic.yaml", {}, false);
+  ASSERT_EQ(mine.vary.size(), file.vary.size());
+  for (std::size_t i = 0; i < file.vary.size(); ++i) {
+    const campaign::VaryKey &a = mine.vary[i], &b = file.vary[i];
+    EXPECT_EQ(a.path, b.path);
+    EXPECT_EQ(a.dist.kind, b.dist.kind) << b.path;
+    EXPECT_EQ(a.dist.a, b.dist.a) << b.path;
+    EXPECT_EQ(a.dist.b, b.dist.b) << b.path;
+    EXPECT_EQ(a.dist.scale, b.dist.scale) << b.path;
+    EXPECT_EQ(a.size, b.size) << b.path;
+  }
+  EXPECT_EQ(file.vary.size(), 5u);
+  // Re-indented for section 8's tuning file: `vary:` at 6 spaces, its keys at 8, no comments.
+  const std::string y = realistic_uncertainty_yaml(6);
+  EXPECT_EQ(y.rfind("      vary:\n", 0), 0u) << y;
+  EXPECT_NE(y.find("\n        vehicle.inertia:"), std::string::npos) << y;
+  EXPECT_EQ(y.find('#'), std::string::npos) << y;
 }
 
 }  // namespace

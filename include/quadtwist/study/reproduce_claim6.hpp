@@ -31,8 +31,14 @@ enum class Claim6Verdict { kHolds, kDoesNotHold, kInconclusive };
 /// The verdict on one controller's flights (its Wilson interval against kClaim6Required).
 [[nodiscard]] Claim6Verdict claim6_verdict(const FlightStats& s) noexcept;
 
+/// The realistic uncertainty: the `vary` block of campaigns/realistic.yaml (mass and inertia
+/// ±20 %, drag, turbulence intensity, start position; the file is compiled in), as YAML lines
+/// with `vary:` indented by `indent` spaces and its keys by two more, comments dropped. Claim 6
+/// and section 8 draw it, so the file and the report cannot drift.
+[[nodiscard]] std::string realistic_uncertainty_yaml(int indent);
+
 /// The campaign file of claim 6: `flights` of paper-realistic, seed 2026, the controllers
-/// (comma separated), the draws and the success criterion.
+/// (comma separated), the draws (realistic_uncertainty_yaml) and the success criterion.
 [[nodiscard]] std::string claim6_campaign_text(std::int64_t flights,
                                                const std::string& controllers);
 
