@@ -127,9 +127,8 @@ configure_file(src/study/study_files.hpp.in ${PROJECT_BINARY_DIR}/generated/stud
 target_include_directories(quadtwist PRIVATE $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 include(src/html/html.cmake)  # report.html
 
-add_executable(quadtwist_cli app/main.cpp app/compare.cpp app/reproduce.cpp app/reproduce_realistic.cpp
-  app/campaign.cpp app/reproduce_campaign.cpp app/tune.cpp app/reproduce_tuned.cpp
-  app/reproduce_survival.cpp)
+add_executable(quadtwist_cli app/main.cpp app/compare.cpp app/reproduce.cpp app/campaign.cpp
+  app/tune.cpp)
 set_target_properties(quadtwist_cli PROPERTIES OUTPUT_NAME quadtwist)
 # MPI campaigns (docs/campaigns.md): when OpenMPI is found the one binary shares flights among the
 # ranks of `mpirun -np K quadtwist campaign ...`; without mpirun it runs as before.

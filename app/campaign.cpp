@@ -357,7 +357,7 @@ int cmd_campaign(const CampaignArgs& a) {
     if (n.starts_with("flights.partial") && n.ends_with(".jsonl")) fs::remove(e.path(), ec);
   }
   if (!a.quiet) {
-    for (const ControllerStats& s : controller_stats(c, records)) {
+    for (const study::FlightStats& s : controller_stats(c, records)) {
       fmt::print(
           "  {:<7} success {:>5.1f} % (95 % CI {:.1f}–{:.1f} %), {} diverged, median "
           "steady RMSE {:.4g} m\n",

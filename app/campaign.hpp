@@ -42,8 +42,6 @@ int cmd_campaign(const CampaignArgs& a);
 void write_campaign_outputs(const std::filesystem::path& dir, const campaign::Campaign& c,
                             const std::vector<FlightRecord>& records, bool plots);
 
-/// Per controller, what the report says (study/stats.hpp).
-using ControllerStats = study::FlightStats;
 using study::controller_stats;
 
 }  // namespace quadtwist::app

@@ -1,8 +1,10 @@
 // quadtwist reproduce — the main job: the paper's scenario under both readings of the model,
-// the dead-band fix, the baselines, and report.md with a verdict on each claim. Every number
-// in the report is computed from these runs. The CLI orchestrates and prints; sections 1–6
-// are the library's (study/reproduce_paper.hpp, report/reproduce_paper.hpp), claim 6 comes
-// through claim_six (reproduce_campaign.cpp), sections 7–9 through their app functions.
+// the dead-band fix, the baselines, and report.md with a verdict on each claim
+// (docs/architecture.md#data-flow-of-reproduce). Every number in the report is computed from
+// these runs. The sections are the library's: their runs and verdicts as data in study/
+// (reproduce_paper, reproduce_claim6, reproduce_realistic, reproduce_tuned, reproduce_survival),
+// their files, figures and Markdown in report/ (reproduce_paper.hpp, reproduce_sections.hpp).
+// The CLI orchestrates them in the report's order and prints progress, warnings and verdicts.
 #include <fmt/format.h>
 
 #include <iostream>
@@ -10,10 +12,12 @@
 #include "commands.hpp"
 #include "quadtwist/io/results.hpp"
 #include "quadtwist/report/reproduce_paper.hpp"
+#include "quadtwist/report/reproduce_sections.hpp"
+#include "quadtwist/study/reproduce_claim6.hpp"
 #include "quadtwist/study/reproduce_paper.hpp"
-#include "reproduce_realistic.hpp"
-#include "reproduce_survival.hpp"
-#include "tune.hpp"
+#include "quadtwist/study/reproduce_realistic.hpp"
+#include "quadtwist/study/reproduce_survival.hpp"
+#include "quadtwist/study/reproduce_tuned.hpp"
 
 namespace quadtwist::app {
 
@@ -49,23 +53,45 @@ int cmd_reproduce(const ReproduceArgs& a) {
   }
   write_comparison(out, "quadtwist reproduce: every run", paper.runs);
   std::string md = report::paper_claims_markdown(paper);
-  const ClaimSix c6 = claim_six(a, out);
-  md += c6.markdown;
+  // Claim 6: two campaigns of paper-realistic (docs/campaigns.md).
+  const study::Claim6Study c6 = study::reproduce_claim6(o, log);
+  md += report::claim6_markdown(c6, report::write_claim6_outputs(c6, out, o.plots, &std::cerr));
   md += report::paper_finding_markdown(paper, figures);
-  // 7. The realistic world.
-  const RealisticSection realistic = realistic_section(a, out);
+  // 7. The realistic world (docs/realistic-world.md). Without --full only PNGs are drawn.
+  report::SectionText realistic;
+  {
+    const study::RealisticRuns runs = study::run_realistic(o, log);
+    report::RealisticFigures figs;
+    if (o.plots)
+      figs = report::realistic_figures(runs, out, o.jobs, &std::cerr, PlotOptions{o.full, o.full});
+    realistic = report::realistic_text(runs, figs);
+  }
   md += realistic.markdown;
-  // 8. Tuned against tuned (reproduce_tuned.cpp).
-  const TunedSection tuned = tuned_section(a, out);
+  // 8. Tuned against tuned (docs/tuning.md).
+  report::SectionText tuned;
+  {
+    const study::TunedRuns runs = study::run_tuned(o, log);
+    const std::vector<std::string> figs =
+        report::write_tuned_section(runs, out, o.plots, o.jobs, &std::cerr);
+    tuned = report::tuned_text(study::tuned_section_data(runs), figs, o.plots);
+  }
   md += tuned.markdown;
-  // 9. Which law survives (reproduce_survival.cpp).
-  const SurvivalSection survival = survival_section(a, out);
+  // 9. Which law survives (docs/campaigns.md#which-law-survives).
+  report::SectionText survival;
+  bool survival_run = false;
+  {
+    const study::SurvivalRuns runs = study::run_survival(o, log);
+    const std::vector<bool> envelopes =
+        report::write_survival_section(runs, out, o.plots, o.jobs, &std::cerr);
+    survival = report::survival_text(study::survival_section_data(runs), envelopes, o.plots);
+    survival_run = !runs.skipped;
+  }
   md += survival.markdown;
   // The campaigns' and tunings' figures keep only their PNGs unless --full.
   if (!a.full) {
     std::vector<fs::path> folders = {out, out / "campaign" / "paper-law",
                                      out / "campaign" / "others", out / "tuned" / "validation"};
-    for (const fs::path& f : survival.folders) folders.push_back(f);
+    if (survival_run) folders.push_back(out / "survival");
     (void)drop_figure_extras(folders);
   }
   const int every = a.full ? 1 : a.timeseries_every;
@@ -86,8 +112,8 @@ int cmd_reproduce(const ReproduceArgs& a) {
   write_file_atomic(out / "report.md", md);
   fmt::print("reproduce: {} runs; report {}\n", paper.runs.size(), (out / "report.md").string());
   for (const std::string& line : report::paper_console(paper)) fmt::print("{}\n", line);
-  fmt::print("  claim 6 robust (campaign):             {} (dead band: {})\n", c6.verdict,
-             c6.dead_band_verdict);
+  fmt::print("  claim 6 robust (campaign):             {} (dead band: {})\n",
+             study::to_string(c6.verdict), study::to_string(c6.dead_band_verdict));
   for (const std::string& line : realistic.console) fmt::print("{}\n", line);
   for (const std::string& line : tuned.console) fmt::print("{}\n", line);
   for (const std::string& line : survival.console) fmt::print("{}\n", line);

@@ -53,20 +53,4 @@ void write_tune_outputs(const std::filesystem::path& dir, const tune::Tuning& t,
 void write_tuned_comparison(const std::filesystem::path& dir, const tune::Tuning& t,
                             const std::vector<TunedController>& tcs, bool plots, int jobs);
 
-/// Per controller on a set of records: what the tables show (study/stats.hpp), with the
-/// tuning objective aggregated over the set.
-using SetStats = study::FlightStats;
-
-}  // namespace quadtwist::app
-
-namespace quadtwist::app {
-
-/// `reproduce`, section 8: every controller tuned with the same budget on a small realistic
-/// campaign, compared on held-back validation flights; claims 2–4 and 6 restated.
-struct TunedSection {
-  std::string markdown;
-  std::vector<std::string> console;
-};
-[[nodiscard]] TunedSection tuned_section(const ReproduceArgs& a, const std::filesystem::path& out);
-
 }  // namespace quadtwist::app

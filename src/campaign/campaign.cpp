@@ -17,8 +17,8 @@
 #include <numeric>
 #include <sstream>
 
-#include "../io/base_leaves.hpp"
-#include "../io/reader.hpp"
+#include "../detail/base_leaves.hpp"
+#include "../detail/yaml_reader.hpp"
 #include "contenders.hpp"
 #include "internal.hpp"
 #include "quadtwist/io/presets.hpp"

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "../io/reader.hpp"
+#include "../detail/yaml_reader.hpp"
 
 namespace quadtwist::campaign {
 

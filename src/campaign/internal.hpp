@@ -7,7 +7,7 @@
 #include <map>
 #include <string>
 
-#include "../io/reader.hpp"
+#include "../detail/yaml_reader.hpp"
 #include "quadtwist/campaign/campaign.hpp"
 
 namespace quadtwist::campaign {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "../io/base_leaves.hpp"
+#include "../detail/base_leaves.hpp"
 #include "internal.hpp"
 
 namespace quadtwist::campaign {

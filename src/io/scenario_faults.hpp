@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "reader.hpp"
+#include "../detail/yaml_reader.hpp"
 
 namespace quadtwist::detail {
 

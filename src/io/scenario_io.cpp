@@ -17,7 +17,7 @@
 
 #include "quadtwist/io/presets.hpp"
 #include "quadtwist/io/schema.hpp"
-#include "reader.hpp"
+#include "../detail/yaml_reader.hpp"
 #include "scenario_faults.hpp"
 #include "scenario_layers.hpp"
 #include "scenario_sections.hpp"

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "reader.hpp"
+#include "../detail/yaml_reader.hpp"
 
 namespace quadtwist::detail {
 

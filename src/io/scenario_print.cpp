@@ -15,7 +15,7 @@
 #include "quadtwist/io/presets.hpp"
 #include "quadtwist/io/scenario_io.hpp"
 #include "quadtwist/io/schema.hpp"
-#include "reader.hpp"
+#include "../detail/yaml_reader.hpp"
 #include "scenario_faults.hpp"
 #include "scenario_layers.hpp"
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "reader.hpp"
+#include "../detail/yaml_reader.hpp"
 
 namespace quadtwist::detail {
 

@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "../io/reader.hpp"
+#include "../detail/yaml_reader.hpp"
 #include "quadtwist/tune/tune.hpp"
 
 namespace quadtwist::tune {

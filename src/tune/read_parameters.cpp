@@ -12,8 +12,8 @@
 #include <utility>
 #include <vector>
 
-#include "../io/base_leaves.hpp"
-#include "../io/reader.hpp"
+#include "../detail/base_leaves.hpp"
+#include "../detail/yaml_reader.hpp"
 #include "internal.hpp"
 #include "quadtwist/tune/tune.hpp"
 

@@ -14,8 +14,8 @@
 #include <sstream>
 
 #include "../campaign/contenders.hpp"
-#include "../io/base_leaves.hpp"
-#include "../io/reader.hpp"
+#include "../detail/base_leaves.hpp"
+#include "../detail/yaml_reader.hpp"
 #include "internal.hpp"
 #include "quadtwist/io/presets.hpp"
 #include "quadtwist/io/schema.hpp"

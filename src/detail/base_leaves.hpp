@@ -1,7 +1,8 @@
 // quadtwist — internal: the numeric keys that campaign `vary` (docs/campaigns.md) and `tune`
 // parameters (docs/tuning.md) address by dotted path. The schema (quadtwist/io/schema.hpp) says
 // which paths are keys and which are numeric; the resolved base scenario gives each key's
-// base value. Not installed, not part of the public API.
+// base value. Internal (src/detail/, shared by campaign/ and tune/): not installed, not part of
+// the public API.
 #pragma once
 
 #include <fmt/format.h>
@@ -13,7 +14,7 @@
 #include <string>
 
 #include "quadtwist/io/schema.hpp"
-#include "reader.hpp"
+#include "yaml_reader.hpp"
 
 namespace quadtwist::detail {
 

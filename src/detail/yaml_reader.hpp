@@ -1,6 +1,8 @@
-// quadtwist — internal: typed reading of scenario YAML with the key path in every error
-// (docs/scenario-reference.md). Shared by the scenario sections (scenario_sections.cpp,
-// scenario_layers.cpp); not installed, not part of the public API. The `key_*` readers and
+// quadtwist — internal (src/detail/: the library's private headers shared by several of its
+// folders; not installed, not part of the public API): typed reading of YAML with the key path
+// in every error (docs/scenario-reference.md). Shared by the readers of the three file formats:
+// the scenario sections (io/scenario_sections.cpp, scenario_layers.cpp, scenario_faults.cpp),
+// campaign files (campaign/) and tuning files (tune/). The `key_*` readers and
 // `check_section` take the allowed keys, shapes, ranges and enum words from the schema
 // (quadtwist/io/schema.hpp).
 #pragma once
