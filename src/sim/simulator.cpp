@@ -19,9 +19,23 @@ struct FaultInfo {
   int axis = 0;
 };
 
+/// Whether every v[i] (i < n) is finite: v·0 is ±0 for a finite v and NaN for ±inf or NaN,
+/// and a NaN stays NaN through the sums (in any order), so one test replaces n of them.
+template <int N>
+[[gnu::always_inline]] inline bool all_finite(const double* v) noexcept {
+  double s0 = 0.0, s1 = 0.0;
+  for (int i = 0; i + 1 < N; i += 2) {
+    s0 += v[i] * 0.0;
+    s1 += v[i + 1] * 0.0;
+  }
+  if constexpr (N % 2 != 0) s0 += v[N - 1] * 0.0;
+  const double s = s0 + s1;
+  return s == s;
+}
+
 // docs/metrics.md#outputs-of-a-run: non-finite state, ‖e_p‖ > 1e3 m, or |angle| > 10 rad.
-FaultInfo check_state(const Vec12& x, const Vec3& p_d) noexcept {
-  if (!x.allFinite()) return {Fault::kNonFiniteState, 0.0, 0};
+[[gnu::always_inline]] inline FaultInfo check_state(const Vec12& x, const Vec3& p_d) noexcept {
+  if (!all_finite<12>(x.data())) return {Fault::kNonFiniteState, 0.0, 0};
   const double ep = (x.head<3>() - p_d).norm();
   if (ep > 1e3) return {Fault::kPositionError, ep, 0};
   for (int i = 3; i < 6; ++i) {
@@ -217,8 +231,10 @@ RunResult run_loop(const Scenario& sc, RowSink* sink, const ProgressFn* progress
     }
     // 2–4. the controller, on what it sees.
     ctrl.compute(t, *seen, r, out);
-    if (!std::isfinite(out.input.u1) || !out.input.torque.allFinite() ||
-        !out.input.force.allFinite()) {
+    const double input[7] = {out.input.u1,        out.input.torque[0], out.input.torque[1],
+                             out.input.torque[2], out.input.force[0],  out.input.force[1],
+                             out.input.force[2]};
+    if (!all_finite<7>(input)) {
       fault = {Fault::kNonFiniteInput, 0.0, 0};
       fault_t = t;
       break;
