@@ -39,6 +39,12 @@ std::array<double, 2> box_muller(double u0, double u1) noexcept {
   return {radius * std::cos(angle), radius * std::sin(angle)};
 }
 
+double box_muller_cos(double u0, double u1) noexcept {
+  const double radius = std::sqrt(-2.0 * std::log(u0));
+  const double angle = 2.0 * std::numbers::pi * u1;
+  return radius * std::cos(angle);
+}
+
 std::array<double, 2> normals2(std::uint64_t seed, std::uint64_t k, Stream stream) noexcept {
   const Words r = philox(seed, k, stream);
   return box_muller(uniform(r[0]), uniform(r[1]));
@@ -72,14 +78,16 @@ void philox_x4(std::uint64_t seed, const std::array<std::uint64_t, 4>& k, Stream
   std::uint32_t key1 = static_cast<std::uint32_t>(seed >> 32);
   const __m128i m0 = _mm_set1_epi32(static_cast<int>(0xD2511F53u));
   const __m128i m1 = _mm_set1_epi32(static_cast<int>(0xCD9E8D57u));
-  const __m128i low = _mm_set_epi32(0, -1, 0, -1);
-  // hi and lo 32-bit halves of the lane-wise 32 × 32 → 64 product a·m.
-  auto mulhilo = [&](__m128i a, __m128i m, __m128i& hi, __m128i& lo) {
-    const __m128i p02 = _mm_mul_epu32(a, m);                                          // lanes 0, 2
-    const __m128i p13 = _mm_mul_epu32(_mm_srli_epi64(a, 32), _mm_srli_epi64(m, 32));  // 1, 3
-    lo = _mm_or_si128(_mm_and_si128(p02, low), _mm_slli_epi64(p13, 32));
-    hi = _mm_or_si128(_mm_srli_epi64(p02, 32), _mm_andnot_si128(low, p13));
+  // hi and lo 32-bit halves of the lane-wise 32 × 32 → 64 product a·m (m is the same in every
+  // lane). The halves come out in the lane order (0, 2, 1, 3): the round below puts x1 and x3
+  // in that order too, so after an even number of rounds (10) the lanes are back in place.
+  auto mulhilo = [](__m128i a, __m128i m, __m128i& hi, __m128i& lo) {
+    const __m128 p02 = _mm_castsi128_ps(_mm_mul_epu32(a, m));                      // lanes 0, 2
+    const __m128 p13 = _mm_castsi128_ps(_mm_mul_epu32(_mm_srli_epi64(a, 32), m));  // 1, 3
+    lo = _mm_castps_si128(_mm_shuffle_ps(p02, p13, _MM_SHUFFLE(2, 0, 2, 0)));
+    hi = _mm_castps_si128(_mm_shuffle_ps(p02, p13, _MM_SHUFFLE(3, 1, 3, 1)));
   };
+  constexpr int kSwap12 = _MM_SHUFFLE(3, 1, 2, 0);  // lanes (0, 2, 1, 3)
   for (int round = 0; round < 10; ++round) {
     if (round > 0) {
       key0 += 0x9E3779B9u;
@@ -88,10 +96,10 @@ void philox_x4(std::uint64_t seed, const std::array<std::uint64_t, 4>& k, Stream
     __m128i hi0, lo0, hi1, lo1;
     mulhilo(x0, m0, hi0, lo0);
     mulhilo(x2, m1, hi1, lo1);
-    const __m128i y0 =
-        _mm_xor_si128(_mm_xor_si128(hi1, x1), _mm_set1_epi32(static_cast<int>(key0)));
-    const __m128i y2 =
-        _mm_xor_si128(_mm_xor_si128(hi0, x3), _mm_set1_epi32(static_cast<int>(key1)));
+    const __m128i y0 = _mm_xor_si128(_mm_xor_si128(hi1, _mm_shuffle_epi32(x1, kSwap12)),
+                                     _mm_set1_epi32(static_cast<int>(key0)));
+    const __m128i y2 = _mm_xor_si128(_mm_xor_si128(hi0, _mm_shuffle_epi32(x3, kSwap12)),
+                                     _mm_set1_epi32(static_cast<int>(key1)));
     x0 = y0;
     x1 = lo1;
     x2 = y2;
