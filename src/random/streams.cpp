@@ -57,7 +57,35 @@ std::array<double, 4> normals4(std::uint64_t seed, std::uint64_t k, Stream strea
   return {a[0], a[1], b[0], b[1]};
 }
 
+KeySchedule key_schedule(std::uint64_t seed) noexcept {
+  KeySchedule ks{};
+  ks.seed = seed;
+  auto key0 = static_cast<std::uint32_t>(seed & 0xffffffffu);
+  auto key1 = static_cast<std::uint32_t>(seed >> 32);
+  for (auto& keys : ks.w) {
+#if defined(__SSE2__)
+    // Stored as vectors: g++ 12 -O2 miscompiled the plain loop over the lanes (every lane of
+    // the second word got key0).
+    _mm_store_si128(reinterpret_cast<__m128i*>(keys[0]), _mm_set1_epi32(static_cast<int>(key0)));
+    _mm_store_si128(reinterpret_cast<__m128i*>(keys[1]), _mm_set1_epi32(static_cast<int>(key1)));
+#else
+    for (std::size_t lane = 0; lane < 4; ++lane) {
+      keys[0][lane] = key0;
+      keys[1][lane] = key1;
+    }
+#endif
+    key0 += 0x9E3779B9u;
+    key1 += 0xBB67AE85u;
+  }
+  return ks;
+}
+
 void philox_x4(std::uint64_t seed, const std::array<std::uint64_t, 4>& k, Stream stream,
+               std::array<Words, 4>& out) noexcept {
+  philox_x4(key_schedule(seed), k, stream, out);
+}
+
+void philox_x4(const KeySchedule& keys, const std::array<std::uint64_t, 4>& k, Stream stream,
                std::array<Words, 4>& out) noexcept {
 #if defined(__SSE2__)
   // Philox4x32-10 (Salmon et al., SC11; Random123's philox4x32round) on four counters in the
@@ -74,8 +102,6 @@ void philox_x4(std::uint64_t seed, const std::array<std::uint64_t, 4>& k, Stream
             static_cast<std::uint32_t>(k[2] >> 32), static_cast<std::uint32_t>(k[3] >> 32));
   __m128i x2 = _mm_set1_epi32(static_cast<int>(static_cast<std::uint32_t>(stream)));
   __m128i x3 = _mm_setzero_si128();
-  std::uint32_t key0 = static_cast<std::uint32_t>(seed & 0xffffffffu);
-  std::uint32_t key1 = static_cast<std::uint32_t>(seed >> 32);
   const __m128i m0 = _mm_set1_epi32(static_cast<int>(0xD2511F53u));
   const __m128i m1 = _mm_set1_epi32(static_cast<int>(0xCD9E8D57u));
   // hi and lo 32-bit halves of the lane-wise 32 × 32 → 64 product a·m (m is the same in every
@@ -88,18 +114,14 @@ void philox_x4(std::uint64_t seed, const std::array<std::uint64_t, 4>& k, Stream
     hi = _mm_castps_si128(_mm_shuffle_ps(p02, p13, _MM_SHUFFLE(3, 1, 3, 1)));
   };
   constexpr int kSwap12 = _MM_SHUFFLE(3, 1, 2, 0);  // lanes (0, 2, 1, 3)
-  for (int round = 0; round < 10; ++round) {
-    if (round > 0) {
-      key0 += 0x9E3779B9u;
-      key1 += 0xBB67AE85u;
-    }
+  for (const auto& key : keys.w) {
     __m128i hi0, lo0, hi1, lo1;
     mulhilo(x0, m0, hi0, lo0);
     mulhilo(x2, m1, hi1, lo1);
-    const __m128i y0 = _mm_xor_si128(_mm_xor_si128(hi1, _mm_shuffle_epi32(x1, kSwap12)),
-                                     _mm_set1_epi32(static_cast<int>(key0)));
-    const __m128i y2 = _mm_xor_si128(_mm_xor_si128(hi0, _mm_shuffle_epi32(x3, kSwap12)),
-                                     _mm_set1_epi32(static_cast<int>(key1)));
+    const __m128i k0 = _mm_load_si128(reinterpret_cast<const __m128i*>(key[0]));
+    const __m128i k1 = _mm_load_si128(reinterpret_cast<const __m128i*>(key[1]));
+    const __m128i y0 = _mm_xor_si128(_mm_xor_si128(hi1, _mm_shuffle_epi32(x1, kSwap12)), k0);
+    const __m128i y2 = _mm_xor_si128(_mm_xor_si128(hi0, _mm_shuffle_epi32(x3, kSwap12)), k1);
     x0 = y0;
     x1 = lo1;
     x2 = y2;
@@ -112,7 +134,7 @@ void philox_x4(std::uint64_t seed, const std::array<std::uint64_t, 4>& k, Stream
   _mm_store_si128(reinterpret_cast<__m128i*>(w[3]), x3);
   for (std::size_t i = 0; i < 4; ++i) out[i] = {w[0][i], w[1][i], w[2][i], w[3][i]};
 #else
-  for (std::size_t i = 0; i < 4; ++i) out[i] = philox(seed, k[i], stream);
+  for (std::size_t i = 0; i < 4; ++i) out[i] = philox(keys.seed, k[i], stream);
 #endif
 }
 

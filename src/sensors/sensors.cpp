@@ -56,8 +56,8 @@ void Sensors::measure(std::int64_t k, const Vec12& x, Vec12& y) noexcept {
       const Vec12& xj = history_[static_cast<std::size_t>(j % depth)];
       Vec3 m = xj.segment<3>(c.state_index) + c.bias;
       if (c.std > 0.0) {
-        // normals4(seed, j, noise stream)
-        const auto n = random::normals4_of(c.draws.at(static_cast<std::uint64_t>(j)));
+        // n0, n1, n2 of normals4(seed, j, noise stream)
+        const auto n = random::normals3_of(c.draws.at(static_cast<std::uint64_t>(j)));
         m += c.std * Vec3(n[0], n[1], n[2]);
       }
       c.held = m;

@@ -115,7 +115,7 @@ DrydenTurbulence::DrydenTurbulence(const TurbulenceParams& p, const Vec3& mean, 
 Vec3 DrydenTurbulence::sample(std::int64_t k) noexcept {
   // normals2(seed, k, stream) of streams 1–3, their Philox blocks drawn four samples ahead.
   const auto kk = static_cast<std::uint64_t>(k);
-  const double nu = random::normals2_of(draws_u_.at(kk))[0];
+  const double nu = random::normal0_of(draws_u_.at(kk));  // n1 unused
   const auto nv = random::normals2_of(draws_v_.at(kk));
   const auto nw = random::normals2_of(draws_w_.at(kk));
   auto step = [](Second& c, const std::array<double, 2>& n, bool first) {

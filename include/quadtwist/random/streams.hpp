@@ -52,6 +52,11 @@ using Words = std::array<std::uint32_t, 4>;
 /// Box–Muller on two uniforms: (√(−2 ln u0) cos 2πu1, √(−2 ln u0) sin 2πu1).
 [[nodiscard]] std::array<double, 2> box_muller(double u0, double u1) noexcept;
 
+/// The cosine half of box_muller alone, √(−2 ln u0) cos 2πu1: the same bits as
+/// box_muller(u0, u1)[0] (glibc's cos is the cosine of its sincos; checked for every 32-bit
+/// u1 in docs/performance.md), without the sine.
+[[nodiscard]] double box_muller_cos(double u0, double u1) noexcept;
+
 /// n0, n1 of (seed, k, stream): one Philox block, one Box–Muller pair.
 [[nodiscard]] std::array<double, 2> normals2(std::uint64_t seed, std::uint64_t k,
                                              Stream stream) noexcept;
@@ -65,6 +70,18 @@ using Words = std::array<std::uint32_t, 4>;
 void philox_x4(std::uint64_t seed, const std::array<std::uint64_t, 4>& k, Stream stream,
                std::array<Words, 4>& out) noexcept;
 
+/// The round keys of Philox4x32-10 under `seed`, each word in four lanes: round r uses
+/// (k0 + r·0x9E3779B9, k1 + r·0xBB67AE85) mod 2³² (Random123's philox4x32bumpkey).
+struct KeySchedule {
+  alignas(16) std::uint32_t w[10][2][4];
+  std::uint64_t seed = 0;
+};
+[[nodiscard]] KeySchedule key_schedule(std::uint64_t seed) noexcept;
+
+/// philox_x4 with the round keys of `seed` computed beforehand.
+void philox_x4(const KeySchedule& keys, const std::array<std::uint64_t, 4>& k, Stream stream,
+               std::array<Words, 4>& out) noexcept;
+
 /// The Philox blocks of one stream drawn four counters ahead: counters c, c + step,
 /// c + 2 step, c + 3 step come from one philox_x4. `at(k)` is philox(seed, k, stream) for any
 /// k; it is cheapest when k walks forward by `step` (a sample's stream: step 1; a sensor
@@ -73,7 +90,7 @@ void philox_x4(std::uint64_t seed, const std::array<std::uint64_t, 4>& k, Stream
 class PhiloxBlocks {
  public:
   PhiloxBlocks(std::uint64_t seed, Stream stream, std::uint64_t step = 1) noexcept
-      : seed_(seed), stream_(stream), step_(step == 0 ? 1 : step) {}
+      : keys_(key_schedule(seed)), stream_(stream), step_(step == 0 ? 1 : step) {}
   [[nodiscard]] const Words& at(std::uint64_t k) noexcept {
     for (std::size_t i = 0; i < 4; ++i) {
       if (valid_ && k == counters_[i]) return words_[i];
@@ -86,9 +103,9 @@ class PhiloxBlocks {
   void fill(std::uint64_t k) noexcept {
     valid_ = true;
     counters_ = {k, k + step_, k + 2 * step_, k + 3 * step_};
-    philox_x4(seed_, counters_, stream_, words_);
+    philox_x4(keys_, counters_, stream_, words_);
   }
-  std::uint64_t seed_;
+  KeySchedule keys_;
   Stream stream_;
   std::uint64_t step_;
   bool valid_ = false;
@@ -99,6 +116,17 @@ class PhiloxBlocks {
 /// n0, n1 of a block's words (as normals2).
 [[nodiscard]] inline std::array<double, 2> normals2_of(const Words& r) noexcept {
   return box_muller(uniform(r[0]), uniform(r[1]));
+}
+
+/// n0 of a block's words (as normals2_of(r)[0]).
+[[nodiscard]] inline double normal0_of(const Words& r) noexcept {
+  return box_muller_cos(uniform(r[0]), uniform(r[1]));
+}
+
+/// n0, n1, n2 of a block's words (as normals4_of, without n3).
+[[nodiscard]] inline std::array<double, 3> normals3_of(const Words& r) noexcept {
+  const auto a = box_muller(uniform(r[0]), uniform(r[1]));
+  return {a[0], a[1], box_muller_cos(uniform(r[2]), uniform(r[3]))};
 }
 
 /// n0 … n3 of a block's words (as normals4).
