@@ -25,28 +25,37 @@ MetricsAccumulator::MetricsAccumulator(double ts, double steady_after, double se
 void MetricsAccumulator::add(double t, const Vec6& e, const Vec4& u, const Vec6& lambda1,
                              const Vec6& lambda2) noexcept {
   const bool steady = t >= steady_after_;
+  const double ts = ts_, band = band_;
+  // Per axis: the same operations as one loop with the tests inside; the sums without
+  // branches first (the compiler pairs the axes in SSE2 lanes), then the tests.
+  double ev[kNumAxes], a[kNumAxes];
+  for (int i = 0; i < kNumAxes; ++i) ev[i] = e[i];
   for (int i = 0; i < kNumAxes; ++i) {
-    const double a = std::abs(e[i]);
-    sq_[i] += e[i] * e[i];
-    iae_[i] += a * ts_;
-    itae_[i] += t * a * ts_;
-    if (steady) {
-      sq_steady_[i] += e[i] * e[i];
-      if (a > max_steady_[i]) max_steady_[i] = a;
+    a[i] = std::abs(ev[i]);
+    sq_[i] += ev[i] * ev[i];
+    iae_[i] += a[i] * ts;
+    itae_[i] += t * a[i] * ts;
+  }
+  if (steady) {
+    for (int i = 0; i < kNumAxes; ++i) {
+      sq_steady_[i] += ev[i] * ev[i];
+      if (a[i] > max_steady_[i]) max_steady_[i] = a[i];
     }
-    if (a <= band_) {
+    ++n_steady_;
+  }
+  for (int i = 0; i < kNumAxes; ++i) {
+    if (a[i] <= band) {
       if (settle_axis_[i] < 0.0) settle_axis_[i] = t;
     } else {
       settle_axis_[i] = -1.0;
     }
   }
-  if (steady) ++n_steady_;
-  if (e.head<3>().norm() <= band_) {
+  const double ep = e.head<3>().norm();
+  if (ep <= band) {
     if (settle_norm_ < 0.0) settle_norm_ = t;
   } else {
     settle_norm_ = -1.0;
   }
-  const double ep = e.head<3>().norm();
   if (steady && ep > max_ep_steady_) max_ep_steady_ = ep;
   if (n_ == 0) e0_ = ep;
   if (e0_ > 0.0) {

@@ -273,8 +273,12 @@ RunResult run_loop(const Scenario& sc, RowSink* sink, const ProgressFn* progress
         applied.u1 = ua[0];
         applied.torque = ua.tail<3>();
       }
-      x = rk4_step(sc.vehicle, sc.coupling, x, applied, t + static_cast<double>(j) * h, h, dist,
-                   layer.wind);
+      const double t_j = t + static_cast<double>(j) * h;
+      if constexpr (kWind) {
+        x = rk4_step(sc.vehicle, sc.coupling, x, applied, t_j, h, dist, layer.wind);
+      } else {  // w = 0 as a constant: v − 0 is v, bit for bit
+        x = rk4_step(sc.vehicle, sc.coupling, x, applied, t_j, h, dist);
+      }
     }
     // 7. controller states; the law is told what the allocator knows.
     ctrl.advance(ts, alloc_saturated);
