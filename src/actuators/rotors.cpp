@@ -69,8 +69,9 @@ std::array<bool, 4> gain_mask(const Vec4& v) noexcept {
 
 /// gain(f, v) over the rotors of `use` (the same operations, in the same order, as
 /// desaturation_gain).
-double masked_gain(const Vec4& f, const Vec4& v, const std::array<bool, 4>& use, double f_min,
-                   double f_max) noexcept {
+[[gnu::always_inline]] inline double masked_gain(const Vec4& f, const Vec4& v,
+                                                 const std::array<bool, 4>& use, double f_min,
+                                                 double f_max) noexcept {
   double k_min = 0.0, k_max = 0.0;
   for (int i = 0; i < 4; ++i) {
     if (!use[static_cast<std::size_t>(i)]) continue;
@@ -91,8 +92,9 @@ double masked_gain(const Vec4& f, const Vec4& v, const std::array<bool, 4>& use,
 /// desaturate(f, v, reduce_only) with the mask of v. When k = 0 the two updates are one:
 /// f + 0·v leaves every gain test as it was (±0 compare equal), so the second gain is 0
 /// too and adding 0·v again changes no bit.
-void masked_desaturate(Vec4& f, const Vec4& v, const std::array<bool, 4>& use, double f_min,
-                       double f_max, bool reduce_only) noexcept {
+[[gnu::always_inline]] inline void masked_desaturate(Vec4& f, const Vec4& v,
+                                                     const std::array<bool, 4>& use, double f_min,
+                                                     double f_max, bool reduce_only) noexcept {
   const double k = masked_gain(f, v, use, f_min, f_max);
   if (reduce_only && k > 0.0) return;
   f += k * v;
