@@ -137,6 +137,29 @@ TEST(Philox, BlocksDrawnAheadMatchOneAtATime) {
   EXPECT_EQ(normals4_of(r), normals4(9, 4, Stream::kTurbulenceV));
 }
 
+// The cosine-only normals (docs/performance.md#per-sample-cost-second-pass-2026-12-21) are the
+// bits of the pair they come from, and the round keys are Random123's.
+TEST(Normals, CosineOnlyDrawsAreTheBitsOfTheFullPairs) {
+  for (std::uint64_t k = 0; k < 20000; ++k) {
+    const Words r = philox(0x5EED, k, Stream::kNoiseAttitude);
+    const auto n4 = normals4_of(r);
+    const auto n3 = normals3_of(r);
+    EXPECT_EQ(normal0_of(r), normals2_of(r)[0]) << k;
+    EXPECT_EQ(n3[0], n4[0]) << k;
+    EXPECT_EQ(n3[1], n4[1]) << k;
+    EXPECT_EQ(n3[2], n4[2]) << k;
+  }
+  const KeySchedule ks = key_schedule(0x123456789ABCDEF0ull);
+  r123::Philox4x32::key_type key = {{0x9ABCDEF0u, 0x12345678u}};
+  for (const auto& round : ks.w) {
+    for (std::size_t lane = 0; lane < 4; ++lane) {
+      EXPECT_EQ(round[0][lane], key[0]);
+      EXPECT_EQ(round[1][lane], key[1]);
+    }
+    key = _philox4x32bumpkey(key);  // Random123's key schedule
+  }
+}
+
 TEST(Uniform, IsROffsetByAHalfTimesTwoToTheMinus32) {
   EXPECT_EQ(uniform(0), 0x1p-33);
   EXPECT_EQ(uniform(1), 1.5 * 0x1p-32);
