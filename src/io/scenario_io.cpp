@@ -15,9 +15,9 @@
 #include <sstream>
 #include <string_view>
 
+#include "../detail/yaml_reader.hpp"
 #include "quadtwist/io/presets.hpp"
 #include "quadtwist/io/schema.hpp"
-#include "../detail/yaml_reader.hpp"
 #include "scenario_faults.hpp"
 #include "scenario_layers.hpp"
 #include "scenario_sections.hpp"

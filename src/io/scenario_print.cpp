@@ -12,10 +12,10 @@
 #include <sstream>
 #include <string_view>
 
+#include "../detail/yaml_reader.hpp"
 #include "quadtwist/io/presets.hpp"
 #include "quadtwist/io/scenario_io.hpp"
 #include "quadtwist/io/schema.hpp"
-#include "../detail/yaml_reader.hpp"
 #include "scenario_faults.hpp"
 #include "scenario_layers.hpp"
 
