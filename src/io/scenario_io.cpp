@@ -35,8 +35,14 @@ using namespace detail;
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
                         const std::vector<std::string>& overrides) {
-  YAML::Node root = load_yaml(yaml_text, source);
-  if (root.IsNull() || !root.IsDefined()) root = YAML::Node(YAML::NodeType::Map);
+  // The text's tree is kept per thread (campaigns and tuning parse one base text per flight);
+  // it is only read here, and cloned before the reader's lookups when no override replaced it.
+  YAML::Node root = cached_yaml(yaml_text, source);
+  bool shared = true;
+  if (root.IsNull() || !root.IsDefined()) {
+    root.reset(YAML::Node(YAML::NodeType::Map));  // reset rebinds; operator= would write
+    shared = false;                               // into the cached node
+  }
   if (!root.IsMap()) {
     throw InputError(source, "",
                      fmt::format("a scenario must be a YAML map, got {}", describe_node(root)));
@@ -50,13 +56,17 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
     const std::string key = o.substr(0, eq);
     const std::string value = o.substr(eq + 1);
     YAML::Node v;
-    try {
-      if (count_documents(value) > 1) {
-        throw InputError("--set " + o, key, "value holds more than one YAML document");
+    if (std::optional<YAML::Node> plain = plain_value(value)) {
+      v = *plain;  // a number, a word or a list of numbers: the node YAML::Load builds
+    } else {
+      try {
+        if (count_documents(value) > 1) {
+          throw InputError("--set " + o, key, "value holds more than one YAML document");
+        }
+        v = YAML::Load(value);
+      } catch (const YAML::ParserException& e) {
+        throw InputError("--set " + o, key, fmt::format("value is not valid YAML: {}", e.msg));
       }
-      v = YAML::Load(value);
-    } catch (const YAML::ParserException& e) {
-      throw InputError("--set " + o, key, fmt::format("value is not valid YAML: {}", e.msg));
     }
     // Build {a: {b: {c: v}}} and merge it in.
     YAML::Node tree = v;
@@ -129,13 +139,19 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
           }
           YAML::Node new_root = YAML::Clone(root);
           new_root["reference"] = new_ref;
-          root = new_root;
+          root.reset(new_root);
+          shared = false;
         }
       }
     }
-    root = merged(root, tree);
+    if (shared) {  // one copy of the cached tree, then each override merged in place
+      root.reset(YAML::Clone(root));
+      shared = false;
+    }
+    merge_into(root, tree);
     set_keys.emplace_back(key, o);
   }
+  if (shared) root.reset(YAML::Clone(root));  // the reader's operator[] may add to a map
 
   const Reader r(source, set_keys);
   Scenario sc;

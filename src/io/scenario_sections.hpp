@@ -6,7 +6,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstddef>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "../detail/yaml_reader.hpp"
@@ -28,6 +30,10 @@ void read_model(const Reader& r, const YAML::Node& n, Scenario& sc);
 
 /// Deep merge: maps merge key by key, everything else replaces (docs/scenario-reference.md).
 YAML::Node merged(const YAML::Node& base, const YAML::Node& over);
+/// `base = merged(base, over)` for two maps, in place: the same keys in the same order and
+/// the same values, without copying what `over` leaves as it is. `base` must not share nodes
+/// with anything that has to stay as it was.
+void merge_into(YAML::Node& base, const YAML::Node& over);
 /// A repeated key is an error (YAML 1.2); the walk is capped by `budget` nodes.
 void check_duplicates(const YAML::Node& n, const std::string& path, const std::string& source,
                       std::size_t& budget, int depth = 0);
@@ -35,6 +41,14 @@ void check_duplicates(const YAML::Node& n, const std::string& path, const std::s
 std::size_t count_documents(const std::string& text);
 /// Parses one YAML document or throws InputError naming `source`.
 YAML::Node load_yaml(const std::string& text, const std::string& source);
+/// load_yaml through a small per-thread cache of the last texts parsed. The node is shared
+/// with later calls: read it only (const lookups), or clone it first.
+YAML::Node cached_yaml(const std::string& text, const std::string& source);
+/// A `--set` value that is a plain number (`-1.5e-3`), a plain word other than null
+/// (`astsmc`) or a flow list of plain numbers (`[0.1, -2, 3e4]`), as the node YAML::Load
+/// builds of it (a scalar of the same text, a sequence of such scalars), built without the
+/// parser; nothing for any other text (quotes, comments, maps, `null`, `~`, …).
+std::optional<YAML::Node> plain_value(std::string_view value);
 /// Whether `--set KEY=…` may address `key`.
 bool settable(const std::string& key);
 /// `a.b[i].c.d` as the path of the list (a, b), the index and the rest (c, d).

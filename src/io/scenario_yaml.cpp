@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <array>
 #include <optional>
 #include <sstream>
 #include <string_view>
@@ -26,6 +27,19 @@ YAML::Node merged(const YAML::Node& base, const YAML::Node& over) {
     out[key] = b ? merged(b, kv.second) : YAML::Clone(kv.second);
   }
   return out;
+}
+
+void merge_into(YAML::Node& base, const YAML::Node& over) {
+  for (const auto& kv : over) {
+    const std::string key = kv.first.Scalar();
+    const YAML::Node& cbase = base;  // a const lookup adds no key
+    YAML::Node b = cbase[key];
+    if (b && b.IsMap() && kv.second.IsMap()) {
+      merge_into(b, kv.second);  // b is a handle on the node inside `base`
+    } else {
+      base[key] = YAML::Clone(kv.second);
+    }
+  }
 }
 
 /// YAML 1.2 forbids a repeated key; yaml-cpp keeps both and reads the first, so a silently
@@ -118,6 +132,80 @@ YAML::Node load_yaml(const std::string& text, const std::string& source) {
   std::size_t budget = 100000;
   check_duplicates(n, "", source, budget);
   return n;
+}
+
+YAML::Node cached_yaml(const std::string& text, const std::string& source) {
+  struct Entry {
+    bool used = false;
+    std::string text, source;
+    YAML::Node node;
+  };
+  constexpr std::size_t kEntries = 4;
+  thread_local std::array<Entry, kEntries> cache;
+  thread_local std::size_t next = 0;
+  for (const Entry& e : cache) {
+    if (e.used && e.text == text && e.source == source) return e.node;
+  }
+  YAML::Node n = load_yaml(text, source);  // throws on bad input: nothing is cached
+  Entry& e = cache[next];
+  next = (next + 1) % kEntries;
+  e.used = true;
+  e.text = text;
+  e.source = source;
+  e.node = n;
+  return n;
+}
+
+namespace {
+/// `-?D+(.D+)?([eE][-+]?D+)?` (D a decimal digit): a number YAML keeps as a plain scalar.
+bool plain_number(std::string_view s) noexcept {
+  std::size_t i = 0;
+  auto digits = [&] {
+    const std::size_t from = i;
+    while (i < s.size() && s[i] >= '0' && s[i] <= '9') ++i;
+    return i > from;
+  };
+  if (i < s.size() && s[i] == '-') ++i;
+  if (!digits()) return false;
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    if (!digits()) return false;
+  }
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < s.size() && (s[i] == '-' || s[i] == '+')) ++i;
+    if (!digits()) return false;
+  }
+  return i == s.size();
+}
+/// `[A-Za-z_][A-Za-z0-9_]*` other than YAML's null words.
+bool plain_word(std::string_view s) noexcept {
+  auto alpha = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; };
+  if (s.empty() || !alpha(s[0])) return false;
+  for (const char c : s) {
+    if (!alpha(c) && !(c >= '0' && c <= '9')) return false;
+  }
+  return s != "null" && s != "Null" && s != "NULL";
+}
+}  // namespace
+
+std::optional<YAML::Node> plain_value(std::string_view value) {
+  if (plain_number(value) || plain_word(value)) return YAML::Node(std::string(value));
+  if (value.size() < 3 || value.front() != '[' || value.back() != ']') return std::nullopt;
+  YAML::Node seq(YAML::NodeType::Sequence);
+  std::string_view rest = value.substr(1, value.size() - 2);
+  while (true) {
+    const std::size_t comma = rest.find(',');
+    std::string_view item = rest.substr(0, comma);
+    while (!item.empty() && item.front() == ' ') item.remove_prefix(1);
+    while (!item.empty() && item.back() == ' ') item.remove_suffix(1);
+    if (!plain_number(item)) return std::nullopt;
+    seq.push_back(YAML::Node(std::string(item)));
+    if (comma == std::string_view::npos) break;
+    rest = rest.substr(comma + 1);
+  }
+  seq.SetStyle(YAML::EmitterStyle::Flow);
+  return seq;
 }
 
 /// Whether `--set KEY=…` may address `key`: a key or section of the schema, with list
