@@ -15,3 +15,6 @@ target_compile_options(quadtwist_profile PRIVATE -Werror)
 add_executable(quadtwist_embedded_bench embedded_bench.cpp)
 target_link_libraries(quadtwist_embedded_bench PRIVATE quadtwist benchmark::benchmark quadtwist_warnings)
 target_compile_options(quadtwist_embedded_bench PRIVATE -Werror -fno-math-errno)
+
+# The batched flight kernel prototype (docs/performance.md#a-batched-kernel-measured).
+add_subdirectory(batch)
