@@ -28,9 +28,14 @@ namespace quadtwist::embedded {
 template <class T>
 class AxisLaws {
  public:
-  explicit AxisLaws(const Params<T>& p) noexcept : p_(p) {
+  explicit AxisLaws(const Params<T>& p) noexcept
+      : p_(p),
+        adapts_l_(p.type == ControllerType::kAstsmc && (p.adaptation == Adaptation::kDualLayer ||
+                                                        p.adaptation == Adaptation::kBarrier)) {
     for (int i = 0; i < kNumAxes; ++i) rate1_[i] = p.omega1[i] * math::sqrt(p.gamma1[i] / T(2));
     alpha2_ = alpha2_of(p.alpha1);  // eq. (9)
+    sig1_ = sig_form(p.alpha1);
+    sig2_ = sig_form(alpha2_);
     reset();
   }
   void reset() noexcept {
@@ -68,7 +73,9 @@ class AxisLaws {
       a_[i] = e;  // the integrand of ∫e
       return -p_.kp[i] * e - p_.kd[i] * de - p_.ki[i] * integral_[i];
     }
-    a_[i] = surface_accel(e, de, p_.alpha1, alpha2_, p_.beta1[i], p_.beta2[i], p_.beta3[i]);
+    // surface_accel (eq. 9) with the form of each sig chosen once per run: the same operations.
+    a_[i] = p_.beta1[i] * sig_as(e, p_.alpha1, sig1_) + p_.beta2[i] * sig_as(de, alpha2_, sig2_) +
+            p_.beta3[i] * e;
     const T s = de + integral_[i];  // eq. (8): s = ė + ∫A dt
     s_[i] = s;
     T sw = T(0);
@@ -191,10 +198,7 @@ class AxisLaws {
     return p_.type == ControllerType::kPid ? T(0) : current_lambda2(i);
   }
   /// Whether λ2 = L, λ1 = a0 √L are adapted (astsmc with dual_layer or barrier).
-  [[nodiscard]] bool adapts_l() const noexcept {
-    return p_.type == ControllerType::kAstsmc &&
-           (p_.adaptation == Adaptation::kDualLayer || p_.adaptation == Adaptation::kBarrier);
-  }
+  [[nodiscard]] bool adapts_l() const noexcept { return adapts_l_; }
   [[nodiscard]] const DualLayerState<T>& dual_layer_state(int i) const noexcept { return dual_[i]; }
   [[nodiscard]] const BarrierState<T>& barrier_state(int i) const noexcept { return barrier_[i]; }
   [[nodiscard]] bool has_surface() const noexcept { return p_.type != ControllerType::kPid; }
@@ -218,8 +222,20 @@ class AxisLaws {
   [[nodiscard]] T adaptation_l_init(int i) const noexcept {
     return p_.adaptation == Adaptation::kDualLayer ? p_.dual_layer.l_init[i] : p_.barrier.l_init[i];
   }
+  /// sig(v)^a of scalar.hpp as three forms: sign (a = 0), the square root (a = ½), pow.
+  enum class SigForm : uint8_t { kSign, kSqrt, kPow };
+  static SigForm sig_form(T a) noexcept {
+    return a == T(0) ? SigForm::kSign : (a == T(0.5) ? SigForm::kSqrt : SigForm::kPow);
+  }
+  [[nodiscard, gnu::always_inline]] static T sig_as(T v, T a, SigForm f) noexcept {
+    if (f == SigForm::kSign) return sign(v);
+    if (f == SigForm::kSqrt) return math::sqrt(math::abs(v)) * sign(v);
+    return math::pow(math::abs(v), a) * sign(v);
+  }
   Params<T> p_;
+  bool adapts_l_;  ///< astsmc with dual_layer or barrier (the parameters do not change)
   T alpha2_ = T(0);
+  SigForm sig1_ = SigForm::kPow, sig2_ = SigForm::kPow;
   T rate1_[kNumAxes] = {};
   T integral_[kNumAxes] = {}, z_[kNumAxes] = {}, a_[kNumAxes] = {}, s_[kNumAxes] = {};
   T lambda1_[kNumAxes] = {}, lambda2_[kNumAxes] = {};
