@@ -39,6 +39,7 @@ add_library(quadtwist
   src/control/attitude_command.cpp
   src/control/controller.cpp
   src/sim/simulator.cpp
+  src/sim/time_inputs.cpp
   src/metrics/metrics.cpp
   src/control/theory.cpp
   src/io/scenario_io.cpp

@@ -259,7 +259,8 @@ BENCHMARK_CAPTURE(BM_RunPreset, paper_realistic_smc, "paper-realistic", "smc")
 
 /// A campaign batch: 8 flights of campaigns/deadband-mass.yaml (20 s of paper-deadband with
 /// a drawn mass, inertia scale and start position), flown one after another as one worker
-/// of `quadtwist campaign` flies them (campaign::fly: scenario, run, metrics, success).
+/// of `quadtwist campaign` flies them (campaign::fly: scenario, run, metrics, success), sharing
+/// the tabulated reference and disturbance (docs/performance.md#time-inputs).
 void BM_CampaignBatch(benchmark::State& state) {
   constexpr std::int64_t kFlights = 8;
   const qt::campaign::Campaign c = qt::campaign::parse_campaign(
@@ -279,8 +280,9 @@ void BM_CampaignBatch(benchmark::State& state) {
   std::int64_t samples_per_batch = 0;
   for (auto _ : state) {
     std::int64_t samples = 0;
+    qt::TimeInputsCache inputs;  // as one campaign run shares its tables
     for (const auto& d : draws) {
-      const qt::campaign::FlightRecord r = qt::campaign::fly(c, d, "astsmc");
+      const qt::campaign::FlightRecord r = qt::campaign::fly(c, d, "astsmc", &inputs);
       samples += r.ok ? static_cast<std::int64_t>(std::llround(c.duration / 0.001))
                       : static_cast<std::int64_t>(std::llround(r.diverged_at / 0.001));
       benchmark::DoNotOptimize(r);

@@ -71,9 +71,11 @@ bool parse_record(const std::string& line, FlightRecord& r) {
   }
 }
 
-FlightRecord fly(const Campaign& c, const FlightDraw& d, const std::string& controller) {
+FlightRecord fly(const Campaign& c, const FlightDraw& d, const std::string& controller,
+                 TimeInputsCache* inputs) {
   const Scenario sc = flight_scenario(c, d, controller);
-  const RunResult r = simulate(sc);
+  const std::shared_ptr<const TimeInputs> table = inputs ? inputs->get(sc) : nullptr;
+  const RunResult r = simulate(sc, nullptr, nullptr, nullptr, table.get());
   FlightRecord rec;
   rec.flight = d.flight;
   rec.sweep = d.sweep;

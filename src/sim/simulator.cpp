@@ -7,9 +7,14 @@
 #include <utility>
 #include <vector>
 
+#include "cached_disturbance.hpp"
+#include "quadtwist/sim/time_inputs.hpp"
+
 namespace quadtwist {
 
 namespace {
+
+using sim_detail::CachedDisturbance;
 
 enum class Fault { kNone, kNonFiniteState, kNonFiniteInput, kPositionError, kAngle };
 
@@ -44,95 +49,6 @@ template <int N>
   return {};
 }
 
-/// d(t) of a disturbance whose terms are all sines, planned once per run: per term the
-/// distinct (w, p) pairs (one sin each), per axis which of them it uses. The operations and
-/// their order are DisturbanceModel's: d_i = 0, then per term d_i += a_i sin(w t + p) + b_i
-/// (d_i += b_i where a_i = 0); only the bookkeeping moves out of the sample loop.
-class SinePlan {
- public:
-  /// False when some term is not a sine (the model is then asked directly).
-  bool build(const std::vector<DisturbanceTerm>& terms) {
-    for (const DisturbanceTerm& term : terms) {
-      if (term.type != DisturbanceType::kSine) return false;
-    }
-    for (const DisturbanceTerm& term : terms) {
-      Term pt;
-      for (int i = 0; i < kNumAxes; ++i) {
-        pt.amplitude[i] = term.amplitude[i];
-        pt.offset[i] = term.offset[i];
-        if (term.amplitude[i] == 0.0) continue;
-        // Axes with the same (w, p) share one sin (bit-identical: same argument).
-        int j = 0;
-        while (j < pt.sines && !(pt.omega[j] == term.omega[i] && pt.phase[j] == term.phase[i])) {
-          ++j;
-        }
-        if (j == pt.sines) {
-          pt.omega[j] = term.omega[i];
-          pt.phase[j] = term.phase[i];
-          ++pt.sines;
-        }
-        pt.sine[i] = j;
-      }
-      terms_.push_back(pt);
-    }
-    return true;
-  }
-  void operator()(double t, Vec6& d) const noexcept {
-    for (int i = 0; i < kNumAxes; ++i) d[i] = 0.0;
-    for (const Term& term : terms_) {
-      double sn[kNumAxes];
-      for (int j = 0; j < term.sines; ++j) sn[j] = std::sin(term.omega[j] * t + term.phase[j]);
-      for (int i = 0; i < kNumAxes; ++i) {
-        if (term.amplitude[i] != 0.0) {
-          d[i] += term.amplitude[i] * sn[term.sine[i]] + term.offset[i];
-        } else {
-          d[i] += term.offset[i];
-        }
-      }
-    }
-  }
-
- private:
-  struct Term {
-    double amplitude[kNumAxes] = {}, offset[kNumAxes] = {};
-    int sine[kNumAxes] = {};  // which of the distinct sines an axis uses
-    double omega[kNumAxes] = {}, phase[kNumAxes] = {};
-    int sines = 0;  // distinct (w, p) pairs
-  };
-  std::vector<Term> terms_;
-};
-
-/// One-entry cache in front of the disturbance: rk4_step asks for d(t), d(t + h/2), d(t + h),
-/// and the next step's d(t_{k+1}) is often the same double as this one's t + h.
-class CachedDisturbance {
- public:
-  explicit CachedDisturbance(const DisturbanceModel& m) : m_(m) {
-    planned_ = plan_.build(m.terms());
-  }
-  void operator()(double t, Vec6& d) const noexcept {
-    if (valid_ && t == t_) {
-      d = d_;
-      return;
-    }
-    if (planned_) {
-      plan_(t, d);
-    } else {
-      m_(t, d);
-    }
-    t_ = t;
-    d_ = d;
-    valid_ = true;
-  }
-
- private:
-  const DisturbanceModel& m_;
-  SinePlan plan_;
-  bool planned_ = false;
-  mutable bool valid_ = false;
-  mutable double t_ = 0.0;
-  mutable Vec6 d_ = Vec6::Zero();
-};
-
 std::string describe(const FaultInfo& f) {
   switch (f.fault) {
     case Fault::kNonFiniteState:
@@ -166,9 +82,9 @@ namespace {
 /// which layers and faults take part is decided once per run (`simulate` picks the
 /// instance), so a layer that is off costs nothing per sample. The controller is held by
 /// value (no virtual call, no allocation).
-template <bool kWind, bool kRotors, bool kSensors, bool kFaults>
-RunResult run_loop(const Scenario& sc, RowSink* sink, const ProgressFn* progress,
-                   RowSink* observer) {
+template <bool kWind, bool kRotors, bool kSensors, bool kFaults, bool kTable>
+RunResult run_loop(const Scenario& sc, RowSink* sink, const ProgressFn* progress, RowSink* observer,
+                   const TimeInputs* table) {
   RunResult res;
   const std::int64_t n = sc.samples();
   const double ts = sc.sample_time;
@@ -207,7 +123,12 @@ RunResult run_loop(const Scenario& sc, RowSink* sink, const ProgressFn* progress
       (*progress)(static_cast<double>(k) / static_cast<double>(n), t);
     }
     // 1. state and reference at t_k; the wind w_k and the measurement Y_k.
-    const ReferenceSample r = evaluate_reference(sc.reference, t);
+    ReferenceSample r;
+    if constexpr (kTable) {
+      r = table->reference(k);
+    } else {
+      r = evaluate_reference(sc.reference, t);
+    }
     fault = check_state(x, r.pos);
     if (fault.fault != Fault::kNone) {
       fault_t = t;
@@ -274,7 +195,14 @@ RunResult run_loop(const Scenario& sc, RowSink* sink, const ProgressFn* progress
         applied.torque = ua.tail<3>();
       }
       const double t_j = t + static_cast<double>(j) * h;
-      if constexpr (kWind) {
+      if constexpr (kTable) {  // d(t_j), d(t_j + h/2), d(t_j + h) as tabulated
+        const Vec6* d = table->disturbance(k, j);
+        if constexpr (kWind) {
+          x = rk4_step_given(sc.vehicle, sc.coupling, x, applied, h, d[0], d[1], d[2], layer.wind);
+        } else {
+          x = rk4_step_given(sc.vehicle, sc.coupling, x, applied, h, d[0], d[1], d[2]);
+        }
+      } else if constexpr (kWind) {
         x = rk4_step(sc.vehicle, sc.coupling, x, applied, t_j, h, dist, layer.wind);
       } else {  // w = 0 as a constant: v − 0 is v, bit for bit
         x = rk4_step(sc.vehicle, sc.coupling, x, applied, t_j, h, dist);
@@ -287,7 +215,8 @@ RunResult run_loop(const Scenario& sc, RowSink* sink, const ProgressFn* progress
   if constexpr (kFaults) res.faults = faults->spans();
   if (fault.fault == Fault::kNone) {
     const double t_n = static_cast<double>(n) * ts;
-    fault = check_state(x, evaluate_reference(sc.reference, t_n).pos);
+    fault =
+        check_state(x, (table ? table->reference(n) : evaluate_reference(sc.reference, t_n)).pos);
     fault_t = t_n;
   }
   res.final_time = static_cast<double>(k) * ts;
@@ -302,23 +231,26 @@ RunResult run_loop(const Scenario& sc, RowSink* sink, const ProgressFn* progress
   return res;
 }
 
-using LoopFn = RunResult (*)(const Scenario&, RowSink*, const ProgressFn*, RowSink*);
+using LoopFn = RunResult (*)(const Scenario&, RowSink*, const ProgressFn*, RowSink*,
+                             const TimeInputs*);
 
-/// The 16 instances of run_loop, indexed by wind + 2 rotors + 4 sensors + 8 faults.
+/// The 32 instances of run_loop, indexed by wind + 2 rotors + 4 sensors + 8 faults +
+/// 16 tabulated time inputs.
 template <std::size_t... I>
 constexpr std::array<LoopFn, sizeof...(I)> loop_table(std::index_sequence<I...> /*unused*/) {
-  return {&run_loop<(I & 1u) != 0, (I & 2u) != 0, (I & 4u) != 0, (I & 8u) != 0>...};
+  return {&run_loop<(I & 1u) != 0, (I & 2u) != 0, (I & 4u) != 0, (I & 8u) != 0, (I & 16u) != 0>...};
 }
 
 }  // namespace
 
-RunResult simulate(const Scenario& sc, RowSink* sink, const ProgressFn* progress,
-                   RowSink* observer) {
-  static constexpr auto kLoops = loop_table(std::make_index_sequence<16>{});
+RunResult simulate(const Scenario& sc, RowSink* sink, const ProgressFn* progress, RowSink* observer,
+                   const TimeInputs* inputs) {
+  static constexpr auto kLoops = loop_table(std::make_index_sequence<32>{});
   const LayerRow l = layers_of(sc);
   const std::size_t which = (l.wind_on ? 1u : 0u) | (l.rotors_on ? 2u : 0u) |
                             (l.sensors_on ? 4u : 0u) | (sc.faults.empty() ? 0u : 8u);
-  return kLoops[which](sc, sink, progress, observer);
+  if (inputs != nullptr && !inputs->matches(sc)) inputs = nullptr;
+  return kLoops[which | (inputs != nullptr ? 16u : 0u)](sc, sink, progress, observer, inputs);
 }
 
 }  // namespace quadtwist

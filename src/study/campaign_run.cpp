@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "quadtwist/io/scenario_io.hpp"
+#include "quadtwist/sim/time_inputs.hpp"
 #include "quadtwist/study/executor.hpp"
 
 namespace quadtwist::study {
@@ -60,13 +61,14 @@ void fly_units(const CampaignPlan& plan, const std::vector<std::int64_t>& units,
                const FlyOptions& o, const RecordDone& done) {
   const campaign::Campaign& c = plan.campaign();
   std::mutex m;
+  TimeInputsCache inputs;  // the reference and disturbance the flights share, tabulated once
   parallel_for(units.size(), o.jobs, [&](std::size_t t) {
     const std::int64_t i = units[t];
     const campaign::FlightDraw d = plan.draw(i);
     for (const std::string& ctl : c.controllers) {
       if (o.stop != nullptr && o.stop->load()) return;
       if (o.skip != nullptr && o.skip->count({i, ctl}) > 0) continue;
-      const campaign::FlightRecord r = campaign::fly(c, d, ctl);
+      const campaign::FlightRecord r = campaign::fly(c, d, ctl, &inputs);
       std::lock_guard lock(m);
       if (done) done(r);
     }
@@ -82,10 +84,11 @@ std::vector<campaign::FlightRecord> run_campaign_in_memory(const campaign::Campa
   std::vector<campaign::FlightRecord> out(n);
   std::mutex m;
   std::size_t finished = 0;
+  TimeInputsCache inputs;
   parallel_for(units, jobs, [&](std::size_t u) {
     const campaign::FlightDraw d = plan.draw(static_cast<std::int64_t>(u));
     for (std::size_t k = 0; k < nc; ++k) {
-      out[u * nc + k] = campaign::fly(c, d, c.controllers[k]);
+      out[u * nc + k] = campaign::fly(c, d, c.controllers[k], &inputs);
       if (progress) {
         std::lock_guard lock(m);
         progress(++finished, n);

@@ -8,6 +8,7 @@
 
 #include "quadtwist/metrics/named.hpp"
 #include "quadtwist/sim/simulator.hpp"
+#include "quadtwist/sim/time_inputs.hpp"
 #include "quadtwist/tune/tune.hpp"
 
 namespace quadtwist::tune {
@@ -134,6 +135,7 @@ Evaluation evaluate(const Tuning& t, const FlightSet& set, const ControllerTunin
   e.flights.resize(n);
   const std::size_t parts = t.objective.part_names().size();
   const campaign::Campaign c = set.nominal ? campaign::Campaign{} : with_values(t, set, ct, x);
+  TimeInputsCache inputs;  // the flights of the set share the reference and disturbance
   ex(n, [&](std::size_t i) {
     FlightOutcome& out = e.flights[i];
     try {
@@ -142,7 +144,8 @@ Evaluation evaluate(const Tuning& t, const FlightSet& set, const ControllerTunin
                       : campaign::flight_scenario(
                             c, campaign::draw_flight(set.campaign, static_cast<std::int64_t>(i)),
                             ct.controller);
-      out = score(t.objective, simulate(sc), sc.duration);
+      const std::shared_ptr<const TimeInputs> table = inputs.get(sc);
+      out = score(t.objective, simulate(sc, nullptr, nullptr, nullptr, table.get()), sc.duration);
     } catch (const InputError&) {
       out = FlightOutcome{};
       out.failed = true;

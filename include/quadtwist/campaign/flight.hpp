@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "quadtwist/campaign/campaign.hpp"
+#include "quadtwist/sim/time_inputs.hpp"
 
 namespace quadtwist::campaign {
 
@@ -36,7 +37,9 @@ struct FlightRecord {
 
 /// Flies flight `d` of `c` with `controller` (one of c.controllers): its scenario, the run
 /// (no time series), the metrics of metric_names() and the success test. Pure: no I/O.
+/// `inputs` (may be null): tables of the reference and disturbance shared with the other
+/// flights (sim/time_inputs.hpp); the record is the same bits with or without.
 [[nodiscard]] FlightRecord fly(const Campaign& c, const FlightDraw& d,
-                               const std::string& controller);
+                               const std::string& controller, TimeInputsCache* inputs = nullptr);
 
 }  // namespace quadtwist::campaign

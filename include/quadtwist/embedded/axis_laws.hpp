@@ -68,7 +68,7 @@ class AxisLaws {
   }
   /// axis() for the controller type kType (= params().type), the type fixed at compile time.
   template <ControllerType kType>
-  T axis_as(int i, T e, T de) noexcept {
+  [[gnu::always_inline]] T axis_as(int i, T e, T de) noexcept {
     if constexpr (kType == ControllerType::kPid) {
       a_[i] = e;  // the integrand of ∫e
       return -p_.kp[i] * e - p_.kd[i] * de - p_.ki[i] * integral_[i];

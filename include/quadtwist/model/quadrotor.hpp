@@ -90,16 +90,29 @@ template <class Disturbance>
 [[nodiscard, gnu::always_inline]] inline Vec12 rk4_step(const VehicleParams& p, Coupling coupling,
                                                         const Vec12& x, const PlantInput& u,
                                                         double t, double h, const Disturbance& dist,
-                                                        const Vec3& w = Vec3::Zero()) noexcept {
-  Vec6 d0, dh, d1;
-  dist(t, d0);
-  dist(t + 0.5 * h, dh);
-  dist(t + h, d1);
+                                                        const Vec3& w = Vec3::Zero()) noexcept;
+
+/// The RK4 step with the disturbance at the stage times given: d0 = d(t), dh = d(t + h/2),
+/// d1 = d(t + h) (what rk4_step evaluates, e.g. tabulated once for many runs).
+[[nodiscard, gnu::always_inline]] inline Vec12 rk4_step_given(
+    const VehicleParams& p, Coupling coupling, const Vec12& x, const PlantInput& u, double h,
+    const Vec6& d0, const Vec6& dh, const Vec6& d1, const Vec3& w = Vec3::Zero()) noexcept {
   const Vec12 k1 = state_derivative(p, coupling, x, u, d0, w);
   const Vec12 k2 = state_derivative(p, coupling, x + (0.5 * h) * k1, u, dh, w);
   const Vec12 k3 = state_derivative(p, coupling, x + (0.5 * h) * k2, u, dh, w);
   const Vec12 k4 = state_derivative(p, coupling, x + h * k3, u, d1, w);
   return x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+}
+
+template <class Disturbance>
+inline Vec12 rk4_step(const VehicleParams& p, Coupling coupling, const Vec12& x,
+                      const PlantInput& u, double t, double h, const Disturbance& dist,
+                      const Vec3& w) noexcept {
+  Vec6 d0, dh, d1;
+  dist(t, d0);
+  dist(t + 0.5 * h, dh);
+  dist(t + h, d1);
+  return rk4_step_given(p, coupling, x, u, h, d0, dh, d1, w);
 }
 
 }  // namespace quadtwist

@@ -78,9 +78,14 @@ struct RunResult {
 /// Called about every 2^16 RK4 steps with the fraction of samples done and t_k.
 using ProgressFn = std::function<void(double fraction, double t)>;
 
+class TimeInputs;
+
 /// Runs the scenario (which must be valid). `sink` may be null (no time series).
 /// `observer` (may be null) sees every sample, whatever `output.decimation`.
+/// `inputs` (may be null): the reference and disturbance tabulated for runs like this one
+/// (sim/time_inputs.hpp); used only when it matches `sc`, and the result is the same bits.
 [[nodiscard]] RunResult simulate(const Scenario& sc, RowSink* sink = nullptr,
-                                 const ProgressFn* progress = nullptr, RowSink* observer = nullptr);
+                                 const ProgressFn* progress = nullptr, RowSink* observer = nullptr,
+                                 const TimeInputs* inputs = nullptr);
 
 }  // namespace quadtwist
