@@ -4,6 +4,7 @@
 #include <bit>
 
 #include "cached_disturbance.hpp"
+#include "quadtwist/model/quadrotor.hpp"
 
 namespace quadtwist {
 
@@ -86,10 +87,9 @@ TimeInputs::TimeInputs(const Scenario& sc) : key_(TimeInputsKey::of(sc)) {
     ref_[static_cast<std::size_t>(k)] = evaluate_reference(sc.reference, t);
     for (std::int64_t j = 0; j < key_.substeps; ++j) {
       const double t_j = t + static_cast<double>(j) * h;
-      Vec6* d = &dist_[static_cast<std::size_t>((k * key_.substeps + j) * 3)];
-      dist(t_j, d[0]);
-      dist(t_j + 0.5 * h, d[1]);
-      dist(t_j + h, d[2]);
+      Vec6 d[3];
+      rk4_disturbances(dist, t_j, h, d);  // what rk4_step evaluates
+      std::copy(d, d + 3, dist_.begin() + (k * key_.substeps + j) * 3);
     }
   }
   ref_[static_cast<std::size_t>(n)] = evaluate_reference(sc.reference, static_cast<double>(n) * ts);

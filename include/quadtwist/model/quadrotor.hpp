@@ -104,15 +104,23 @@ template <class Disturbance>
   return x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
 }
 
+/// The disturbance at the three stage times of an RK4 step from t: d[0] = d(t),
+/// d[1] = d(t + h/2), d[2] = d(t + h), in that order.
+template <class Disturbance>
+[[gnu::always_inline]] inline void rk4_disturbances(const Disturbance& dist, double t, double h,
+                                                    Vec6 (&d)[3]) noexcept {
+  dist(t, d[0]);
+  dist(t + 0.5 * h, d[1]);
+  dist(t + h, d[2]);
+}
+
 template <class Disturbance>
 inline Vec12 rk4_step(const VehicleParams& p, Coupling coupling, const Vec12& x,
                       const PlantInput& u, double t, double h, const Disturbance& dist,
                       const Vec3& w) noexcept {
-  Vec6 d0, dh, d1;
-  dist(t, d0);
-  dist(t + 0.5 * h, dh);
-  dist(t + h, d1);
-  return rk4_step_given(p, coupling, x, u, h, d0, dh, d1, w);
+  Vec6 d[3];
+  rk4_disturbances(dist, t, h, d);
+  return rk4_step_given(p, coupling, x, u, h, d[0], d[1], d[2], w);
 }
 
 }  // namespace quadtwist
