@@ -20,6 +20,8 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(TBB REQUIRED)
+# SIMD lanes of campaign flights (src/batch/, docs/performance.md#lanes): headers only.
+find_package(xsimd 8 REQUIRED CONFIG)
 # Tuning (docs/tuning.md): NLopt (Debian libnlopt-cxx-dev; nlopt.hpp wraps the C library).
 find_package(NLopt REQUIRED CONFIG)
 
@@ -40,6 +42,7 @@ add_library(quadtwist
   src/control/controller.cpp
   src/sim/simulator.cpp
   src/sim/time_inputs.cpp
+  src/batch/lanes.cpp
   src/metrics/metrics.cpp
   src/control/theory.cpp
   src/io/scenario_io.cpp
@@ -110,6 +113,8 @@ target_link_libraries(quadtwist
   PUBLIC Eigen3::Eigen fmt::fmt
   PRIVATE yaml-cpp NLopt::nlopt TBB::tbb $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
           $<BUILD_INTERFACE:quadtwist_warnings>)
+# The headers only (Debian's xsimd target also names xtl, which the lanes do not use).
+target_include_directories(quadtwist SYSTEM PRIVATE ${xsimd_INCLUDE_DIRS})
 target_compile_definitions(quadtwist PUBLIC QUADTWIST_VERSION="${PROJECT_VERSION}")
 # errno is never read: let sqrt inline (results are unchanged, IEEE sqrt is exact).
 target_compile_options(quadtwist PRIVATE -fno-math-errno)

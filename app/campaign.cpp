@@ -306,7 +306,7 @@ int cmd_campaign(const CampaignArgs& a) {
                     ranks.size);
   study::DoneSet skip;
   for (const auto& [key, r] : done) skip.insert(key);
-  study::fly_units(plan, todo, {a.jobs, &skip, &g_stop}, [&](const FlightRecord& r) {
+  study::fly_units(plan, todo, {a.jobs, &skip, &g_stop, !a.no_lanes}, [&](const FlightRecord& r) {
     const std::string line = record_json(r);
     std::fputs((line + "\n").c_str(), part);
     std::fflush(part);

@@ -29,6 +29,7 @@ struct CampaignArgs {
   int jobs = 0;
   bool resume = false, quiet = false, no_plots = false;
   bool no_html = false;
+  bool no_lanes = false;  ///< every flight on its own (the files are the same)
 };
 int cmd_campaign(const CampaignArgs& a);
 

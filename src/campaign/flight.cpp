@@ -4,6 +4,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "quadtwist/batch/lanes.hpp"
 #include "quadtwist/metrics/named.hpp"
 #include "quadtwist/sim/simulator.hpp"
 
@@ -71,11 +72,11 @@ bool parse_record(const std::string& line, FlightRecord& r) {
   }
 }
 
-FlightRecord fly(const Campaign& c, const FlightDraw& d, const std::string& controller,
-                 TimeInputsCache* inputs) {
-  const Scenario sc = flight_scenario(c, d, controller);
-  const std::shared_ptr<const TimeInputs> table = inputs ? inputs->get(sc) : nullptr;
-  const RunResult r = simulate(sc, nullptr, nullptr, nullptr, table.get());
+namespace {
+
+/// The record of draw d flown with `controller` as the scenario sc, with result r.
+FlightRecord record_of(const Campaign& c, const FlightDraw& d, const std::string& controller,
+                       const Scenario& sc, const RunResult& r) {
   FlightRecord rec;
   rec.flight = d.flight;
   rec.sweep = d.sweep;
@@ -107,6 +108,52 @@ FlightRecord fly(const Campaign& c, const FlightDraw& d, const std::string& cont
   FlightRecord back;
   (void)parse_record(record_json(rec), back);
   return back;
+}
+
+}  // namespace
+
+FlightRecord fly(const Campaign& c, const FlightDraw& d, const std::string& controller,
+                 TimeInputsCache* inputs) {
+  const Scenario sc = flight_scenario(c, d, controller);
+  const std::shared_ptr<const TimeInputs> table = inputs ? inputs->get(sc) : nullptr;
+  return record_of(c, d, controller, sc, simulate(sc, nullptr, nullptr, nullptr, table.get()));
+}
+
+std::vector<FlightRecord> fly_lanes(const Campaign& c, std::span<const FlightDraw> draws,
+                                    const std::string& controller, TimeInputsCache* inputs) {
+  std::vector<Scenario> scs;
+  scs.reserve(draws.size());
+  for (const FlightDraw& d : draws) scs.push_back(flight_scenario(c, d, controller));
+  std::vector<FlightRecord> out;
+  out.reserve(draws.size());
+  const auto width = static_cast<std::size_t>(batch::lane_width());
+  std::size_t i = 0;
+  while (i < scs.size()) {
+    const std::shared_ptr<const TimeInputs> table = inputs ? inputs->get(scs[i]) : nullptr;
+    // The longest run of flights from i that can share a lane group.
+    std::vector<const Scenario*> group = {&scs[i]};
+    if (batch::eligible(scs[i])) {
+      while (group.size() < width && i + group.size() < scs.size() &&
+             batch::compatible(scs[i], scs[i + group.size()])) {
+        group.push_back(&scs[i + group.size()]);
+      }
+    }
+    if (group.size() == 1) {
+      out.push_back(record_of(c, draws[i], controller, scs[i],
+                              simulate(scs[i], nullptr, nullptr, nullptr, table.get())));
+    } else {
+      // The other flights of the group ask for their table too: the cache counts requests.
+      for (std::size_t g = 1; g < group.size(); ++g) {
+        if (inputs) (void)inputs->get(*group[g]);
+      }
+      const std::vector<RunResult> rs = batch::simulate_lanes(group, table.get());
+      for (std::size_t g = 0; g < group.size(); ++g) {
+        out.push_back(record_of(c, draws[i + g], controller, scs[i + g], rs[g]));
+      }
+    }
+    i += group.size();
+  }
+  return out;
 }
 
 }  // namespace quadtwist::campaign

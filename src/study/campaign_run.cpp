@@ -4,6 +4,7 @@
 #include <mutex>
 #include <optional>
 
+#include "quadtwist/batch/lanes.hpp"
 #include "quadtwist/io/scenario_io.hpp"
 #include "quadtwist/sim/time_inputs.hpp"
 #include "quadtwist/study/executor.hpp"
@@ -57,20 +58,48 @@ void validate_units(const CampaignPlan& plan, int jobs) {
   if (err) throw *err;
 }
 
+namespace {
+
+/// [begin, end) ranges of `units` of at most `width` consecutive unit numbers each: the flights a
+/// task flies together (in lanes where they can share a group, campaign::fly_lanes).
+std::vector<std::pair<std::size_t, std::size_t>> chunks_of(const std::vector<std::int64_t>& units,
+                                                           std::size_t width) {
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  for (std::size_t a = 0; a < units.size();) {
+    std::size_t b = a + 1;
+    while (b < units.size() && b - a < width && units[b] == units[b - 1] + 1) ++b;
+    out.emplace_back(a, b);
+    a = b;
+  }
+  return out;
+}
+
+std::size_t lane_chunk(bool lanes) {
+  return lanes ? static_cast<std::size_t>(batch::lane_width()) : 1;
+}
+
+}  // namespace
+
 void fly_units(const CampaignPlan& plan, const std::vector<std::int64_t>& units,
                const FlyOptions& o, const RecordDone& done) {
   const campaign::Campaign& c = plan.campaign();
   std::mutex m;
   TimeInputsCache inputs;  // the reference and disturbance the flights share, tabulated once
-  parallel_for(units.size(), o.jobs, [&](std::size_t t) {
-    const std::int64_t i = units[t];
-    const campaign::FlightDraw d = plan.draw(i);
+  const auto chunks = chunks_of(units, lane_chunk(o.lanes));
+  parallel_for(chunks.size(), o.jobs, [&](std::size_t t) {
+    const auto [begin, end] = chunks[t];
     for (const std::string& ctl : c.controllers) {
       if (o.stop != nullptr && o.stop->load()) return;
-      if (o.skip != nullptr && o.skip->count({i, ctl}) > 0) continue;
-      const campaign::FlightRecord r = campaign::fly(c, d, ctl, &inputs);
+      std::vector<campaign::FlightDraw> draws;
+      for (std::size_t u = begin; u < end; ++u) {
+        if (o.skip != nullptr && o.skip->count({units[u], ctl}) > 0) continue;
+        draws.push_back(plan.draw(units[u]));
+      }
+      const std::vector<campaign::FlightRecord> rs = campaign::fly_lanes(c, draws, ctl, &inputs);
       std::lock_guard lock(m);
-      if (done) done(r);
+      if (done) {
+        for (const campaign::FlightRecord& r : rs) done(r);
+      }
     }
   });
 }
@@ -85,13 +114,20 @@ std::vector<campaign::FlightRecord> run_campaign_in_memory(const campaign::Campa
   std::mutex m;
   std::size_t finished = 0;
   TimeInputsCache inputs;
-  parallel_for(units, jobs, [&](std::size_t u) {
-    const campaign::FlightDraw d = plan.draw(static_cast<std::int64_t>(u));
+  std::vector<std::int64_t> all(units);
+  for (std::size_t u = 0; u < units; ++u) all[u] = static_cast<std::int64_t>(u);
+  const auto chunks = chunks_of(all, lane_chunk(true));
+  parallel_for(chunks.size(), jobs, [&](std::size_t t) {
+    const auto [begin, end] = chunks[t];
+    std::vector<campaign::FlightDraw> draws;
+    for (std::size_t u = begin; u < end; ++u) draws.push_back(plan.draw(all[u]));
     for (std::size_t k = 0; k < nc; ++k) {
-      out[u * nc + k] = campaign::fly(c, d, c.controllers[k], &inputs);
+      const std::vector<campaign::FlightRecord> rs =
+          campaign::fly_lanes(c, draws, c.controllers[k], &inputs);
+      for (std::size_t u = begin; u < end; ++u) out[u * nc + k] = rs[u - begin];
       if (progress) {
         std::lock_guard lock(m);
-        progress(++finished, n);
+        for (std::size_t u = begin; u < end; ++u) progress(++finished, n);
       }
     }
   });

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -41,5 +42,13 @@ struct FlightRecord {
 /// flights (sim/time_inputs.hpp); the record is the same bits with or without.
 [[nodiscard]] FlightRecord fly(const Campaign& c, const FlightDraw& d,
                                const std::string& controller, TimeInputsCache* inputs = nullptr);
+
+/// fly() of each of `draws`, in order, with the flights that can share a lane group flown
+/// together in SIMD lanes (batch/lanes.hpp, docs/performance.md#lanes): every record is the same
+/// bits as fly() of its draw alone.
+[[nodiscard]] std::vector<FlightRecord> fly_lanes(const Campaign& c,
+                                                  std::span<const FlightDraw> draws,
+                                                  const std::string& controller,
+                                                  TimeInputsCache* inputs = nullptr);
 
 }  // namespace quadtwist::campaign

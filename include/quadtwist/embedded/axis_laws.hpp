@@ -25,14 +25,18 @@ namespace quadtwist::embedded {
 ///     (docs/controller.md#stsmc) smc     u_sw/M = −k sign(s), or −k sat(s/Φ) with Φ > 0
 ///     (docs/controller.md#smc)
 ///   pid:      v = −Kp e − Kd ė − Ki ∫e (docs/controller.md#pid), no surface, no gains.
-template <class T>
+/// T is the type of the states and signals; P, the type of the parameters, is T itself or, when
+/// T is a lane type of several flights, its scalar (docs/embedded.md#lanes). The laws that adapt
+/// L (dual_layer, barrier) run on scalars only.
+template <class T, class P = T>
 class AxisLaws {
  public:
-  explicit AxisLaws(const Params<T>& p) noexcept
+  using M = Mask<T>;
+  explicit AxisLaws(const Params<P>& p) noexcept
       : p_(p),
         adapts_l_(p.type == ControllerType::kAstsmc && (p.adaptation == Adaptation::kDualLayer ||
                                                         p.adaptation == Adaptation::kBarrier)) {
-    for (int i = 0; i < kNumAxes; ++i) rate1_[i] = p.omega1[i] * math::sqrt(p.gamma1[i] / T(2));
+    for (int i = 0; i < kNumAxes; ++i) rate1_[i] = p.omega1[i] * math::sqrt(p.gamma1[i] / P(2));
     alpha2_ = alpha2_of(p.alpha1);  // eq. (9)
     sig1_ = sig_form(p.alpha1);
     sig2_ = sig_form(alpha2_);
@@ -42,13 +46,18 @@ class AxisLaws {
     const bool pid = p_.type == ControllerType::kPid;
     for (int i = 0; i < kNumAxes; ++i) {
       integral_[i] = z_[i] = a_[i] = s_[i] = T(0);
-      dual_[i] = {p_.dual_layer.l_init[i], T(0), T(0)};
-      barrier_[i] = {p_.barrier.l_init[i], false};
+      dual_[i] = {T(p_.dual_layer.l_init[i]), T(0), T(0)};
+      barrier_[i] = {T(p_.barrier.l_init[i]), false};
       lk_[i] = adaptation_l_init(i);
-      lambda1_[i] = pid                                 ? T(0)
-                    : p_.type == ControllerType::kStsmc ? p_.lambda1[i]
-                    : adapts_l()                        ? adaptation_a0(i) * math::sqrt(lk_[i])
-                                                        : p_.lambda1_init[i];
+      if (pid) {
+        lambda1_[i] = T(0);
+      } else if (p_.type == ControllerType::kStsmc) {
+        lambda1_[i] = p_.lambda1[i];
+      } else if (adapts_l()) {
+        if constexpr (kScalar<T>) lambda1_[i] = adaptation_a0(i) * math::sqrt(lk_[i]);
+      } else {
+        lambda1_[i] = p_.lambda1_init[i];
+      }
       lambda2_[i] = pid ? T(0) : current_lambda2(i);
     }
   }
@@ -81,16 +90,18 @@ class AxisLaws {
     T sw = T(0);
     switch (kType) {
       case ControllerType::kAstsmc:
-        if (adapts_l()) {
-          // λ2 = L_k, λ1 = a0 √L_k (docs/controller.md#dual-layer, #barrier); integral form.
-          const T l = p_.adaptation == Adaptation::kDualLayer
-                          ? dual_[i].l
-                          : barrier_gain(p_.barrier, i, s, barrier_[i]);
-          lk_[i] = l;
-          lambda1_[i] = adaptation_a0(i) * math::sqrt(l);
-          lambda2_[i] = l;
-          sw = -lambda1_[i] * sig_half(s) + z_[i];
-          break;
+        if constexpr (kScalar<T>) {
+          if (adapts_l()) {
+            // λ2 = L_k, λ1 = a0 √L_k (docs/controller.md#dual-layer, #barrier); integral form.
+            const T l = p_.adaptation == Adaptation::kDualLayer
+                            ? dual_[i].l
+                            : barrier_gain(p_.barrier, i, s, barrier_[i]);
+            lk_[i] = l;
+            lambda1_[i] = adaptation_a0(i) * math::sqrt(l);
+            lambda2_[i] = l;
+            sw = -lambda1_[i] * sig_half(s) + z_[i];
+            break;
+          }
         }
         lambda2_[i] = current_lambda2(i);
         sw = p_.switching_form == SwitchingForm::kIntegral
@@ -101,8 +112,9 @@ class AxisLaws {
         sw = -lambda1_[i] * sig_half(s) + z_[i];  // docs/controller.md#stsmc
         break;
       case ControllerType::kSmc: {
-        const T phi = p_.boundary_layer[i];
-        sw = phi > T(0) ? -p_.k[i] * sat(s / phi) : -p_.k[i] * sign(s);  // docs/controller.md#smc
+        const P phi = p_.boundary_layer[i];
+        sw = phi > P(0) ? -p_.k[i] * sat(s / phi)
+                        : -p_.k[i] * embedded::sign(s);  // docs/controller.md#smc
         break;
       }
       case ControllerType::kPid:
@@ -114,7 +126,7 @@ class AxisLaws {
   /// (or w += Ts·sign(s)), λ1 += Ts·λ̇1, or the L laws' updates (adaptation.hpp). With `freeze` (a
   /// saturated sample under anti-windup freeze, docs/controller.md#anti-windup) z (w), every
   /// adaptation state and the PID ∫e stay; I advances; the barrier's phase test still runs.
-  void advance(T ts, bool freeze = false) noexcept {
+  void advance(P ts, M freeze = M(false)) noexcept {
     switch (p_.type) {
       case ControllerType::kAstsmc:
         return advance_as<ControllerType::kAstsmc>(ts, freeze);
@@ -129,54 +141,57 @@ class AxisLaws {
   }
   /// advance() for the controller type kType (= params().type).
   template <ControllerType kType>
-  void advance_as(T ts, bool freeze) noexcept {
+  void advance_as(P ts, M freeze) noexcept {
+    const M go = !freeze;
     if constexpr (kType == ControllerType::kPid) {
-      if (freeze) return;
-      for (int i = 0; i < kNumAxes; ++i) integral_[i] += ts * a_[i];
+      for (int i = 0; i < kNumAxes; ++i) assign_if(go, integral_[i], integral_[i] + ts * a_[i]);
       return;
     }
     for (int i = 0; i < kNumAxes; ++i) {
       integral_[i] += ts * a_[i];
-      const T sg = sign(s_[i]);
+      const T sg = embedded::sign(s_[i]);
       switch (kType) {
         case ControllerType::kAstsmc: {
-          if (adapts_l()) {
-            if (!freeze) z_[i] += -ts * lambda2_[i] * sg;  // z ← z − Ts L_k sign(s_k)
-            if (p_.adaptation == Adaptation::kDualLayer) {
-              if (!freeze) dual_layer_advance(p_.dual_layer, i, s_[i], ts, dual_[i]);
-            } else {
-              barrier_advance(p_.barrier, i, s_[i], ts, !freeze, barrier_[i]);
+          if constexpr (kScalar<T>) {
+            if (adapts_l()) {
+              if (!freeze) z_[i] += -ts * lambda2_[i] * sg;  // z ← z − Ts L_k sign(s_k)
+              if (p_.adaptation == Adaptation::kDualLayer) {
+                if (!freeze) dual_layer_advance(p_.dual_layer, i, s_[i], ts, dual_[i]);
+              } else {
+                barrier_advance(p_.barrier, i, s_[i], ts, !freeze, barrier_[i]);
+              }
+              break;
             }
-            break;
           }
-          if (freeze) break;
+          // A frozen lane keeps z (w) and λ1.
           if (p_.switching_form == SwitchingForm::kIntegral) {
-            z_[i] += -ts * lambda2_[i] * sg;
+            assign_if(go, z_[i], z_[i] + -ts * lambda2_[i] * sg);
           } else {
-            z_[i] += ts * sg;
+            assign_if(go, z_[i], z_[i] + ts * sg);
           }
           T rate;
           const T abs_s = math::abs(s_[i]);
           if (p_.adaptation == Adaptation::kPaper) {
-            rate = abs_s > p_.mu[i] ? rate1_[i]
-                                    : T(0);  // eq. (13), dead band μ (docs/controller.md#astsmc)
+            // eq. (13), dead band μ (docs/controller.md#astsmc)
+            rate = pick(abs_s > T(p_.mu[i]), T(rate1_[i]), T(0));
           } else {
             // Shtessel, Taleb, Plestan (2012): λ̇1 = ω1√(γ1/2) sign(|s| − μ) while
             // λ1 > λ1_min, else η (docs/controller.md#astsmc).
-            rate = lambda1_[i] > p_.lambda1_min[i] ? rate1_[i] * sign(abs_s - p_.mu[i]) : p_.eta[i];
+            rate = pick(lambda1_[i] > T(p_.lambda1_min[i]),
+                        T(rate1_[i] * embedded::sign(abs_s - p_.mu[i])), T(p_.eta[i]));
           }
-          lambda1_[i] += ts * rate;
+          assign_if(go, lambda1_[i], lambda1_[i] + ts * rate);
           break;
         }
         case ControllerType::kStsmc:
-          if (!freeze) z_[i] += -ts * lambda2_[i] * sg;
+          assign_if(go, z_[i], z_[i] + -ts * lambda2_[i] * sg);
           break;
         default:
           break;
       }
     }
   }
-  [[nodiscard]] const Params<T>& params() const noexcept { return p_; }
+  [[nodiscard]] const Params<P>& params() const noexcept { return p_; }
   [[nodiscard]] const T (&s() const noexcept)[kNumAxes] { return s_; }  ///< zero for pid
   /// I of eq. (8) (sliding family) or ∫e (pid).
   [[nodiscard]] const T (&integral() const noexcept)[kNumAxes] { return integral_; }
@@ -189,7 +204,10 @@ class AxisLaws {
   /// the L of `lambda2_now`.
   [[nodiscard]] T lambda1_now(int i) const noexcept {
     if (p_.type == ControllerType::kPid) return T(0);
-    return adapts_l() ? adaptation_a0(i) * math::sqrt(l_now(i)) : lambda1_[i];
+    if constexpr (kScalar<T>) {
+      if (adapts_l()) return adaptation_a0(i) * math::sqrt(l_now(i));
+    }
+    return lambda1_[i];
   }
   /// λ2 of the current λ1 (after the last `advance`); for the L laws L_N, except on a
   /// barrier axis past its reaching phase, whose L depends on s at a sample not yet taken:
@@ -208,35 +226,37 @@ class AxisLaws {
 
  private:
   [[nodiscard]] T current_lambda2(int i) const noexcept {
-    if (adapts_l()) return l_now(i);
-    return p_.type == ControllerType::kStsmc ? p_.lambda2[i]
+    if constexpr (kScalar<T>) {
+      if (adapts_l()) return l_now(i);
+    }
+    return p_.type == ControllerType::kStsmc ? T(p_.lambda2[i])
                                              : lambda2_of(lambda1_[i], p_.chi[i], p_.epsilon[i]);
   }
   [[nodiscard]] T l_now(int i) const noexcept {
     if (p_.adaptation == Adaptation::kDualLayer) return dual_[i].l;
     return barrier_[i].entered ? lk_[i] : barrier_[i].l;
   }
-  [[nodiscard]] T adaptation_a0(int i) const noexcept {
+  [[nodiscard]] P adaptation_a0(int i) const noexcept {
     return p_.adaptation == Adaptation::kDualLayer ? p_.dual_layer.a0[i] : p_.barrier.a0[i];
   }
-  [[nodiscard]] T adaptation_l_init(int i) const noexcept {
+  [[nodiscard]] P adaptation_l_init(int i) const noexcept {
     return p_.adaptation == Adaptation::kDualLayer ? p_.dual_layer.l_init[i] : p_.barrier.l_init[i];
   }
   /// sig(v)^a of scalar.hpp as three forms: sign (a = 0), the square root (a = ½), pow.
   enum class SigForm : uint8_t { kSign, kSqrt, kPow };
-  static SigForm sig_form(T a) noexcept {
-    return a == T(0) ? SigForm::kSign : (a == T(0.5) ? SigForm::kSqrt : SigForm::kPow);
+  static SigForm sig_form(P a) noexcept {
+    return a == P(0) ? SigForm::kSign : (a == P(0.5) ? SigForm::kSqrt : SigForm::kPow);
   }
-  [[nodiscard, gnu::always_inline]] static T sig_as(T v, T a, SigForm f) noexcept {
-    if (f == SigForm::kSign) return sign(v);
-    if (f == SigForm::kSqrt) return math::sqrt(math::abs(v)) * sign(v);
-    return math::pow(math::abs(v), a) * sign(v);
+  [[nodiscard, gnu::always_inline]] static T sig_as(T v, P a, SigForm f) noexcept {
+    if (f == SigForm::kSign) return embedded::sign(v);
+    if (f == SigForm::kSqrt) return math::sqrt(math::abs(v)) * embedded::sign(v);
+    return math::pow(math::abs(v), a) * embedded::sign(v);
   }
-  Params<T> p_;
+  Params<P> p_;
   bool adapts_l_;  ///< astsmc with dual_layer or barrier (the parameters do not change)
-  T alpha2_ = T(0);
+  P alpha2_ = P(0);
   SigForm sig1_ = SigForm::kPow, sig2_ = SigForm::kPow;
-  T rate1_[kNumAxes] = {};
+  P rate1_[kNumAxes] = {};
   T integral_[kNumAxes] = {}, z_[kNumAxes] = {}, a_[kNumAxes] = {}, s_[kNumAxes] = {};
   T lambda1_[kNumAxes] = {}, lambda2_[kNumAxes] = {};
   T lk_[kNumAxes] = {};  ///< L in use at the last `axis` (L laws)

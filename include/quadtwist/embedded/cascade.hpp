@@ -45,10 +45,21 @@ struct Output {
 
 /// The whole law: position loop → eq. (2) → command filter → attitude loop. The state is
 /// fixed-size (no heap); `compute` then `advance` is one sample.
-template <class T>
+///
+/// T is float or double, or a lane type holding one value of each of several flights, with P
+/// its scalar (docs/embedded.md#lanes): every lane then flies the same gains (Params<P>) with its
+/// own nominal model and thrust floor, and the reference (r) is shared; the laws that adapt L
+/// (dual_layer, barrier) run on scalars only.
+template <class T, class P = T>
 class Cascade {
  public:
-  explicit Cascade(const Params<T>& p) noexcept : law_(p), filter_(p.command_filter) {}
+  using M = Mask<T>;
+  using Count = CountOf<T>;
+  explicit Cascade(const Params<P>& p) noexcept
+      : Cascade(p, model_of(p.model), T(p.thrust_floor)) {}
+  /// Lanes: `model` and `thrust_floor` per lane instead of p.model and p.thrust_floor.
+  Cascade(const Params<P>& p, const Vehicle<T>& model, T thrust_floor) noexcept
+      : law_(p), filter_(p.command_filter), model_(model), thrust_floor_(thrust_floor) {}
 
   /// Back to the initial state (integrals, z, λ1, filter, events).
   void reset() noexcept {
@@ -83,8 +94,8 @@ class Cascade {
   /// type only, chosen once per sample instead of once per axis.
   template <ControllerType kType, class State, class Ref, class Out>
   void compute_as(const State& x, const Ref& r, Out& out) noexcept {
-    const Params<T>& p = law_.params();
-    const Vehicle<T>& m = p.model;
+    const Params<P>& p = law_.params();
+    const Vehicle<T>& m = model_;
     // Step 2 — position loop: u_p = m (P̈_d + (k_f/m) V − G + v), G = (0, 0, −g) (eqs. 10, 12).
     T u_p[3];
     for (int i = 0; i < 3; ++i) {
@@ -95,16 +106,16 @@ class Cascade {
       u_p[i] = m.mass * (r.acc[i] + h + v);
     }
     // Step 3 — eq. (2) and the command filter (docs/controller.md#attitude-command).
-    const int64_t guards_before = guard_count();
+    const Count guards_before = guard_count();
     // sin ψ_d, cos ψ_d of the same ψ_d (the same bits: the sign of a zero counts) are the
     // same values: computed again only when ψ_d changes.
-    if (!(r.psi == psi_ && math::copysign(T(1), r.psi) == math::copysign(T(1), psi_))) {
+    if (!(r.psi == psi_ && math::copysign(P(1), r.psi) == math::copysign(P(1), psi_))) {
       psi_ = r.psi;
       sin_psi_ = math::sin(psi_);
       cos_psi_ = math::cos(psi_);
     }
     const AttitudeCommand<T> cmd =
-        attitude_command_sc(u_p, sin_psi_, cos_psi_, p.thrust_floor, p.max_tilt, events_);
+        attitude_command_sc(u_p, sin_psi_, cos_psi_, thrust_floor_, p.max_tilt, events_);
     guarded_ = guard_count() != guards_before;
     filter_.set_input(cmd.phi, cmd.theta);
     const T(&th_d)[2] = filter_.value();
@@ -153,31 +164,43 @@ class Cascade {
   /// delivered (its allocator's saturation); the law ORs its own eq. (2) guards of the sample. With
   /// anti_windup freeze a saturated sample leaves z (w), the adaptation states and the PID
   /// ∫e as they are (docs/controller.md#anti-windup).
-  void advance(T ts, bool saturated = false) noexcept {
-    const bool freeze = law_.params().anti_windup == AntiWindup::kFreeze && (saturated || guarded_);
+  void advance(P ts, M saturated = M(false)) noexcept {
+    M freeze = M(false);
+    if (law_.params().anti_windup == AntiWindup::kFreeze) freeze = saturated || guarded_;
     law_.advance(ts, freeze);
     filter_.advance(ts);
   }
 
   /// Whether the thrust floor, the asin clamp or max_tilt engaged in the last `compute`.
-  [[nodiscard]] bool guarded() const noexcept { return guarded_; }
+  [[nodiscard]] M guarded() const noexcept { return guarded_; }
 
-  [[nodiscard]] const EventCounts& events() const noexcept { return events_; }
-  [[nodiscard]] const AxisLaws<T>& law() const noexcept { return law_; }
-  [[nodiscard]] const CommandFilter<T>& filter() const noexcept { return filter_; }
-  [[nodiscard]] const Params<T>& params() const noexcept { return law_.params(); }
+  [[nodiscard]] const EventCountsOf<Count>& events() const noexcept { return events_; }
+  [[nodiscard]] const AxisLaws<T, P>& law() const noexcept { return law_; }
+  [[nodiscard]] const CommandFilter<T, P>& filter() const noexcept { return filter_; }
+  [[nodiscard]] const Params<P>& params() const noexcept { return law_.params(); }
 
  private:
-  [[nodiscard]] int64_t guard_count() const noexcept {
+  static Vehicle<T> model_of(const Vehicle<P>& v) noexcept {
+    Vehicle<T> m;
+    m.mass = v.mass;
+    m.drag = v.drag;
+    m.rot_drag = v.rot_drag;
+    for (int j = 0; j < 3; ++j) m.inertia[j] = v.inertia[j];
+    m.gravity = v.gravity;
+    return m;
+  }
+  [[nodiscard]] Count guard_count() const noexcept {
     return events_.thrust_floor + events_.asin_clamp + events_.max_tilt_phi +
            events_.max_tilt_theta;
   }
-  AxisLaws<T> law_;
-  CommandFilter<T> filter_;
-  EventCounts events_;
-  bool guarded_ = false;
+  AxisLaws<T, P> law_;
+  CommandFilter<T, P> filter_;
+  Vehicle<T> model_;  ///< the nominal model in use (p.model, or one per lane)
+  T thrust_floor_;    ///< [N] (p.thrust_floor, or one per lane)
+  EventCountsOf<Count> events_;
+  M guarded_ = M(false);
   // The last ψ_d and its sine and cosine (NaN: none yet).
-  T psi_ = T(__builtin_nan("")), sin_psi_ = T(0), cos_psi_ = T(1);
+  P psi_ = P(__builtin_nan("")), sin_psi_ = P(0), cos_psi_ = P(1);
 };
 
 }  // namespace quadtwist::embedded

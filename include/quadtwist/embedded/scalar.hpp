@@ -1,7 +1,8 @@
 // quadtwist — the embeddable law's scalar helpers (docs/embedded.md): the compiler's math
 // builtins overloaded on the scalar type, sign, sig (eq. 3), sat, the surface acceleration
-// (eq. 9) and λ2 of eq. (13). Header-only, no C++ standard library (it builds with
-// arm-none-eabi-g++ and newlib).
+// (eq. 9) and λ2 of eq. (13), and the few lane operations that let the law run on a SIMD lane
+// type of several flights as well as on float or double (docs/embedded.md#lanes). Header-only, no
+// C++ standard library (it builds with arm-none-eabi-g++ and newlib).
 #pragma once
 
 #include <stdint.h>  // NOLINT(modernize-deprecated-headers): no C++ library on the target
@@ -10,6 +11,72 @@ namespace quadtwist::embedded {
 
 inline constexpr int kNumAxes = 6;     ///< (x, y, z, φ, θ, ψ) — docs/conventions.md
 inline constexpr int kStateSize = 12;  ///< X = (x, y, z, φ, θ, ψ, ẋ, ẏ, ż, φ̇, θ̇, ψ̇)
+
+// ---- lanes (docs/embedded.md#lanes) -----------------------------------------------------
+/// Whether T is a plain scalar (float, double), rather than a lane type that holds one value
+/// of each of several flights (the simulator's batched campaigns, src/batch/lanes.hpp).
+template <class T>
+inline constexpr bool kScalar = false;
+template <>
+inline constexpr bool kScalar<float> = true;
+template <>
+inline constexpr bool kScalar<double> = true;
+
+/// What a lane type provides, specialized by its own header: `select(m, a, b)` (a where m, else
+/// b) and the math below (sqrt, abs, pow(v, e) with a scalar e, asin, atan,
+/// copysign), each lane by lane with the IEEE operations of the scalar type.
+template <class T>
+struct LaneOps;
+
+/// The result of a comparison of two T: bool for a scalar, a lane mask for a lane type.
+template <class T>
+using Mask = decltype(T() < T());
+
+/// How the law counts events of T values: int64_t for a scalar; for a lane type the lane type
+/// itself (whole numbers in double lanes are exact up to 2^53).
+template <class T>
+struct CountType {
+  using type = T;
+};
+template <>
+struct CountType<float> {
+  using type = int64_t;
+};
+template <>
+struct CountType<double> {
+  using type = int64_t;
+};
+template <class T>
+using CountOf = typename CountType<T>::type;
+
+/// m ? a : b, lane by lane.
+template <class M, class T>
+[[nodiscard, gnu::always_inline]] inline T pick(const M& m, const T& a, const T& b) noexcept {
+  if constexpr (kScalar<T>) {
+    return m ? a : b;
+  } else {
+    return LaneOps<T>::select(m, a, b);
+  }
+}
+
+/// v = x where m (the lanes outside m keep v).
+template <class M, class T>
+[[gnu::always_inline]] inline void assign_if(const M& m, T& v, const T& x) noexcept {
+  if constexpr (kScalar<T>) {
+    if (m) v = x;
+  } else {
+    v = LaneOps<T>::select(m, x, v);
+  }
+}
+
+/// ++c where m.
+[[gnu::always_inline]] inline void count_if(bool m, int64_t& c) noexcept {
+  if (m) ++c;
+}
+template <class M, class C>
+[[gnu::always_inline]] inline void count_if(const M& m, C& c) noexcept {
+  c = LaneOps<C>::select(m, c + C(1), c);
+}
 
 // ---- scalar math: the compiler's builtins, overloaded on the scalar type ---------------
 namespace math {
@@ -33,12 +100,41 @@ template <class T>
 inline bool isfinite(T v) noexcept {
   return __builtin_isfinite(v);
 }
+// A lane type: its LaneOps, lane by lane (the scalar overloads above win for float and double).
+template <class T>
+inline T sqrt(const T& v) noexcept {
+  return LaneOps<T>::sqrt(v);
+}
+template <class T>
+inline T abs(const T& v) noexcept {
+  return LaneOps<T>::abs(v);
+}
+template <class T, class E>
+inline T pow(const T& b, const E& e) noexcept {
+  return LaneOps<T>::pow(b, e);
+}
+template <class T>
+inline T asin(const T& v) noexcept {
+  return LaneOps<T>::asin(v);
+}
+template <class T>
+inline T atan(const T& v) noexcept {
+  return LaneOps<T>::atan(v);
+}
+template <class T>
+inline T copysign(const T& m, const T& s) noexcept {
+  return LaneOps<T>::copysign(m, s);
+}
 }  // namespace math
 
 /// sign(0) = 0 (docs/conventions.md).
 template <class T>
 [[nodiscard]] inline T sign(T v) noexcept {
-  return static_cast<T>((v > T(0)) - (v < T(0)));
+  if constexpr (kScalar<T>) {
+    return static_cast<T>((v > T(0)) - (v < T(0)));
+  } else {
+    return LaneOps<T>::select(v > T(0), T(1), T(0)) - LaneOps<T>::select(v < T(0), T(1), T(0));
+  }
 }
 
 /// sig(v)^a = |v|^a sign(v) (eq. 3); sig(v)^0 = sign(v); a = ½ uses the exact square root.
@@ -52,13 +148,13 @@ template <class T>
 /// sig(v)^(1/2), the super-twisting term.
 template <class T>
 [[nodiscard]] inline T sig_half(T v) noexcept {
-  return math::sqrt(math::abs(v)) * sign(v);
+  return math::sqrt(math::abs(v)) * embedded::sign(v);
 }
 
 /// sat(v) = clamp(v, −1, 1), the boundary layer of docs/controller.md#smc.
 template <class T>
 [[nodiscard]] inline T sat(T v) noexcept {
-  return v > T(1) ? T(1) : (v < T(-1) ? T(-1) : v);
+  return embedded::pick(v > T(1), T(1), embedded::pick(v < T(-1), T(-1), v));
 }
 
 /// Surface acceleration A = β1 sig(e)^α1 + β2 sig(ė)^α2 + β3 e (eq. 9), α2 = 2α1/(1+α1).
@@ -73,10 +169,10 @@ template <class T>
   return T(2) * alpha1 / (T(1) + alpha1);
 }
 
-/// λ2 = χ + ε²/4 + λ1 ε/4 (eq. 13 / 22).
-template <class T>
-[[nodiscard]] inline T lambda2_of(T lambda1, T chi, T eps) noexcept {
-  return chi + eps * eps / T(4) + lambda1 * eps / T(4);
+/// λ2 = χ + ε²/4 + λ1 ε/4 (eq. 13 / 22); λ1 may be a lane type, χ and ε its scalar.
+template <class T, class P = T>
+[[nodiscard]] inline T lambda2_of(T lambda1, P chi, P eps) noexcept {
+  return chi + eps * eps / P(4) + lambda1 * eps / P(4);
 }
 
 }  // namespace quadtwist::embedded

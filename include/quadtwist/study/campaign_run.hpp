@@ -54,6 +54,9 @@ struct FlyOptions {
   int jobs = 0;                             ///< threads, 0 = all cores
   const DoneSet* skip = nullptr;            ///< runs not flown again (resume)
   const std::atomic<bool>* stop = nullptr;  ///< when it turns true no further run starts
+  /// Fly the flights that can share a lane group together (docs/performance.md#lanes); the
+  /// records are the same bits either way.
+  bool lanes = true;
 };
 
 /// Flies every controller on each of `units` (skipping those in `o.skip`) and hands each

@@ -1,0 +1,39 @@
+// quadtwist — several flights flown together in SIMD lanes (docs/architecture.md#batch,
+// docs/performance.md#lanes). A campaign's flights that differ only in the vehicle, the initial
+// state and the controller's nominal model run as one lane group: the control law is the one of
+// embedded/cascade.hpp instantiated on a lane type (docs/embedded.md#lanes), the plant is eq. (1)
+// with RK4 (docs/model.md) lane by lane, and each flight gets the RunResult of `simulate`, bit for
+// bit.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "quadtwist/sim/simulator.hpp"
+
+namespace quadtwist {
+class TimeInputs;
+}
+
+namespace quadtwist::batch {
+
+/// Flights per lane group in this build (2: SSE2 or NEON doubles).
+[[nodiscard]] int lane_width() noexcept;
+
+/// Whether `sc` can fly in lanes: the ideal world (no wind, rotors, sensors or faults) and a law
+/// that does not adapt L (not astsmc with dual_layer or barrier).
+[[nodiscard]] bool eligible(const Scenario& sc) noexcept;
+
+/// Whether `a` and `b` can share a lane group: both eligible and, bit for bit, the same but for
+/// vehicle, initial_state, controller.model and controller.thrust_floor (and the name,
+/// description, seed and decimation, which an ideal run without a time series does not read).
+[[nodiscard]] bool compatible(const Scenario& a, const Scenario& b) noexcept;
+
+/// Flies 1 … lane_width() flights, pairwise compatible, together: result i is
+/// `simulate(*flights[i], nullptr, nullptr, nullptr, inputs)`, bit for bit. `inputs` may be null
+/// or not match (the reference and disturbance are then evaluated once per sample for all).
+/// Throws std::invalid_argument when the flights are not compatible.
+[[nodiscard]] std::vector<RunResult> simulate_lanes(std::span<const Scenario* const> flights,
+                                                    const TimeInputs* inputs = nullptr);
+
+}  // namespace quadtwist::batch

@@ -1,0 +1,154 @@
+// Lane groups (docs/performance.md#lanes): flights flown together in SIMD lanes get, each, the
+// RunResult of `simulate` bit for bit — for every controller type and form the lanes take, with
+// the eq. (2) guards and the anti-windup freeze engaged, coupling none, substeps, with and without
+// the time-inputs table, and when one lane diverges or starts non-finite while the other flies
+// on. Flights that cannot share a group are told apart.
+#include "quadtwist/batch/lanes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "quadtwist/io/presets.hpp"
+#include "quadtwist/io/results.hpp"
+#include "quadtwist/io/scenario_io.hpp"
+#include "quadtwist/sim/time_inputs.hpp"
+
+namespace quadtwist {
+namespace {
+
+Scenario preset(const std::string& name, std::vector<std::string> sets) {
+  return parse_scenario(std::string(find_preset(name)->yaml), "preset " + name, sets);
+}
+
+template <class T>
+bool same_bits(const T& a, const T& b) {
+  return std::memcmp(&a, &b, sizeof(T)) == 0;
+}
+
+/// Every output of a run, compared bit for bit (the summary prints every metric round-trip).
+void expect_same_run(const Scenario& sc, const RunResult& lanes, const RunResult& alone) {
+  EXPECT_EQ(lanes.status, alone.status);
+  EXPECT_TRUE(same_bits(lanes.diverged_at, alone.diverged_at));
+  EXPECT_EQ(lanes.reason, alone.reason);
+  EXPECT_EQ(lanes.samples_run, alone.samples_run);
+  EXPECT_TRUE(same_bits(lanes.final_time, alone.final_time));
+  EXPECT_EQ(std::memcmp(lanes.final_state.data(), alone.final_state.data(), 12 * sizeof(double)),
+            0);
+  EXPECT_EQ(lanes.events.thrust_floor, alone.events.thrust_floor);
+  EXPECT_EQ(lanes.events.asin_clamp, alone.events.asin_clamp);
+  EXPECT_EQ(lanes.events.max_tilt_phi, alone.events.max_tilt_phi);
+  EXPECT_EQ(lanes.events.max_tilt_theta, alone.events.max_tilt_theta);
+  EXPECT_EQ(lanes.metrics.samples, alone.metrics.samples);
+  EXPECT_TRUE(same_bits(lanes.metrics.limited_share, alone.metrics.limited_share));
+  EXPECT_TRUE(same_bits(lanes.metrics.max_tilt_deg, alone.metrics.max_tilt_deg));
+  EXPECT_EQ(summary_json(sc, lanes, {"t", "s", "v"}), summary_json(sc, alone, {"t", "s", "v"}));
+}
+
+/// Flies `flights` in one lane group (with and without their table) and each alone.
+void expect_lanes_match(const std::vector<Scenario>& flights) {
+  std::vector<const Scenario*> ptrs;
+  for (const Scenario& s : flights) ptrs.push_back(&s);
+  const TimeInputs table(flights[0]);
+  for (const TimeInputs* inputs : {static_cast<const TimeInputs*>(nullptr), &table}) {
+    SCOPED_TRACE(inputs ? "tabulated" : "evaluated");
+    const std::vector<RunResult> lanes = batch::simulate_lanes(ptrs, inputs);
+    ASSERT_EQ(lanes.size(), flights.size());
+    for (std::size_t i = 0; i < flights.size(); ++i) {
+      SCOPED_TRACE("flight " + std::to_string(i));
+      expect_same_run(flights[i], lanes[i], simulate(flights[i]));
+    }
+  }
+}
+
+/// Two flights of `name` with `sets`, the second with another vehicle and start.
+std::vector<Scenario> pair(const std::string& name, std::vector<std::string> sets) {
+  std::vector<std::string> other = sets;
+  other.insert(other.end(), {"vehicle.mass=1.17", "vehicle.inertia=[0.0061, 0.0049, 0.0113]",
+                             "initial_state.position=[0.3, -0.4, 0.2]"});
+  return {preset(name, sets), preset(name, other)};
+}
+
+TEST(Lanes, EachLaneGetsTheBitsOfItsFlightAlone) {
+  ASSERT_GE(batch::lane_width(), 2);
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+      {"paper-deadband", {"duration=3"}},  // astsmc, eq. (13) with the dead band
+      {"paper-deadband", {"duration=2", "controller.adaptation=shtessel"}},
+      {"paper-deadband", {"duration=2", "controller.switching_form=literal"}},
+      {"paper-deadband", {"duration=2", "substeps=3", "controller.type=stsmc"}},
+      {"paper-deadband", {"duration=2", "controller.type=smc"}},
+      {"paper-deadband",
+       {"duration=2", "controller.type=smc",
+        "controller.boundary_layer=[0.1, 0.1, 0.1, 0.5, 0.5, "
+        "0.5]"}},
+      {"paper-deadband", {"duration=2", "controller.type=pid", "vehicle.coupling=none"}},
+      {"paper-deadband",
+       {"duration=2", "reference.type=lemniscate",
+        "reference.yaw={type: sine, amplitude: 0.3, omega: 2}"}},
+      // The eq. (2) guards fire (tilt limit, floor) and freeze the law's states.
+      {"paper-deadband",
+       {"duration=2", "controller.max_tilt=0.05", "controller.anti_windup=freeze",
+        "controller.thrust_floor=10.5", "initial_state.position=[2, -2, 1]"}},
+  };
+  for (const auto& [name, sets] : cases) {
+    SCOPED_TRACE(name + " " + sets.back());
+    expect_lanes_match(pair(name, sets));
+  }
+}
+
+TEST(Lanes, ALaneThatDivergesStopsAloneAndKeepsItsOutcome) {
+  // The second flight's surface gain makes it diverge within the run; the first flies on.
+  std::vector<Scenario> flights = {
+      preset("paper-deadband", {"duration=3"}),
+      preset("paper-deadband",
+             {"duration=3", "controller.beta3=[1000, 1000, 1000, 100, 100, 100]"})};
+  // beta3 is a gain: it may not share a group. Fly divergences through the start instead:
+  // the angle test (φ̇(0) = 400 rad/s) and the position test (ẋ(0) = 2 km/s).
+  EXPECT_FALSE(batch::compatible(flights[0], flights[1]));
+  flights[1] = preset("paper-deadband", {"duration=3", "initial_state.rates=[400, 0, 0]"});
+  const Scenario far =
+      preset("paper-deadband", {"duration=3", "initial_state.velocity=[2000, 0, 0]"});
+  ASSERT_EQ(simulate(far).status, RunStatus::kDiverged);
+  expect_lanes_match({far, flights[0]});
+  const RunResult alone = simulate(flights[1]);
+  ASSERT_EQ(alone.status, RunStatus::kDiverged) << "the test needs a diverging flight";
+  expect_lanes_match(flights);
+  expect_lanes_match({flights[1], flights[0]});
+  // A lane whose state is not finite at t_0 stops at sample 0.
+  std::vector<Scenario> nan = {flights[0], flights[0]};
+  nan[1].initial_state.position[0] = std::numeric_limits<double>::quiet_NaN();
+  expect_lanes_match(nan);
+}
+
+TEST(Lanes, ASingleFlightIsAGroupOfOne) {
+  expect_lanes_match({preset("paper-deadband", {"duration=2", "vehicle.mass=0.9"})});
+}
+
+TEST(Lanes, OnlyFlightsThatDifferInVehicleStartAndModelShareAGroup) {
+  const Scenario base = preset("paper-deadband", {"duration=2"});
+  EXPECT_TRUE(batch::eligible(base));
+  EXPECT_TRUE(batch::compatible(
+      base, preset("paper-deadband",
+                   {"duration=2", "vehicle.mass=1.2", "seed=9", "controller.model.drag=0.03"})));
+  for (const char* set : {"duration=3", "substeps=2", "controller.lambda1_init=[1, 1, 1, 1, 1, 1]",
+                          "controller.type=stsmc", "metrics.steady_after=4",
+                          "vehicle.coupling=none", "reference.type=lemniscate"}) {
+    SCOPED_TRACE(set);
+    EXPECT_FALSE(batch::compatible(base, preset("paper-deadband", {"duration=2", set})));
+  }
+  // Layers and the laws that adapt L fly alone.
+  EXPECT_FALSE(batch::eligible(preset("paper-realistic", {"duration=2"})));
+  EXPECT_FALSE(batch::eligible(preset("paper-deadband", {"controller.adaptation=dual_layer"})));
+  EXPECT_FALSE(batch::eligible(preset("paper-deadband", {"controller.adaptation=barrier"})));
+  const Scenario other = preset("paper-deadband", {"duration=2", "controller.type=smc"});
+  const std::vector<const Scenario*> mixed = {&base, &other};
+  EXPECT_THROW((void)batch::simulate_lanes(mixed), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace quadtwist
