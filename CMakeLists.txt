@@ -43,6 +43,8 @@ add_library(quadtwist
   src/sim/simulator.cpp
   src/sim/time_inputs.cpp
   src/batch/lanes.cpp
+  src/batch/kernel_default.cpp
+  src/batch/kernel_avx2.cpp
   src/metrics/metrics.cpp
   src/control/theory.cpp
   src/io/scenario_io.cpp
@@ -115,6 +117,17 @@ target_link_libraries(quadtwist
           $<BUILD_INTERFACE:quadtwist_warnings>)
 # The headers only (Debian's xsimd target also names xtl, which the lanes do not use).
 target_include_directories(quadtwist SYSTEM PRIVATE ${xsimd_INCLUDE_DIRS})
+# The lane kernels (src/batch/kernel_impl.hpp): no FMA contraction, so each lane performs the
+# scalar law's operations; the AVX2 one is built for AVX2 and called only where the CPU has it.
+set(QUADTWIST_LANE_KERNEL_OPTIONS -ffp-contract=off)
+set(QUADTWIST_LANE_AVX2_OPTIONS -ffp-contract=off)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
+  list(APPEND QUADTWIST_LANE_AVX2_OPTIONS -mavx2)
+endif()
+set_source_files_properties(src/batch/kernel_default.cpp PROPERTIES
+  COMPILE_OPTIONS "${QUADTWIST_LANE_KERNEL_OPTIONS}")
+set_source_files_properties(src/batch/kernel_avx2.cpp PROPERTIES
+  COMPILE_OPTIONS "${QUADTWIST_LANE_AVX2_OPTIONS}")
 target_compile_definitions(quadtwist PUBLIC QUADTWIST_VERSION="${PROJECT_VERSION}")
 # errno is never read: let sqrt inline (results are unchanged, IEEE sqrt is exact).
 target_compile_options(quadtwist PRIVATE -fno-math-errno)

@@ -5,12 +5,14 @@
 #include "quadtwist/batch/lanes.hpp"
 
 #include <cstring>
+#include <memory>
 #include <optional>
 #include <stdexcept>
+#include <string>
 
 #include "../sim/cached_disturbance.hpp"
 #include "../sim/run_checks.hpp"
-#include "lane_ops.hpp"
+#include "kernel.hpp"
 #include "quadtwist/control/controller.hpp"
 #include "quadtwist/sim/time_inputs.hpp"
 
@@ -23,7 +25,6 @@ using sim_detail::check_state;
 using sim_detail::describe;
 using sim_detail::Fault;
 using sim_detail::FaultInfo;
-using Law = embedded::Cascade<Lane, double>;
 
 template <class T>
 bool same_bits(const T& a, const T& b) noexcept {
@@ -59,14 +60,6 @@ bool same_law(const embedded::Params<double>& a, const embedded::Params<double>&
          same_bits(ba.k_reach, bb.k_reach) && same_bits(ba.l_max, bb.l_max);
 }
 
-/// Lanes of v[l] (lanes past n copy flight 0: they fly along, unused).
-template <class F>
-Lane gather(int n, F v) noexcept {
-  alignas(Lane::arch_type::alignment()) double a[Lane::size];
-  for (int l = 0; l < kWidth; ++l) a[l] = v(l < n ? l : 0);
-  return Lane::load_aligned(a);
-}
-
 /// One flight's lane: what `simulate` keeps of it.
 struct Flight {
   const Scenario* sc = nullptr;
@@ -80,116 +73,67 @@ struct Flight {
   Vec6 lambda1 = Vec6::Zero(), lambda2 = Vec6::Zero();  ///< the law's gains when it stopped
 };
 
-/// The plant of a lane group: eq. (1) (model/quadrotor.hpp state_derivative) with each lane's
-/// vehicle, no wind, in the same operations and order as the scalar plant.
-struct Plant {
-  Lane mass, drag, rot_drag, gravity, ix, iy, iz;
-  Lane iy_iz, iz_ix, ix_iy;  ///< I_y − I_z, I_z − I_x, I_x − I_y
-  Coupling coupling = Coupling::kAttitude;
-
-  [[gnu::always_inline]] void derivative(const Lane (&x)[12], const Lane& u1, const Lane (&tq)[3],
-                                         const Lane (&force)[3], const Vec6& d,
-                                         Lane (&dx)[12]) const noexcept {
-    Lane f0, f1, f2;
-    if (coupling == Coupling::kAttitude) {  // thrust_projection
-      Lane sf, cf, st, ct, sp, cp;
-      sincos_lanes(x[3], sf, cf);
-      sincos_lanes(x[4], st, ct);
-      sincos_lanes(x[5], sp, cp);
-      f0 = u1 * (cf * st * cp + sf * sp);
-      f1 = u1 * (cf * st * sp - sf * cp);
-      f2 = u1 * cf * ct;
-    } else {
-      f0 = force[0];
-      f1 = force[1];
-      f2 = force[2];
-    }
-    for (int i = 0; i < 6; ++i) dx[i] = x[6 + i];
-    const Lane nd = -drag;
-    dx[6] = nd * x[6] / mass + f0 / mass + Lane(d[0]);
-    dx[7] = nd * x[7] / mass + f1 / mass + Lane(d[1]);
-    dx[8] = nd * x[8] / mass + f2 / mass - gravity + Lane(d[2]);
-    dx[9] = (tq[0] + x[10] * x[11] * iy_iz - rot_drag * x[9]) / ix + Lane(d[3]);
-    dx[10] = (tq[1] + x[9] * x[11] * iz_ix - rot_drag * x[10]) / iy + Lane(d[4]);
-    dx[11] = (tq[2] + x[9] * x[10] * ix_iy - rot_drag * x[11]) / iz + Lane(d[5]);
-  }
-
-  /// rk4_step_given: d0 = d(t), dh = d(t + h/2), d1 = d(t + h).
-  void rk4(Lane (&x)[12], const Lane& u1, const Lane (&tq)[3], const Lane (&force)[3], double h,
-           const Vec6& d0, const Vec6& dh, const Vec6& d1) const noexcept {
-    Lane k1[12], k2[12], k3[12], k4[12], xs[12];
-    const Lane half(0.5 * h), full(h), sixth(h / 6.0), two(2.0);
-    derivative(x, u1, tq, force, d0, k1);
-    for (int i = 0; i < 12; ++i) xs[i] = x[i] + half * k1[i];
-    derivative(xs, u1, tq, force, dh, k2);
-    for (int i = 0; i < 12; ++i) xs[i] = x[i] + half * k2[i];
-    derivative(xs, u1, tq, force, dh, k3);
-    for (int i = 0; i < 12; ++i) xs[i] = x[i] + full * k3[i];
-    derivative(xs, u1, tq, force, d1, k4);
-    for (int i = 0; i < 12; ++i) x[i] = x[i] + sixth * (k1[i] + two * k2[i] + two * k3[i] + k4[i]);
-  }
-};
-
-/// The state of lane l as a Vec12.
-Vec12 lane_state(const Lane (&x)[12], int l) noexcept {
-  Vec12 v;
-  for (int i = 0; i < 12; ++i) v[i] = lane(x[i], l);
-  return v;
+Vec12 lane_state(const KernelView& v, int l) noexcept {
+  Vec12 x;
+  for (int i = 0; i < 12; ++i) x[i] = v.x[i][l];
+  return x;
 }
 
-/// n lane values stored once, read lane by lane.
-template <int N>
-struct Stored {
-  alignas(Lane::arch_type::alignment()) double v[N][Lane::size];
-  explicit Stored(const Lane* from) noexcept {
-    for (int i = 0; i < N; ++i) from[i].store_aligned(v[i]);
-  }
-  [[nodiscard]] double at(int i, int l) const noexcept { return v[i][l]; }
-};
-
-/// The lanes that may fail check_state (docs/metrics.md#outputs-of-a-run): a non-finite state,
-/// ‖e_p‖ near or above 1e3 m, or |angle| > 10 rad. The exact test (and the reason) is
-/// check_state's on each lane flagged, so a lane never flagged passes it.
-LaneMask may_fail(const Lane (&x)[12], const Vec3& p_d) noexcept {
-  const Lane zero(0.0);
-  Lane s0 = zero, s1 = zero;
-  for (int i = 0; i < 12; i += 2) {
-    s0 = s0 + x[i] * zero;
-    s1 = s1 + x[i + 1] * zero;
-  }
-  const Lane s = s0 + s1;
-  const Lane e0 = x[0] - Lane(p_d[0]), e1 = x[1] - Lane(p_d[1]), e2 = x[2] - Lane(p_d[2]);
-  const Lane ep2 = (e0 * e0 + e1 * e1) + e2 * e2;
-  const Lane ten(10.0);
-  // (1e3 m)² less a margin far above the few ulps a sum of three squares can differ by.
-  return (s != s) | (ep2 > Lane(0.999999e6)) | (xsimd::abs(x[3]) > ten) | (xsimd::abs(x[4]) > ten) |
-         (xsimd::abs(x[5]) > ten);
-}
-
-embedded::EventCounts lane_events(const embedded::EventCountsOf<Lane>& e, int l) noexcept {
-  embedded::EventCounts c;
-  c.thrust_floor = static_cast<std::int64_t>(lane(e.thrust_floor, l));
-  c.asin_clamp = static_cast<std::int64_t>(lane(e.asin_clamp, l));
-  c.max_tilt_phi = static_cast<std::int64_t>(lane(e.max_tilt_phi, l));
-  c.max_tilt_theta = static_cast<std::int64_t>(lane(e.max_tilt_theta, l));
-  return c;
-}
-
-/// Flight f stops at sample k (X_k stays its state): what simulate's loop keeps when it breaks.
-void stop(Flight& f, const Law& law, int l, std::int64_t k, double t, const FaultInfo& fault) {
+/// Flight f stops at sample k with X_k: what simulate's loop keeps when it breaks.
+void stop(Flight& f, const LaneKernel& kern, const KernelView& v, int l, std::int64_t k, double t,
+          const FaultInfo& fault) {
   f.flying = false;
   f.fault = fault;
   f.fault_t = t;
   f.samples_run = k;
-  f.events = lane_events(law.events(), l);
+  f.x = lane_state(v, l);
+  std::int64_t ev[4];
+  kern.events(l, ev);
+  f.events = {ev[0], ev[1], ev[2], ev[3]};
+  double l1[6], l2[6];
+  kern.gains_now(l, l1, l2);
   for (int i = 0; i < 6; ++i) {
-    f.lambda1[i] = lane(law.law().lambda1_now(i), l);
-    f.lambda2[i] = lane(law.law().lambda2_now(i), l);
+    f.lambda1[i] = l1[i];
+    f.lambda2[i] = l2[i];
   }
 }
 
-/// The group of n ≤ kWidth compatible flights, from X_0 to the end.
-void fly_group(const Scenario* const* scs, int n, const TimeInputs* table,
+KernelSetup setup_of(const Scenario* const* scs, int n, const embedded::Params<double>& p) {
+  KernelSetup s{};
+  const Scenario& sc0 = *scs[0];
+  s.n = n;
+  s.params = &p;
+  s.params_size = sizeof p;
+  for (int l = 0; l < kMaxWidth; ++l) {
+    const Scenario& sc = *scs[l < n ? l : 0];  // lanes past n fly flight 0 along, unused
+    const VehicleParams& c = sc.controller.model;
+    s.c_mass[l] = c.mass;
+    s.c_drag[l] = c.drag;
+    s.c_rot_drag[l] = c.rot_drag;
+    s.c_gravity[l] = c.gravity;
+    s.thrust_floor[l] = sc.controller.thrust_floor;
+    const VehicleParams& v = sc.vehicle;
+    s.mass[l] = v.mass;
+    s.drag[l] = v.drag;
+    s.rot_drag[l] = v.rot_drag;
+    s.gravity[l] = v.gravity;
+    for (int j = 0; j < 3; ++j) {
+      s.c_inertia[j][l] = c.inertia[j];
+      s.inertia[j][l] = v.inertia[j];
+    }
+    const Vec12 x0 = sc.initial_state.state();
+    for (int i = 0; i < 12; ++i) s.x0[i][l] = x0[i];
+  }
+  s.coupling_attitude = sc0.coupling == Coupling::kAttitude;
+  s.ts = sc0.sample_time;
+  s.h = sc0.sample_time / static_cast<double>(sc0.substeps);
+  s.substeps = sc0.substeps;
+  return s;
+}
+
+/// The group of n ≤ kern's width compatible flights, from X_0 to the end (the loop of
+/// simulator.cpp run_loop, in its order).
+void fly_group(const Scenario* const* scs, int n, const TimeInputs* table, LaneIsa isa,
                std::vector<RunResult>& out) {
   const Scenario& sc0 = *scs[0];
   const std::int64_t steps = sc0.samples();
@@ -198,34 +142,13 @@ void fly_group(const Scenario* const* scs, int n, const TimeInputs* table,
   const DisturbanceModel model(sc0.disturbance);
   const sim_detail::CachedDisturbance dist(model);
   const embedded::Params<double> params = to_embedded(sc0.controller);
-  embedded::Params<double> lane_params[kWidth];
-  for (int l = 0; l < n; ++l) lane_params[l] = to_embedded(scs[l]->controller);
-  auto per = [&](auto field) { return gather(n, [&](int l) { return field(l); }); };
-  embedded::Vehicle<Lane> nominal;
-  nominal.mass = per([&](int l) { return lane_params[l].model.mass; });
-  nominal.drag = per([&](int l) { return lane_params[l].model.drag; });
-  nominal.rot_drag = per([&](int l) { return lane_params[l].model.rot_drag; });
-  nominal.gravity = per([&](int l) { return lane_params[l].model.gravity; });
-  for (int j = 0; j < 3; ++j) {
-    nominal.inertia[j] = per([&](int l) { return lane_params[l].model.inertia[j]; });
-  }
-  Law law(params, nominal, per([&](int l) { return lane_params[l].thrust_floor; }));
-  Plant plant;
-  plant.coupling = sc0.coupling;
-  plant.mass = per([&](int l) { return scs[l]->vehicle.mass; });
-  plant.drag = per([&](int l) { return scs[l]->vehicle.drag; });
-  plant.rot_drag = per([&](int l) { return scs[l]->vehicle.rot_drag; });
-  plant.gravity = per([&](int l) { return scs[l]->vehicle.gravity; });
-  plant.ix = per([&](int l) { return scs[l]->vehicle.inertia[0]; });
-  plant.iy = per([&](int l) { return scs[l]->vehicle.inertia[1]; });
-  plant.iz = per([&](int l) { return scs[l]->vehicle.inertia[2]; });
-  plant.iy_iz = plant.iy - plant.iz;
-  plant.iz_ix = plant.iz - plant.ix;
-  plant.ix_iy = plant.ix - plant.iy;
+  const KernelSetup setup = setup_of(scs, n, params);
+  const std::unique_ptr<LaneKernel> kern(isa == LaneIsa::kAvx2 ? make_avx2(setup)
+                                                               : make_default(setup));
+  if (!kern) throw std::logic_error("simulate_lanes: no lane kernel for this build");
 
-  Flight f[kWidth];
-  Lane x[12];
-  for (int l = 0; l < kWidth; ++l) {
+  Flight f[kMaxWidth];
+  for (int l = 0; l < kMaxWidth; ++l) {
     if (l < n) {
       f[l].sc = scs[l];
       f[l].acc.emplace(ts, scs[l]->metrics.steady_after, scs[l]->metrics.settle_band,
@@ -234,107 +157,87 @@ void fly_group(const Scenario* const* scs, int n, const TimeInputs* table,
       f[l].flying = false;
     }
   }
-  {
-    Vec12 x0[kWidth];
-    for (int l = 0; l < n; ++l) x0[l] = scs[l]->initial_state.state();
-    for (int i = 0; i < 12; ++i) x[i] = per([&](int l) { return x0[l][i]; });
-  }
   int flying = n;
-  embedded::Output<Lane> o;
-  Vec6 d_eval[3];
+  KernelView v;
+  std::vector<Vec6> d_eval(static_cast<std::size_t>(3 * sc0.substeps));
+  std::vector<const double*> d(static_cast<std::size_t>(sc0.substeps));
   std::int64_t k = 0;
-  for (; k < steps && flying > 0; ++k) {
+  for (; k < steps; ++k) {
     const double t = static_cast<double>(k) * ts;
     // 1. state and reference at t_k; the divergence test of each lane.
     const ReferenceSample r_eval = table ? ReferenceSample{} : evaluate_reference(sc0.reference, t);
     const ReferenceSample& r = table ? table->reference(k) : r_eval;
-    const Stored<12> xs(x);
-    if (xsimd::any(may_fail(x, r.pos))) {
-      for (int l = 0; l < kWidth; ++l) {
+    const double p_d[3] = {r.pos[0], r.pos[1], r.pos[2]};
+    kern->state(p_d, v);
+    if (v.may_fail) {
+      for (int l = 0; l < n; ++l) {
         if (!f[l].flying) continue;
-        const Vec12 xl = lane_state(x, l);
-        const FaultInfo fault = check_state(xl, r.pos);
+        const FaultInfo fault = check_state(lane_state(v, l), r.pos);
         if (fault.fault != Fault::kNone) {
-          stop(f[l], law, l, k, t, fault);
-          f[l].x = xl;
+          stop(f[l], *kern, v, l, k, t, fault);
           --flying;
         }
       }
       if (flying == 0) break;
     }
     // 2–4. the law on every lane.
-    law.compute(x, r, o);
-    const Lane zero(0.0);
-    const Lane fin =
-        ((o.input.u1 * zero + o.input.torque[0] * zero) +
-         (o.input.torque[1] * zero + o.input.torque[2] * zero)) +
-        ((o.input.force[0] * zero + o.input.force[1] * zero) + o.input.force[2] * zero);
-    const Lane flags[2] = {xsimd::select(fin == fin, Lane(1.0), zero),
-                           xsimd::select(law.guarded(), Lane(1.0), zero)};
-    const Stored<2> flag(flags);
-    const Stored<6> desired(o.desired), l1s(o.lambda1), l2s(o.lambda2);
-    const Lane inputs[4] = {o.input.u1, o.input.torque[0], o.input.torque[1], o.input.torque[2]};
-    const Stored<4> us(inputs);
-    bool alive[kWidth] = {};
-    for (int l = 0; l < kWidth; ++l) {
+    const KernelRef kr = {{r.pos[0], r.pos[1], r.pos[2]},
+                          {r.vel[0], r.vel[1], r.vel[2]},
+                          {r.acc[0], r.acc[1], r.acc[2]},
+                          r.psi,
+                          r.dpsi,
+                          r.ddpsi};
+    kern->compute(kr, v);
+    bool alive[kMaxWidth] = {};
+    for (int l = 0; l < n; ++l) {
       if (!f[l].flying) continue;
-      if (flag.at(0, l) == 0.0) {
-        stop(f[l], law, l, k, t, {Fault::kNonFiniteInput, 0.0, 0});
-        f[l].x = lane_state(x, l);
+      if (v.finite[l] == 0.0) {
+        stop(f[l], *kern, v, l, k, t, {Fault::kNonFiniteInput, 0.0, 0});
         --flying;
         continue;
       }
       alive[l] = true;
       // 5. metrics, on the true state (no rotors: no allocation saturation).
       MetricsAccumulator& acc = *f[l].acc;
-      acc.add_limited(flag.at(1, l) != 0.0);
+      acc.add_limited(v.guarded[l] != 0.0);
       Vec6 e, l1, l2;
       for (int i = 0; i < 6; ++i) {
-        e[i] = xs.at(i, l) - desired.at(i, l);  // e = x.head<6>() − desired
-        l1[i] = l1s.at(i, l);
-        l2[i] = l2s.at(i, l);
+        e[i] = v.x[i][l] - v.desired[i][l];  // e = x.head<6>() − desired
+        l1[i] = v.lambda1[i][l];
+        l2[i] = v.lambda2[i][l];
       }
-      const Vec4 u(us.at(0, l), us.at(1, l), us.at(2, l), us.at(3, l));
+      const Vec4 u(v.u[0][l], v.u[1][l], v.u[2][l], v.u[3][l]);
       acc.add(t, e, u, l1, l2);
-      acc.add_tilt(xs.at(3, l), xs.at(4, l));
+      acc.add_tilt(v.x[3][l], v.x[4][l]);
     }
     if (flying == 0) break;
-    // 6. the plant over [t_k, t_k + Ts] with U_k held.
-    Lane xn[12];
-    for (int i = 0; i < 12; ++i) xn[i] = x[i];
+    // 6–7. the plant over [t_k, t_k + Ts] with U_k held, then the law's states.
     for (std::int64_t j = 0; j < sc0.substeps; ++j) {
-      const Vec6* d = d_eval;
+      const auto jj = static_cast<std::size_t>(j);
       if (table != nullptr) {
-        d = table->disturbance(k, j);
+        d[jj] = table->disturbance(k, j)->data();
       } else {
-        rk4_disturbances(dist, t + static_cast<double>(j) * h, h, d_eval);
+        Vec6(&dj)[3] = *reinterpret_cast<Vec6(*)[3]>(&d_eval[3 * jj]);
+        rk4_disturbances(dist, t + static_cast<double>(j) * h, h, dj);
+        d[jj] = d_eval[3 * jj].data();
       }
-      plant.rk4(xn, o.input.u1, o.input.torque, o.input.force, h, d[0], d[1], d[2]);
     }
-    const LaneMask on = gather(kWidth, [&](int l) { return alive[l] ? 1.0 : 0.0; }) != zero;
-    for (int i = 0; i < 12; ++i) x[i] = xsimd::select(on, xn[i], x[i]);
-    // 7. the law's states.
-    law.advance(ts);
+    kern->step(d.data(), alive);
   }
   // The lanes that flew every sample: X_N tested at t_N.
   const double t_n = static_cast<double>(steps) * ts;
+  const ReferenceSample r_n =
+      table ? table->reference(steps) : evaluate_reference(sc0.reference, t_n);
+  const double p_n[3] = {r_n.pos[0], r_n.pos[1], r_n.pos[2]};
+  kern->state(p_n, v);
   for (int l = 0; l < n; ++l) {
     Flight& fl = f[l];
     if (fl.flying) {
-      fl.x = lane_state(x, l);
-      fl.samples_run = k;
-      fl.fault = check_state(
-          fl.x, (table ? table->reference(steps) : evaluate_reference(sc0.reference, t_n)).pos);
-      fl.fault_t = t_n;
-      fl.events = lane_events(law.events(), l);
-      for (int i = 0; i < 6; ++i) {
-        fl.lambda1[i] = lane(law.law().lambda1_now(i), l);
-        fl.lambda2[i] = lane(law.law().lambda2_now(i), l);
-      }
+      stop(fl, *kern, v, l, k, t_n, check_state(lane_state(v, l), r_n.pos));
     }
     RunResult res;
-    res.has_surface = law.law().has_surface();
-    res.has_gains = law.law().has_gains();
+    res.has_surface = kern->has_surface();
+    res.has_gains = kern->has_gains();
     res.layers = layers_of(*fl.sc);
     res.samples_run = fl.samples_run;
     res.final_time = static_cast<double>(fl.samples_run) * ts;
@@ -352,7 +255,32 @@ void fly_group(const Scenario* const* scs, int n, const TimeInputs* table,
 
 }  // namespace
 
-int lane_width() noexcept { return kWidth; }
+LaneKernel::~LaneKernel() = default;
+
+bool supported(LaneIsa isa) noexcept {
+  if (isa == LaneIsa::kDefault) return true;
+#if defined(__x86_64__)
+  static const bool avx2 = __builtin_cpu_supports("avx2") != 0;
+  return avx2;
+#else
+  return false;
+#endif
+}
+
+LaneIsa best_isa() noexcept {
+  return supported(LaneIsa::kAvx2) ? LaneIsa::kAvx2 : LaneIsa::kDefault;
+}
+
+int lane_width(LaneIsa isa) noexcept {
+#if defined(__x86_64__)
+  return isa == LaneIsa::kAvx2 ? 4 : 2;
+#else
+  (void)isa;
+  return 2;
+#endif
+}
+
+std::string_view name(LaneIsa isa) noexcept { return isa == LaneIsa::kAvx2 ? "avx2" : "default"; }
 
 bool eligible(const Scenario& sc) noexcept {
   const LayerRow l = layers_of(sc);
@@ -374,10 +302,12 @@ bool compatible(const Scenario& a, const Scenario& b) noexcept {
 }
 
 std::vector<RunResult> simulate_lanes(std::span<const Scenario* const> flights,
-                                      const TimeInputs* inputs) {
+                                      const TimeInputs* inputs, LaneIsa isa) {
   std::vector<RunResult> out;
   if (flights.empty()) return out;
-  if (flights.size() > static_cast<std::size_t>(kWidth)) {
+  if (!supported(isa))
+    throw std::invalid_argument("simulate_lanes: this CPU lacks " + std::string(name(isa)));
+  if (flights.size() > static_cast<std::size_t>(lane_width(isa))) {
     throw std::invalid_argument("simulate_lanes: more flights than lanes");
   }
   for (const Scenario* s : flights) {
@@ -387,7 +317,7 @@ std::vector<RunResult> simulate_lanes(std::span<const Scenario* const> flights,
   }
   if (inputs != nullptr && !inputs->matches(*flights[0])) inputs = nullptr;
   out.reserve(flights.size());
-  fly_group(flights.data(), static_cast<int>(flights.size()), inputs, out);
+  fly_group(flights.data(), static_cast<int>(flights.size()), inputs, isa, out);
   return out;
 }
 

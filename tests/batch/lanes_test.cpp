@@ -50,28 +50,56 @@ void expect_same_run(const Scenario& sc, const RunResult& lanes, const RunResult
   EXPECT_EQ(summary_json(sc, lanes, {"t", "s", "v"}), summary_json(sc, alone, {"t", "s", "v"}));
 }
 
-/// Flies `flights` in one lane group (with and without their table) and each alone.
+/// The lane kernels this CPU runs.
+std::vector<batch::LaneIsa> isas() {
+  std::vector<batch::LaneIsa> out;
+  for (batch::LaneIsa isa : {batch::LaneIsa::kDefault, batch::LaneIsa::kAvx2}) {
+    if (batch::supported(isa)) out.push_back(isa);
+  }
+  return out;
+}
+
+/// Flies `flights` in lane groups of each kernel (with and without their table), and each alone.
 void expect_lanes_match(const std::vector<Scenario>& flights) {
-  std::vector<const Scenario*> ptrs;
-  for (const Scenario& s : flights) ptrs.push_back(&s);
+  std::vector<RunResult> alone;
+  for (const Scenario& s : flights) alone.push_back(simulate(s));
   const TimeInputs table(flights[0]);
-  for (const TimeInputs* inputs : {static_cast<const TimeInputs*>(nullptr), &table}) {
-    SCOPED_TRACE(inputs ? "tabulated" : "evaluated");
-    const std::vector<RunResult> lanes = batch::simulate_lanes(ptrs, inputs);
-    ASSERT_EQ(lanes.size(), flights.size());
-    for (std::size_t i = 0; i < flights.size(); ++i) {
-      SCOPED_TRACE("flight " + std::to_string(i));
-      expect_same_run(flights[i], lanes[i], simulate(flights[i]));
+  for (const batch::LaneIsa isa : isas()) {
+    SCOPED_TRACE(std::string(batch::name(isa)));
+    const auto width = static_cast<std::size_t>(batch::lane_width(isa));
+    for (const TimeInputs* inputs : {static_cast<const TimeInputs*>(nullptr), &table}) {
+      SCOPED_TRACE(inputs ? "tabulated" : "evaluated");
+      for (std::size_t first = 0; first < flights.size(); first += width) {
+        std::vector<const Scenario*> group;
+        for (std::size_t i = first; i < flights.size() && group.size() < width; ++i) {
+          group.push_back(&flights[i]);
+        }
+        const std::vector<RunResult> lanes = batch::simulate_lanes(group, inputs, isa);
+        ASSERT_EQ(lanes.size(), group.size());
+        for (std::size_t g = 0; g < group.size(); ++g) {
+          SCOPED_TRACE("flight " + std::to_string(first + g));
+          expect_same_run(flights[first + g], lanes[g], alone[first + g]);
+        }
+      }
     }
   }
 }
 
-/// Two flights of `name` with `sets`, the second with another vehicle and start.
-std::vector<Scenario> pair(const std::string& name, std::vector<std::string> sets) {
-  std::vector<std::string> other = sets;
-  other.insert(other.end(), {"vehicle.mass=1.17", "vehicle.inertia=[0.0061, 0.0049, 0.0113]",
-                             "initial_state.position=[0.3, -0.4, 0.2]"});
-  return {preset(name, sets), preset(name, other)};
+/// Four flights of `name` with `sets`, each with its own vehicle and start.
+std::vector<Scenario> four(const std::string& name, const std::vector<std::string>& sets) {
+  const std::vector<std::vector<std::string>> own = {
+      {},
+      {"vehicle.mass=1.17", "vehicle.inertia=[0.0061, 0.0049, 0.0113]",
+       "initial_state.position=[0.3, -0.4, 0.2]"},
+      {"vehicle.mass=0.83", "vehicle.drag=0.03", "initial_state.attitude=[0.1, -0.05, 0.2]"},
+      {"vehicle.inertia=[0.0047, 0.0058, 0.0098]", "initial_state.velocity=[0.5, 0, -0.3]"}};
+  std::vector<Scenario> out;
+  for (const auto& o : own) {
+    std::vector<std::string> all = sets;
+    all.insert(all.end(), o.begin(), o.end());
+    out.push_back(preset(name, all));
+  }
+  return out;
 }
 
 TEST(Lanes, EachLaneGetsTheBitsOfItsFlightAlone) {
@@ -97,7 +125,7 @@ TEST(Lanes, EachLaneGetsTheBitsOfItsFlightAlone) {
   };
   for (const auto& [name, sets] : cases) {
     SCOPED_TRACE(name + " " + sets.back());
-    expect_lanes_match(pair(name, sets));
+    expect_lanes_match(four(name, sets));
   }
 }
 
@@ -114,19 +142,36 @@ TEST(Lanes, ALaneThatDivergesStopsAloneAndKeepsItsOutcome) {
   const Scenario far =
       preset("paper-deadband", {"duration=3", "initial_state.velocity=[2000, 0, 0]"});
   ASSERT_EQ(simulate(far).status, RunStatus::kDiverged);
-  expect_lanes_match({far, flights[0]});
+  expect_lanes_match({far, flights[0], flights[1], flights[0]});
   const RunResult alone = simulate(flights[1]);
   ASSERT_EQ(alone.status, RunStatus::kDiverged) << "the test needs a diverging flight";
-  expect_lanes_match(flights);
+  expect_lanes_match({flights[0], flights[1], flights[0], flights[0]});
   expect_lanes_match({flights[1], flights[0]});
   // A lane whose state is not finite at t_0 stops at sample 0.
-  std::vector<Scenario> nan = {flights[0], flights[0]};
+  std::vector<Scenario> nan = {flights[0], flights[0], flights[0]};
   nan[1].initial_state.position[0] = std::numeric_limits<double>::quiet_NaN();
   expect_lanes_match(nan);
 }
 
-TEST(Lanes, ASingleFlightIsAGroupOfOne) {
-  expect_lanes_match({preset("paper-deadband", {"duration=2", "vehicle.mass=0.9"})});
+TEST(Lanes, GroupsOfOneToThreeFlightsLeaveTheirSpareLanesOut) {
+  const std::vector<Scenario> all = four("paper-deadband", {"duration=2"});
+  for (std::size_t n = 1; n <= 3; ++n) {
+    SCOPED_TRACE(std::to_string(n) + " flights");
+    expect_lanes_match(std::vector<Scenario>(all.begin(), all.begin() + static_cast<long>(n)));
+  }
+}
+
+TEST(Lanes, EveryKernelOfThisCpuIsTested) {
+  // The default kernel always runs; on x86-64 with AVX2 the 4-lane one runs too (what
+  // campaigns then use).
+  EXPECT_TRUE(batch::supported(batch::LaneIsa::kDefault));
+  EXPECT_EQ(batch::lane_width(batch::best_isa()), batch::supported(batch::LaneIsa::kAvx2) ? 4 : 2);
+  if (!batch::supported(batch::LaneIsa::kAvx2)) {
+    const Scenario sc = preset("paper-deadband", {"duration=1"});
+    const std::vector<const Scenario*> one = {&sc};
+    EXPECT_THROW((void)batch::simulate_lanes(one, nullptr, batch::LaneIsa::kAvx2),
+                 std::invalid_argument);
+  }
 }
 
 TEST(Lanes, OnlyFlightsThatDifferInVehicleStartAndModelShareAGroup) {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "quadtwist/sim/simulator.hpp"
@@ -17,8 +18,17 @@ class TimeInputs;
 
 namespace quadtwist::batch {
 
-/// Flights per lane group in this build (2: SSE2 or NEON doubles).
-[[nodiscard]] int lane_width() noexcept;
+/// The instruction sets of the lane kernels: the build's own (SSE2 on x86-64: 2 doubles) and,
+/// where the CPU has it, AVX2 (4 doubles). Every one gives the same bits.
+enum class LaneIsa { kDefault, kAvx2 };
+
+/// Whether this CPU runs `isa`'s kernel.
+[[nodiscard]] bool supported(LaneIsa isa) noexcept;
+/// The widest kernel this CPU runs (what campaigns use).
+[[nodiscard]] LaneIsa best_isa() noexcept;
+/// Flights per lane group of `isa`.
+[[nodiscard]] int lane_width(LaneIsa isa = best_isa()) noexcept;
+[[nodiscard]] std::string_view name(LaneIsa isa) noexcept;
 
 /// Whether `sc` can fly in lanes: the ideal world (no wind, rotors, sensors or faults) and a law
 /// that does not adapt L (not astsmc with dual_layer or barrier).
@@ -29,11 +39,13 @@ namespace quadtwist::batch {
 /// description, seed and decimation, which an ideal run without a time series does not read).
 [[nodiscard]] bool compatible(const Scenario& a, const Scenario& b) noexcept;
 
-/// Flies 1 … lane_width() flights, pairwise compatible, together: result i is
+/// Flies 1 … lane_width(isa) flights, pairwise compatible, together: result i is
 /// `simulate(*flights[i], nullptr, nullptr, nullptr, inputs)`, bit for bit. `inputs` may be null
 /// or not match (the reference and disturbance are then evaluated once per sample for all).
-/// Throws std::invalid_argument when the flights are not compatible.
+/// Throws std::invalid_argument when the flights are not compatible, too many, or `isa` is not
+/// supported.
 [[nodiscard]] std::vector<RunResult> simulate_lanes(std::span<const Scenario* const> flights,
-                                                    const TimeInputs* inputs = nullptr);
+                                                    const TimeInputs* inputs = nullptr,
+                                                    LaneIsa isa = best_isa());
 
 }  // namespace quadtwist::batch

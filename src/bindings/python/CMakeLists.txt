@@ -23,6 +23,11 @@ foreach(src IN LISTS quadtwist_lib_sources)
   endif()
 endforeach()
 add_library(quadtwist_pic STATIC EXCLUDE_FROM_ALL ${quadtwist_pic_sources})
+# Source properties are per directory: the lane kernels' options again (CMakeLists.txt).
+set_source_files_properties(${quadtwist_lib_dir}/src/batch/kernel_default.cpp PROPERTIES
+  COMPILE_OPTIONS "${QUADTWIST_LANE_KERNEL_OPTIONS}")
+set_source_files_properties(${quadtwist_lib_dir}/src/batch/kernel_avx2.cpp PROPERTIES
+  COMPILE_OPTIONS "${QUADTWIST_LANE_AVX2_OPTIONS}")
 foreach(prop INCLUDE_DIRECTORIES INTERFACE_INCLUDE_DIRECTORIES COMPILE_DEFINITIONS
              INTERFACE_COMPILE_DEFINITIONS COMPILE_OPTIONS INTERFACE_COMPILE_OPTIONS
              COMPILE_FEATURES INTERFACE_COMPILE_FEATURES LINK_LIBRARIES INTERFACE_LINK_LIBRARIES)

@@ -1,0 +1,264 @@
+// quadtwist — the lane kernel (kernel.hpp), included once by each kernel file with
+// QUADTWIST_LANE_ARCH set to its xsimd architecture (docs/performance.md#lanes). The control law
+// is embedded/law.hpp itself, included here inside an unnamed namespace: every function this file
+// instantiates or emits (the law on lanes, its double helpers, the LaneOps below) has internal
+// linkage, so the copies compiled for one instruction set never stand in for another's. The
+// plant is eq. (1) with RK4 (model/quadrotor.hpp state_derivative and rk4_step_given) in the same
+// operations and order, lane by lane; pow, asin, atan and sincos call the C library's function
+// on each lane's own argument, +, −, ×, ÷, sqrt, abs and copysign are exact in SIMD: each lane
+// gets the bits of `simulate`. Build with -ffp-contract=off (no a·b + c contracted into an FMA).
+#pragma once
+
+#include <math.h>    // NOLINT(modernize-deprecated-headers): C functions only, no inline C++
+#include <stdint.h>  // NOLINT(modernize-deprecated-headers): before the law's own include
+#include <string.h>  // NOLINT(modernize-deprecated-headers)
+
+#include <xsimd/xsimd.hpp>
+
+#include "kernel.hpp"
+
+#ifndef QUADTWIST_LANE_ARCH
+#error "define QUADTWIST_LANE_ARCH (an xsimd architecture) before including kernel_impl.hpp"
+#endif
+
+namespace quadtwist_lanes {
+namespace {
+#include "quadtwist/embedded/law.hpp"  // NOLINT(bugprone-suspicious-include): see the header comment
+}  // namespace
+}  // namespace quadtwist_lanes
+
+namespace quadtwist_lanes {
+namespace {
+
+using B = xsimd::batch<double, QUADTWIST_LANE_ARCH>;
+using BM = B::batch_bool_type;
+constexpr int kW = static_cast<int>(B::size);
+static_assert(kW <= ::quadtwist::batch::kMaxWidth);
+
+/// f(v) on each lane.
+template <class F>
+[[gnu::always_inline]] inline B per_lane(const B& v, F f) noexcept {
+  alignas(QUADTWIST_LANE_ARCH::alignment()) double a[kW];
+  v.store_aligned(a);
+  for (int l = 0; l < kW; ++l) a[l] = f(a[l]);
+  return B::load_aligned(a);
+}
+
+[[gnu::always_inline]] inline void sincos_lanes(const B& v, B& s, B& c) noexcept {
+  alignas(QUADTWIST_LANE_ARCH::alignment()) double a[kW], sa[kW], ca[kW];
+  v.store_aligned(a);
+  for (int l = 0; l < kW; ++l) ::sincos(a[l], &sa[l], &ca[l]);
+  s = B::load_aligned(sa);
+  c = B::load_aligned(ca);
+}
+
+/// Lanes of a row of kMaxWidth doubles.
+[[gnu::always_inline]] inline B load_row(const double* row) noexcept {
+  return B::load_unaligned(row);
+}
+[[gnu::always_inline]] inline void store_row(const B& v, double* row) noexcept {
+  v.store_unaligned(row);
+}
+
+}  // namespace
+}  // namespace quadtwist_lanes
+
+namespace quadtwist_lanes {
+namespace {
+namespace quadtwist::embedded {
+template <>
+struct LaneOps<B> {
+  [[gnu::always_inline]] static B select(const BM& m, const B& a, const B& b) noexcept {
+    return xsimd::select(m, a, b);
+  }
+  [[gnu::always_inline]] static B sqrt(const B& v) noexcept { return xsimd::sqrt(v); }
+  [[gnu::always_inline]] static B abs(const B& v) noexcept { return xsimd::abs(v); }
+  [[gnu::always_inline]] static B copysign(const B& m, const B& s) noexcept {
+    return xsimd::copysign(m, s);
+  }
+  [[gnu::always_inline]] static B pow(const B& b, double e) noexcept {
+    return per_lane(b, [e](double v) { return ::pow(v, e); });
+  }
+  [[gnu::always_inline]] static B asin(const B& v) noexcept {
+    return per_lane(v, [](double a) { return ::asin(a); });
+  }
+  [[gnu::always_inline]] static B atan(const B& v) noexcept {
+    return per_lane(v, [](double a) { return ::atan(a); });
+  }
+};
+}  // namespace quadtwist::embedded
+
+namespace em = quadtwist::embedded;
+namespace qb = ::quadtwist::batch;
+
+class Kernel final : public qb::LaneKernel {
+ public:
+  explicit Kernel(const qb::KernelSetup& s, const em::Params<double>& p) noexcept
+      : law_(p, nominal(s), load_row(s.thrust_floor)),
+        ts_(s.ts),
+        h_(s.h),
+        substeps_(s.substeps),
+        attitude_(s.coupling_attitude) {
+    mass_ = load_row(s.mass);
+    drag_ = load_row(s.drag);
+    rot_drag_ = load_row(s.rot_drag);
+    gravity_ = load_row(s.gravity);
+    ix_ = load_row(s.inertia[0]);
+    iy_ = load_row(s.inertia[1]);
+    iz_ = load_row(s.inertia[2]);
+    iy_iz_ = iy_ - iz_;
+    iz_ix_ = iz_ - ix_;
+    ix_iy_ = ix_ - iy_;
+    for (int i = 0; i < 12; ++i) x_[i] = load_row(s.x0[i]);
+  }
+
+  [[nodiscard]] int width() const noexcept override { return kW; }
+
+  void state(const double (&p_d)[3], qb::KernelView& v) const noexcept override {
+    for (int i = 0; i < 12; ++i) store_row(x_[i], v.x[i]);
+    // The lanes that may fail the divergence test (docs/metrics.md#outputs-of-a-run): a
+    // non-finite state, ‖e_p‖ near or above 1e3 m, |angle| > 10 rad. The loop runs the exact
+    // test on each lane when one may.
+    const B zero(0.0);
+    B s0 = zero, s1 = zero;
+    for (int i = 0; i < 12; i += 2) {
+      s0 = s0 + x_[i] * zero;
+      s1 = s1 + x_[i + 1] * zero;
+    }
+    const B s = s0 + s1;
+    const B e0 = x_[0] - B(p_d[0]), e1 = x_[1] - B(p_d[1]), e2 = x_[2] - B(p_d[2]);
+    const B ep2 = (e0 * e0 + e1 * e1) + e2 * e2;
+    const B ten(10.0);
+    // (1e3 m)² less a margin far above the few ulps two sums of three squares differ by.
+    // NaN: !(s == s), as `s != s` is an ordered comparison in some instruction sets (false).
+    const BM bad = (!(s == s)) | (ep2 > B(0.999999e6)) | (xsimd::abs(x_[3]) > ten) |
+                   (xsimd::abs(x_[4]) > ten) | (xsimd::abs(x_[5]) > ten);
+    v.may_fail = xsimd::any(bad);
+  }
+
+  void compute(const qb::KernelRef& r, qb::KernelView& v) noexcept override {
+    law_.compute(x_, r, o_);
+    store_row(o_.input.u1, v.u[0]);
+    for (int j = 0; j < 3; ++j) store_row(o_.input.torque[j], v.u[1 + j]);
+    for (int i = 0; i < 6; ++i) {
+      store_row(o_.desired[i], v.desired[i]);
+      store_row(o_.lambda1[i], v.lambda1[i]);
+      store_row(o_.lambda2[i], v.lambda2[i]);
+    }
+    // The input test of `simulate`: U_k and the floored u_p finite (v·0 is NaN for ±inf, NaN).
+    const B zero(0.0);
+    const B fin =
+        ((o_.input.u1 * zero + o_.input.torque[0] * zero) +
+         (o_.input.torque[1] * zero + o_.input.torque[2] * zero)) +
+        ((o_.input.force[0] * zero + o_.input.force[1] * zero) + o_.input.force[2] * zero);
+    store_row(xsimd::select(fin == fin, B(1.0), zero), v.finite);
+    store_row(xsimd::select(law_.guarded(), B(1.0), zero), v.guarded);
+  }
+
+  void step(const double* const* d, const bool* alive) noexcept override {
+    B xn[12];
+    for (int i = 0; i < 12; ++i) xn[i] = x_[i];
+    for (int64_t j = 0; j < substeps_; ++j) rk4(xn, d[j]);
+    alignas(QUADTWIST_LANE_ARCH::alignment()) double on[kW];
+    for (int l = 0; l < kW; ++l) on[l] = alive[l] ? 1.0 : 0.0;
+    const BM live = B::load_aligned(on) != B(0.0);
+    for (int i = 0; i < 12; ++i) x_[i] = xsimd::select(live, xn[i], x_[i]);
+    law_.advance(ts_);
+  }
+
+  void events(int l, int64_t (&out)[4]) const noexcept override {
+    const auto& e = law_.events();
+    out[0] = static_cast<int64_t>(lane(e.thrust_floor, l));
+    out[1] = static_cast<int64_t>(lane(e.asin_clamp, l));
+    out[2] = static_cast<int64_t>(lane(e.max_tilt_phi, l));
+    out[3] = static_cast<int64_t>(lane(e.max_tilt_theta, l));
+  }
+
+  void gains_now(int l, double (&l1)[6], double (&l2)[6]) const noexcept override {
+    for (int i = 0; i < 6; ++i) {
+      l1[i] = lane(law_.law().lambda1_now(i), l);
+      l2[i] = lane(law_.law().lambda2_now(i), l);
+    }
+  }
+
+  [[nodiscard]] bool has_surface() const noexcept override { return law_.law().has_surface(); }
+  [[nodiscard]] bool has_gains() const noexcept override { return law_.law().has_gains(); }
+
+ private:
+  static em::Vehicle<B> nominal(const qb::KernelSetup& s) noexcept {
+    em::Vehicle<B> m;
+    m.mass = load_row(s.c_mass);
+    m.drag = load_row(s.c_drag);
+    m.rot_drag = load_row(s.c_rot_drag);
+    m.gravity = load_row(s.c_gravity);
+    for (int j = 0; j < 3; ++j) m.inertia[j] = load_row(s.c_inertia[j]);
+    return m;
+  }
+  static double lane(const B& v, int l) noexcept {
+    alignas(QUADTWIST_LANE_ARCH::alignment()) double a[kW];
+    v.store_aligned(a);
+    return a[l];
+  }
+
+  /// Ẋ of eq. (1) without wind (model/quadrotor.hpp state_derivative), d: the 6 accelerations.
+  [[gnu::always_inline]] void derivative(const B (&x)[12], const double* d,
+                                         B (&dx)[12]) const noexcept {
+    B f0, f1, f2;
+    if (attitude_) {  // thrust_projection: the thrust at the actual attitude
+      B sf, cf, st, ct, sp, cp;
+      sincos_lanes(x[3], sf, cf);
+      sincos_lanes(x[4], st, ct);
+      sincos_lanes(x[5], sp, cp);
+      const B& u1 = o_.input.u1;
+      f0 = u1 * (cf * st * cp + sf * sp);
+      f1 = u1 * (cf * st * sp - sf * cp);
+      f2 = u1 * cf * ct;
+    } else {  // coupling none: the position loop's force
+      f0 = o_.input.force[0];
+      f1 = o_.input.force[1];
+      f2 = o_.input.force[2];
+    }
+    for (int i = 0; i < 6; ++i) dx[i] = x[6 + i];
+    const B nd = -drag_;
+    dx[6] = nd * x[6] / mass_ + f0 / mass_ + B(d[0]);
+    dx[7] = nd * x[7] / mass_ + f1 / mass_ + B(d[1]);
+    dx[8] = nd * x[8] / mass_ + f2 / mass_ - gravity_ + B(d[2]);
+    const B(&tq)[3] = o_.input.torque;
+    dx[9] = (tq[0] + x[10] * x[11] * iy_iz_ - rot_drag_ * x[9]) / ix_ + B(d[3]);
+    dx[10] = (tq[1] + x[9] * x[11] * iz_ix_ - rot_drag_ * x[10]) / iy_ + B(d[4]);
+    dx[11] = (tq[2] + x[9] * x[10] * ix_iy_ - rot_drag_ * x[11]) / iz_ + B(d[5]);
+  }
+
+  /// rk4_step_given with U_k held; d: d(t), d(t + h/2), d(t + h), 6 values each.
+  void rk4(B (&x)[12], const double* d) const noexcept {
+    B k1[12], k2[12], k3[12], k4[12], xs[12];
+    const B half(0.5 * h_), full(h_), sixth(h_ / 6.0), two(2.0);
+    derivative(x, d, k1);
+    for (int i = 0; i < 12; ++i) xs[i] = x[i] + half * k1[i];
+    derivative(xs, d + 6, k2);
+    for (int i = 0; i < 12; ++i) xs[i] = x[i] + half * k2[i];
+    derivative(xs, d + 6, k3);
+    for (int i = 0; i < 12; ++i) xs[i] = x[i] + full * k3[i];
+    derivative(xs, d + 12, k4);
+    for (int i = 0; i < 12; ++i) x[i] = x[i] + sixth * (k1[i] + two * k2[i] + two * k3[i] + k4[i]);
+  }
+
+  em::Cascade<B, double> law_;
+  em::Output<B> o_;
+  B x_[12];
+  B mass_, drag_, rot_drag_, gravity_, ix_, iy_, iz_, iy_iz_, iz_ix_, ix_iy_;
+  double ts_, h_;
+  int64_t substeps_;
+  bool attitude_;
+};
+
+/// The kernel of `s`, or null when its parameters are not this build's law's.
+Kernel* make(const qb::KernelSetup& s) {
+  if (s.params_size != sizeof(em::Params<double>)) return nullptr;
+  em::Params<double> p;
+  ::memcpy(&p, s.params, sizeof p);  // the same struct, compiled into this file's namespace
+  return new Kernel(s, p);
+}
+
+}  // namespace
+}  // namespace quadtwist_lanes
