@@ -363,7 +363,7 @@ int main(int argc, char** argv) {
   campaign->add_flag("--no-plots", camp.no_plots, "do not draw figures");
   campaign->add_flag("--no-html", camp.no_html, no_html_doc);
   campaign->add_flag("--no-lanes", camp.no_lanes,
-                     "fly every flight on its own instead of two at a time in SIMD lanes "
+                     "fly every flight on its own instead of several at a time in SIMD lanes "
                      "(docs/performance.md#lanes); the files are the same");
 
   TuneArgs tun;

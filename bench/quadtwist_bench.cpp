@@ -8,6 +8,8 @@
 //   BM_RunNoTimeseries/...     a whole run, simulate(sc, nullptr)      (CPU time)
 //   BM_RunPreset/...           a whole preset run (ideal, wind, realistic per controller)
 //   BM_CampaignBatch           8 campaign flights of 20 s, one worker (campaign::fly)
+//   BM_CampaignLanes           the same 8 with campaign::fly_lanes (SIMD lane groups)
+//   BM_LaneGroups/<kernel>     their 8 runs alone (simulate) or in lane groups of each kernel
 //   BM_RunCsv/...              a whole run with timeseries.csv written (wall time)
 //
 // The step benchmarks report allocs_per_step and the runs allocs_per_run (operator new
@@ -27,12 +29,14 @@
 
 #include "alloc_counter.hpp"
 #include "bench_common.hpp"
+#include "quadtwist/batch/lanes.hpp"
 #include "quadtwist/campaign/campaign.hpp"
 #include "quadtwist/campaign/flight.hpp"
 #include "quadtwist/disturbance/disturbance.hpp"
 #include "quadtwist/io/results.hpp"
 #include "quadtwist/io/scenario_io.hpp"
 #include "quadtwist/model/quadrotor.hpp"
+#include "quadtwist/sim/time_inputs.hpp"
 
 namespace qt = quadtwist;
 namespace qb = quadtwist::bench;
@@ -261,9 +265,9 @@ BENCHMARK_CAPTURE(BM_RunPreset, paper_realistic_smc, "paper-realistic", "smc")
 /// a drawn mass, inertia scale and start position), flown one after another as one worker
 /// of `quadtwist campaign` flies them (campaign::fly: scenario, run, metrics, success), sharing
 /// the tabulated reference and disturbance (docs/performance.md#time-inputs).
-void BM_CampaignBatch(benchmark::State& state) {
-  constexpr std::int64_t kFlights = 8;
-  const qt::campaign::Campaign c = qt::campaign::parse_campaign(
+/// The 8 flights of BM_CampaignBatch.
+const qt::campaign::Campaign& bench_campaign() {
+  static const qt::campaign::Campaign c = qt::campaign::parse_campaign(
       "campaign:\n"
       "  base: paper-deadband\n"
       "  flights: 8\n"
@@ -275,18 +279,29 @@ void BM_CampaignBatch(benchmark::State& state) {
       "    initial_state.position: {uniform: [-0.5, 0.5]}\n"
       "  success: {steady_rmse_p: 0.05, max_tilt_deg: 60}\n",
       "bench campaign", {});
+  return c;
+}
+
+void BM_CampaignBatch(benchmark::State& state, bool lanes) {
+  constexpr std::int64_t kFlights = 8;
+  const qt::campaign::Campaign& c = bench_campaign();
   std::vector<qt::campaign::FlightDraw> draws;
   for (std::int64_t i = 0; i < kFlights; ++i) draws.push_back(qt::campaign::draw_flight(c, i));
   std::int64_t samples_per_batch = 0;
   for (auto _ : state) {
     std::int64_t samples = 0;
     qt::TimeInputsCache inputs;  // as one campaign run shares its tables
-    for (const auto& d : draws) {
-      const qt::campaign::FlightRecord r = qt::campaign::fly(c, d, "astsmc", &inputs);
+    std::vector<qt::campaign::FlightRecord> rs;
+    if (lanes) {
+      rs = qt::campaign::fly_lanes(c, draws, "astsmc", &inputs);
+    } else {
+      for (const auto& d : draws) rs.push_back(qt::campaign::fly(c, d, "astsmc", &inputs));
+    }
+    for (const auto& r : rs) {
       samples += r.ok ? static_cast<std::int64_t>(std::llround(c.duration / 0.001))
                       : static_cast<std::int64_t>(std::llround(r.diverged_at / 0.001));
-      benchmark::DoNotOptimize(r);
     }
+    benchmark::DoNotOptimize(rs);
     samples_per_batch = samples;
   }
   state.SetItemsProcessed(state.iterations() * samples_per_batch);
@@ -295,7 +310,53 @@ void BM_CampaignBatch(benchmark::State& state) {
   state.counters["samples_per_s"] = benchmark::Counter(
       static_cast<double>(state.iterations() * samples_per_batch), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_CampaignBatch)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CampaignBatch, alone, false)
+    ->Name("BM_CampaignBatch")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CampaignBatch, lanes, true)
+    ->Name("BM_CampaignLanes")
+    ->Unit(benchmark::kMillisecond);
+
+/// The 8 scenarios of BM_CampaignBatch flown alone (`simulate`, kernel < 0) or in lane groups
+/// of the kernel (batch::simulate_lanes), with their shared table: the runs only, no records.
+void BM_LaneGroups(benchmark::State& state, int kernel) {
+  const qt::campaign::Campaign& c = bench_campaign();
+  std::vector<qt::Scenario> scs;
+  for (std::int64_t i = 0; i < 8; ++i) {
+    scs.push_back(qt::campaign::flight_scenario(c, qt::campaign::draw_flight(c, i), "astsmc"));
+  }
+  const auto isa = kernel == 1 ? qt::batch::LaneIsa::kAvx2 : qt::batch::LaneIsa::kDefault;
+  if (kernel >= 0 && !qt::batch::supported(isa)) {
+    state.SkipWithError("this CPU does not run the kernel");
+    return;
+  }
+  const qt::TimeInputs table(scs[0]);
+  std::int64_t samples = 0;
+  for (auto _ : state) {
+    if (kernel < 0) {
+      for (const qt::Scenario& sc : scs) {
+        const qt::RunResult r = qt::simulate(sc, nullptr, nullptr, nullptr, &table);
+        samples += r.samples_run;
+        benchmark::DoNotOptimize(r);
+      }
+    } else {
+      const auto w = static_cast<std::size_t>(qt::batch::lane_width(isa));
+      for (std::size_t first = 0; first < scs.size(); first += w) {
+        std::vector<const qt::Scenario*> group;
+        for (std::size_t i = first; i < first + w && i < scs.size(); ++i) group.push_back(&scs[i]);
+        const auto rs = qt::batch::simulate_lanes(group, &table, isa);
+        for (const auto& r : rs) samples += r.samples_run;
+        benchmark::DoNotOptimize(rs);
+      }
+    }
+  }
+  state.SetItemsProcessed(samples);
+  state.counters["samples_per_s"] =
+      benchmark::Counter(static_cast<double>(samples), benchmark::Counter::kIsRate);
+}
+BENCHMARK_CAPTURE(BM_LaneGroups, alone, -1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LaneGroups, default, 0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LaneGroups, avx2, 1)->Unit(benchmark::kMillisecond);
 
 /// A fresh directory under the system temp dir, removed on destruction.
 class TempDir {

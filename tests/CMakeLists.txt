@@ -23,6 +23,12 @@ add_test(NAME crosscheck.independent_spec_reference
                  --quadtwist $<TARGET_FILE:quadtwist_cli> --quick)
 set_tests_properties(crosscheck.independent_spec_reference PROPERTIES TIMEOUT 900)
 
+# The AVX2 lane kernel exports its factory only (docs/performance.md#lanes).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
+  add_test(NAME batch.kernel_symbols
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch/kernel_symbols.sh ${PROJECT_BINARY_DIR})
+endif()
+
 # The docs stand on their own: every link in README.md and docs/ resolves inside the
 # repository, and no doc, --help text or generated report.md refers to the spec.
 add_test(NAME docs.links

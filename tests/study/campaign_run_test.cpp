@@ -57,6 +57,46 @@ TEST(CampaignRun, RecordsInUnitOrderOnAnyThreadCount) {
   }
 }
 
+TEST(CampaignRun, LanesGiveTheRecordsOfFlightsFlownAlone) {
+  // 7 flights (groups of 4 and 3, or 2, 2, 2, 1), a sweep point in the ideal world (lanes) and
+  // one with wind (alone), a law that flies in lanes, one that adapts L (alone) and pid.
+  const campaign::Campaign c = campaign::parse_campaign(
+      "campaign:\n"
+      "  base: paper-deadband\n"
+      "  flights: 7\n"
+      "  seed: 8\n"
+      "  controllers: [astsmc, astsmc:barrier, pid]\n"
+      "  vary:\n"
+      "    vehicle.mass: {uniform: [0.8, 1.2]}\n"
+      "    initial_state.position: {uniform: [-0.5, 0.5]}\n"
+      "  sweep:\n"
+      "    - {key: wind.turbulence.w20, values: [0, 5]}\n"
+      "  success: {rmse_p: 0.5}\n",
+      "lanes.yaml", {"duration=0.4"});
+  const CampaignPlan plan(c);
+  std::map<std::pair<std::int64_t, std::string>, std::string> alone;
+  for (std::int64_t u = 0; u < plan.units(); ++u) {
+    for (const std::string& ctl : c.controllers) {
+      alone[{u, ctl}] = campaign::record_json(campaign::fly(c, plan.draw(u), ctl));
+    }
+  }
+  std::vector<std::int64_t> units;
+  for (std::int64_t u = 0; u < plan.units(); ++u) units.push_back(u);
+  for (const bool lanes : {true, false}) {
+    SCOPED_TRACE(lanes ? "lanes" : "no lanes");
+    std::map<std::pair<std::int64_t, std::string>, std::string> got;
+    fly_units(plan, units, {2, nullptr, nullptr, lanes}, [&](const campaign::FlightRecord& r) {
+      got[{plan.unit_of(r), r.controller}] = campaign::record_json(r);
+    });
+    EXPECT_EQ(got, alone);
+  }
+  const auto in_memory = run_campaign_in_memory(c, 2);
+  ASSERT_EQ(in_memory.size(), alone.size());
+  for (const campaign::FlightRecord& r : in_memory) {
+    EXPECT_EQ(campaign::record_json(r), (alone[{plan.unit_of(r), r.controller}]));
+  }
+}
+
 TEST(CampaignRun, ResumedRunEqualsTheWholeRunAndStopEndsIt) {
   const campaign::Campaign c = swept();
   const CampaignPlan plan(c);
