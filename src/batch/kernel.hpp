@@ -34,6 +34,15 @@ struct KernelRef {
   double psi, dpsi, ddpsi;
 };
 
+/// What the plant and the law's update of sample k take besides U_k, lane by lane
+/// (docs/model.md#discrete-time-execution steps 6–7); a null member is absent.
+struct StepInputs {
+  const double* wind;       ///< 3 × kMaxWidth: w_k per lane [m/s] (null: no wind)
+  const double* actuated;   ///< substeps × 4 × kMaxWidth: (u1, u2, u3, u4) the rotors deliver in
+                            ///< each substep (null: U_k of the law, held)
+  const double* saturated;  ///< kMaxWidth flags: 1 when the allocator saturated (null: none)
+};
+
 /// What the kernel leaves for the loop at sample k, lane by lane.
 struct KernelView {
   double x[12][kMaxWidth];  ///< X_k
@@ -52,11 +61,12 @@ class LaneKernel {
   [[nodiscard]] virtual int width() const noexcept = 0;
   /// X_k into v.x, and v.may_fail for the reference position p_d.
   virtual void state(const double (&p_d)[3], KernelView& v) const noexcept = 0;
-  /// Steps 2–4: the law at X_k and r into v.
-  virtual void compute(const KernelRef& r, KernelView& v) noexcept = 0;
+  /// Steps 2–4: the law at r and what it sees, `seen` (12 × kMaxWidth: each lane's measurement)
+  /// or, when null, X_k, into v.
+  virtual void compute(const KernelRef& r, const double* seen, KernelView& v) noexcept = 0;
   /// Step 6 for the lanes with alive[l] (the others keep X_k), d: substeps × 3 stage times × 6
-  /// axes of the disturbance; then step 7, the law's states.
-  virtual void step(const double* const* d, const bool* alive) noexcept = 0;
+  /// axes of the disturbance; then step 7, the law's states, told which lanes saturated.
+  virtual void step(const double* const* d, const bool* alive, const StepInputs& in) noexcept = 0;
   /// The eq. (2) event counts of lane l so far (floor, asin clamp, tilt φ, tilt θ).
   virtual void events(int l, std::int64_t (&out)[4]) const noexcept = 0;
   /// λ1, λ2 of lane l after the last step (the summary's final gains).

@@ -136,8 +136,14 @@ class Kernel final : public qb::LaneKernel {
     v.may_fail = xsimd::any(bad);
   }
 
-  void compute(const qb::KernelRef& r, qb::KernelView& v) noexcept override {
-    law_.compute(x_, r, o_);
+  void compute(const qb::KernelRef& r, const double* seen, qb::KernelView& v) noexcept override {
+    if (seen == nullptr) {
+      law_.compute(x_, r, o_);
+    } else {
+      B y[12];
+      for (int i = 0; i < 12; ++i) y[i] = load_row(seen + i * qb::kMaxWidth);
+      law_.compute(y, r, o_);
+    }
     store_row(o_.input.u1, v.u[0]);
     for (int j = 0; j < 3; ++j) store_row(o_.input.torque[j], v.u[1 + j]);
     for (int i = 0; i < 6; ++i) {
@@ -155,15 +161,33 @@ class Kernel final : public qb::LaneKernel {
     store_row(xsimd::select(law_.guarded(), B(1.0), zero), v.guarded);
   }
 
-  void step(const double* const* d, const bool* alive) noexcept override {
+  void step(const double* const* d, const bool* alive, const qb::StepInputs& in) noexcept override {
     B xn[12];
     for (int i = 0; i < 12; ++i) xn[i] = x_[i];
-    for (int64_t j = 0; j < substeps_; ++j) rk4(xn, d[j]);
+    // w = 0 without wind: v − 0 is v, bit for bit, as in the scalar plant.
+    const B zero(0.0);
+    const B w[3] = {in.wind ? load_row(in.wind) : zero,
+                    in.wind ? load_row(in.wind + qb::kMaxWidth) : zero,
+                    in.wind ? load_row(in.wind + 2 * qb::kMaxWidth) : zero};
+    for (int64_t j = 0; j < substeps_; ++j) {
+      if (in.actuated == nullptr) {
+        rk4(xn, o_.input.u1, o_.input.torque, w, d[j]);
+      } else {  // what the rotors deliver in substep j
+        const double* a = in.actuated + j * 4 * qb::kMaxWidth;
+        const B tq[3] = {load_row(a + qb::kMaxWidth), load_row(a + 2 * qb::kMaxWidth),
+                         load_row(a + 3 * qb::kMaxWidth)};
+        rk4(xn, load_row(a), tq, w, d[j]);
+      }
+    }
     alignas(QUADTWIST_LANE_ARCH::alignment()) double on[kW];
     for (int l = 0; l < kW; ++l) on[l] = alive[l] ? 1.0 : 0.0;
-    const BM live = B::load_aligned(on) != B(0.0);
+    const BM live = B::load_aligned(on) != zero;
     for (int i = 0; i < 12; ++i) x_[i] = xsimd::select(live, xn[i], x_[i]);
-    law_.advance(ts_);
+    if (in.saturated == nullptr) {
+      law_.advance(ts_);
+    } else {
+      law_.advance(ts_, load_row(in.saturated) != zero);
+    }
   }
 
   void events(int l, int64_t (&out)[4]) const noexcept override {
@@ -200,8 +224,10 @@ class Kernel final : public qb::LaneKernel {
     return a[l];
   }
 
-  /// Ẋ of eq. (1) without wind (model/quadrotor.hpp state_derivative), d: the 6 accelerations.
-  [[gnu::always_inline]] void derivative(const B (&x)[12], const double* d,
+  /// Ẋ of eq. (1) (model/quadrotor.hpp state_derivative) with the input (u1, τ), the wind w and
+  /// d, the 6 accelerations.
+  [[gnu::always_inline]] void derivative(const B (&x)[12], const B& u1, const B (&tq)[3],
+                                         const B (&w)[3], const double* d,
                                          B (&dx)[12]) const noexcept {
     B f0, f1, f2;
     if (attitude_) {  // thrust_projection: the thrust at the actual attitude
@@ -209,7 +235,6 @@ class Kernel final : public qb::LaneKernel {
       sincos_lanes(x[3], sf, cf);
       sincos_lanes(x[4], st, ct);
       sincos_lanes(x[5], sp, cp);
-      const B& u1 = o_.input.u1;
       f0 = u1 * (cf * st * cp + sf * sp);
       f1 = u1 * (cf * st * sp - sf * cp);
       f2 = u1 * cf * ct;
@@ -220,26 +245,26 @@ class Kernel final : public qb::LaneKernel {
     }
     for (int i = 0; i < 6; ++i) dx[i] = x[6 + i];
     const B nd = -drag_;
-    dx[6] = nd * x[6] / mass_ + f0 / mass_ + B(d[0]);
-    dx[7] = nd * x[7] / mass_ + f1 / mass_ + B(d[1]);
-    dx[8] = nd * x[8] / mass_ + f2 / mass_ - gravity_ + B(d[2]);
-    const B(&tq)[3] = o_.input.torque;
+    dx[6] = nd * (x[6] - w[0]) / mass_ + f0 / mass_ + B(d[0]);
+    dx[7] = nd * (x[7] - w[1]) / mass_ + f1 / mass_ + B(d[1]);
+    dx[8] = nd * (x[8] - w[2]) / mass_ + f2 / mass_ - gravity_ + B(d[2]);
     dx[9] = (tq[0] + x[10] * x[11] * iy_iz_ - rot_drag_ * x[9]) / ix_ + B(d[3]);
     dx[10] = (tq[1] + x[9] * x[11] * iz_ix_ - rot_drag_ * x[10]) / iy_ + B(d[4]);
     dx[11] = (tq[2] + x[9] * x[10] * ix_iy_ - rot_drag_ * x[11]) / iz_ + B(d[5]);
   }
 
-  /// rk4_step_given with U_k held; d: d(t), d(t + h/2), d(t + h), 6 values each.
-  void rk4(B (&x)[12], const double* d) const noexcept {
+  /// rk4_step_given with (u1, τ) and w held; d: d(t), d(t + h/2), d(t + h), 6 values each.
+  void rk4(B (&x)[12], const B& u1, const B (&tq)[3], const B (&w)[3],
+           const double* d) const noexcept {
     B k1[12], k2[12], k3[12], k4[12], xs[12];
     const B half(0.5 * h_), full(h_), sixth(h_ / 6.0), two(2.0);
-    derivative(x, d, k1);
+    derivative(x, u1, tq, w, d, k1);
     for (int i = 0; i < 12; ++i) xs[i] = x[i] + half * k1[i];
-    derivative(xs, d + 6, k2);
+    derivative(xs, u1, tq, w, d + 6, k2);
     for (int i = 0; i < 12; ++i) xs[i] = x[i] + half * k2[i];
-    derivative(xs, d + 6, k3);
+    derivative(xs, u1, tq, w, d + 6, k3);
     for (int i = 0; i < 12; ++i) xs[i] = x[i] + full * k3[i];
-    derivative(xs, d + 12, k4);
+    derivative(xs, u1, tq, w, d + 12, k4);
     for (int i = 0; i < 12; ++i) x[i] = x[i] + sixth * (k1[i] + two * k2[i] + two * k3[i] + k4[i]);
   }
 

@@ -1,7 +1,7 @@
 // quadtwist — lane groups of flights (batch/lanes.hpp, docs/performance.md#lanes): the sample
-// loop of `simulate` (src/sim/simulator.cpp, docs/model.md#discrete-time-execution steps 1–7) for
-// the ideal world, with the state, the plant and the law in lanes and the tests, metrics and
-// outcome of each flight on its own lane, in the same order as `simulate`.
+// loop of `simulate` (src/sim/simulator.cpp, docs/model.md#discrete-time-execution steps 1–7),
+// with the state, the plant and the law in lanes (kernel.hpp) and each flight's divergence test,
+// wind, sensors, faults, rotors, metrics and outcome on its own lane, in the order of `simulate`.
 #include "quadtwist/batch/lanes.hpp"
 
 #include <cstring>
@@ -13,8 +13,12 @@
 #include "../sim/cached_disturbance.hpp"
 #include "../sim/run_checks.hpp"
 #include "kernel.hpp"
+#include "quadtwist/actuators/rotors.hpp"
 #include "quadtwist/control/controller.hpp"
+#include "quadtwist/faults/faults.hpp"
+#include "quadtwist/sensors/sensors.hpp"
 #include "quadtwist/sim/time_inputs.hpp"
+#include "quadtwist/wind/wind.hpp"
 
 namespace quadtwist::batch {
 
@@ -60,10 +64,16 @@ bool same_law(const embedded::Params<double>& a, const embedded::Params<double>&
          same_bits(ba.k_reach, bb.k_reach) && same_bits(ba.l_max, bb.l_max);
 }
 
-/// One flight's lane: what `simulate` keeps of it.
+/// One flight's lane: what `simulate` keeps of it, and its own layers
+/// (docs/realistic-world.md), each absent when off.
 struct Flight {
   const Scenario* sc = nullptr;
   std::optional<MetricsAccumulator> acc;
+  std::optional<WindField> wind;
+  std::optional<Rotors> rotors;
+  std::optional<Sensors> sensors;
+  std::optional<FaultSchedule> faults;
+  Vec12 measured = Vec12::Zero(), held = Vec12::Zero();
   bool flying = true;
   FaultInfo fault;
   double fault_t = 0.0;
@@ -148,16 +158,29 @@ void fly_group(const Scenario* const* scs, int n, const TimeInputs* table, LaneI
   if (!kern) throw std::logic_error("simulate_lanes: no lane kernel for this build");
 
   Flight f[kMaxWidth];
+  bool any_wind = false, any_rotors = false, any_seen = false;
   for (int l = 0; l < kMaxWidth; ++l) {
-    if (l < n) {
-      f[l].sc = scs[l];
-      f[l].acc.emplace(ts, scs[l]->metrics.steady_after, scs[l]->metrics.settle_band,
-                       scs[l]->metrics.hf_cutoff);
-    } else {
+    if (l >= n) {
       f[l].flying = false;
+      continue;
     }
+    const Scenario& sc = *scs[l];
+    f[l].sc = &sc;
+    f[l].acc.emplace(ts, sc.metrics.steady_after, sc.metrics.settle_band, sc.metrics.hf_cutoff);
+    const LayerRow on = layers_of(sc);
+    if (on.wind_on) f[l].wind.emplace(sc.wind, ts, sc.seed);
+    if (on.rotors_on) f[l].rotors.emplace(sc.actuators, h);
+    if (on.sensors_on) f[l].sensors.emplace(sc.sensors, ts, sc.seed);
+    if (!sc.faults.empty()) f[l].faults.emplace(sc.faults);
+    any_wind |= on.wind_on;
+    any_rotors |= on.rotors_on;
+    any_seen |= on.sensors_on || !sc.faults.empty();
   }
   int flying = n;
+  // Rows of kMaxWidth lanes: w_k, what the law sees, the allocator's saturation, and the
+  // rotors' (u1, u2, u3, u4) of each substep.
+  double wind[3][kMaxWidth] = {}, seen[12][kMaxWidth] = {}, saturated[kMaxWidth] = {};
+  std::vector<double> actuated(static_cast<std::size_t>(4 * kMaxWidth * sc0.substeps));
   KernelView v;
   std::vector<Vec6> d_eval(static_cast<std::size_t>(3 * sc0.substeps));
   std::vector<const double*> d(static_cast<std::size_t>(sc0.substeps));
@@ -180,38 +203,88 @@ void fly_group(const Scenario* const* scs, int n, const TimeInputs* table, LaneI
       }
       if (flying == 0) break;
     }
-    // 2–4. the law on every lane.
+    // The wind w_k, the measurement Y_k and the faults of t_k, each lane with its own.
+    if (any_wind || any_seen) {
+      for (int l = 0; l < n; ++l) {
+        Flight& fl = f[l];
+        if (!fl.flying) continue;
+        if (fl.wind) {
+          const Vec3 w = fl.wind->sample(k, t);
+          for (int i = 0; i < 3; ++i) wind[i][l] = w[i];
+        }
+        if (!any_seen) continue;
+        const Vec12 x = lane_state(v, l);
+        const Vec12* y = &x;
+        if (fl.sensors) {
+          fl.sensors->measure(k, x, fl.measured);
+          y = &fl.measured;
+        }
+        if (fl.faults) {  // the faults active at t_k
+          const FaultEffect& fe = fl.faults->begin_sample(t);
+          if (fl.rotors) fl.rotors->set_faults(fe.effectiveness, fe.thrust_scale);
+          if (fl.faults->has_dropouts()) {
+            fl.held = *y;
+            fl.faults->hold_dropouts(fl.held);
+            y = &fl.held;
+          }
+        }
+        for (int i = 0; i < 12; ++i) seen[i][l] = (*y)[i];
+      }
+    }
+    // 2–4. the law on every lane, on what it sees.
     const KernelRef kr = {{r.pos[0], r.pos[1], r.pos[2]},
                           {r.vel[0], r.vel[1], r.vel[2]},
                           {r.acc[0], r.acc[1], r.acc[2]},
                           r.psi,
                           r.dpsi,
                           r.ddpsi};
-    kern->compute(kr, v);
+    kern->compute(kr, any_seen ? &seen[0][0] : nullptr, v);
     bool alive[kMaxWidth] = {};
     for (int l = 0; l < n; ++l) {
-      if (!f[l].flying) continue;
+      Flight& fl = f[l];
+      if (!fl.flying) continue;
       if (v.finite[l] == 0.0) {
-        stop(f[l], *kern, v, l, k, t, {Fault::kNonFiniteInput, 0.0, 0});
+        stop(fl, *kern, v, l, k, t, {Fault::kNonFiniteInput, 0.0, 0});
         --flying;
         continue;
       }
       alive[l] = true;
-      // 5. metrics, on the true state (no rotors: no allocation saturation).
-      MetricsAccumulator& acc = *f[l].acc;
-      acc.add_limited(v.guarded[l] != 0.0);
+      MetricsAccumulator& acc = *fl.acc;
+      const Vec4 u(v.u[0][l], v.u[1][l], v.u[2][l], v.u[3][l]);
+      // 4b. the allocation turns U_k into rotor thrust commands; the motors over the substeps
+      // (they do not depend on the plant's state, so all substeps are taken here).
+      bool alloc_saturated = false;
+      if (fl.rotors) {
+        const Allocation& a = fl.rotors->command(u);
+        alloc_saturated = a.saturated;
+        acc.add_rotors(a.saturated, fl.rotors->thrust());
+        for (std::int64_t j = 0; j < sc0.substeps; ++j) {
+          const Vec4& ua = fl.rotors->advance();
+          double* row = &actuated[static_cast<std::size_t>(j * 4 * kMaxWidth)];
+          for (int c = 0; c < 4; ++c) row[c * kMaxWidth + l] = ua[c];
+        }
+      } else if (any_rotors) {  // a lane without rotors beside lanes with: U_k held
+        for (std::int64_t j = 0; j < sc0.substeps; ++j) {
+          double* row = &actuated[static_cast<std::size_t>(j * 4 * kMaxWidth)];
+          for (int c = 0; c < 4; ++c) row[c * kMaxWidth + l] = u[c];
+        }
+      }
+      saturated[l] = alloc_saturated ? 1.0 : 0.0;
+      // The saturated-sample test of the anti-windup (docs/controller.md#anti-windup).
+      acc.add_limited(alloc_saturated || v.guarded[l] != 0.0);
+      // 5. metrics, on the true state.
       Vec6 e, l1, l2;
       for (int i = 0; i < 6; ++i) {
         e[i] = v.x[i][l] - v.desired[i][l];  // e = x.head<6>() − desired
         l1[i] = v.lambda1[i][l];
         l2[i] = v.lambda2[i][l];
       }
-      const Vec4 u(v.u[0][l], v.u[1][l], v.u[2][l], v.u[3][l]);
       acc.add(t, e, u, l1, l2);
       acc.add_tilt(v.x[3][l], v.x[4][l]);
     }
     if (flying == 0) break;
-    // 6–7. the plant over [t_k, t_k + Ts] with U_k held, then the law's states.
+    // 6–7. the plant over [t_k, t_k + Ts] (U_k or the rotors' inputs, w_k held), then the
+    // law's states, told which lanes saturated.
     for (std::int64_t j = 0; j < sc0.substeps; ++j) {
       const auto jj = static_cast<std::size_t>(j);
       if (table != nullptr) {
@@ -222,7 +295,9 @@ void fly_group(const Scenario* const* scs, int n, const TimeInputs* table, LaneI
         d[jj] = d_eval[3 * jj].data();
       }
     }
-    kern->step(d.data(), alive);
+    const StepInputs in = {any_wind ? &wind[0][0] : nullptr, any_rotors ? actuated.data() : nullptr,
+                           any_rotors ? saturated : nullptr};
+    kern->step(d.data(), alive, in);
   }
   // The lanes that flew every sample: X_N tested at t_N.
   const double t_n = static_cast<double>(steps) * ts;
@@ -236,6 +311,7 @@ void fly_group(const Scenario* const* scs, int n, const TimeInputs* table, LaneI
       stop(fl, *kern, v, l, k, t_n, check_state(lane_state(v, l), r_n.pos));
     }
     RunResult res;
+    if (fl.faults) res.faults = fl.faults->spans();
     res.has_surface = kern->has_surface();
     res.has_gains = kern->has_gains();
     res.layers = layers_of(*fl.sc);
@@ -283,8 +359,6 @@ int lane_width(LaneIsa isa) noexcept {
 std::string_view name(LaneIsa isa) noexcept { return isa == LaneIsa::kAvx2 ? "avx2" : "default"; }
 
 bool eligible(const Scenario& sc) noexcept {
-  const LayerRow l = layers_of(sc);
-  if (l.wind_on || l.rotors_on || l.sensors_on || !sc.faults.empty()) return false;
   const ControllerParams& c = sc.controller;
   return !(c.type == ControllerType::kAstsmc &&
            (c.adaptation == Adaptation::kDualLayer || c.adaptation == Adaptation::kBarrier));

@@ -1,8 +1,9 @@
 // Lane groups (docs/performance.md#lanes): flights flown together in SIMD lanes get, each, the
-// RunResult of `simulate` bit for bit — for every controller type and form the lanes take, with
-// the eq. (2) guards and the anti-windup freeze engaged, coupling none, substeps, with and without
-// the time-inputs table, and when one lane diverges or starts non-finite while the other flies
-// on. Flights that cannot share a group are told apart.
+// RunResult of `simulate` bit for bit — on every lane kernel of this CPU, for every controller
+// type and form the lanes take, with the eq. (2) guards and the anti-windup freeze engaged,
+// coupling none, substeps, the realistic layers and faults, with and without the time-inputs
+// table, and when one lane diverges or starts non-finite while the others fly on. Flights that
+// cannot share a group are told apart.
 #include "quadtwist/batch/lanes.hpp"
 
 #include <gtest/gtest.h>
@@ -129,6 +130,43 @@ TEST(Lanes, EachLaneGetsTheBitsOfItsFlightAlone) {
   }
 }
 
+TEST(Lanes, TheRealisticLayersFlyInEachLaneWithItsOwnDraws) {
+  // Wind, rotors (PX4 allocation, motor lag), sensors (noise, delay), each lane with its own
+  // seed and vehicle; a rotor fault and a sensor dropout; lanes with and without layers side by
+  // side; substeps with rotors; the freeze told by the allocator's saturation.
+  std::vector<Scenario> realistic;
+  for (int i = 0; i < 4; ++i) {
+    realistic.push_back(
+        preset("paper-realistic", {"duration=2", "seed=" + std::to_string(11 + i),
+                                   "vehicle.mass=" + std::to_string(0.9 + 0.07 * i)}));
+  }
+  expect_lanes_match(realistic);
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+      {"paper-realistic", {"duration=2", "controller.type=stsmc", "substeps=2"}},
+      {"paper-realistic", {"duration=2", "controller.type=smc"}},
+      // The allocator saturates about a third of the samples: the freeze holds z and λ1.
+      {"paper-realistic", {"duration=2", "controller.anti_windup=freeze"}},
+      {"paper-realistic",
+       {"duration=2", "controller.type=pid", "vehicle.coupling=none", "actuators.model=ideal"}},
+      {"paper-rotor-fault", {"duration=3"}},
+      {"paper-realistic",
+       {"duration=2",
+        "faults=[{type: sensor_dropout, channel: position, t_start: 0.5, t_end: 0.9}, {type: "
+        "rotor, "
+        "rotor: 1, effectiveness: 0.7, t_start: 1}]"}},
+  };
+  for (const auto& [name, sets] : cases) {
+    SCOPED_TRACE(name + " " + sets.back());
+    expect_lanes_match(four(name, sets));
+  }
+  // A lane of the ideal world beside lanes with layers (the same law, reference and timing).
+  std::vector<Scenario> mixed = four("paper-realistic", {"duration=2"});
+  mixed[2] = preset("paper-realistic", {"duration=2", "wind.turbulence.model=none",
+                                        "actuators.model=ideal", "sensors.model=ideal"});
+  ASSERT_TRUE(batch::compatible(mixed[0], mixed[2]));
+  expect_lanes_match(mixed);
+}
+
 TEST(Lanes, ALaneThatDivergesStopsAloneAndKeepsItsOutcome) {
   // The second flight's surface gain makes it diverge within the run; the first flies on.
   std::vector<Scenario> flights = {
@@ -186,8 +224,8 @@ TEST(Lanes, OnlyFlightsThatDifferInVehicleStartAndModelShareAGroup) {
     SCOPED_TRACE(set);
     EXPECT_FALSE(batch::compatible(base, preset("paper-deadband", {"duration=2", set})));
   }
-  // Layers and the laws that adapt L fly alone.
-  EXPECT_FALSE(batch::eligible(preset("paper-realistic", {"duration=2"})));
+  // The laws that adapt L fly alone; the realistic layers do not keep a flight out.
+  EXPECT_TRUE(batch::eligible(preset("paper-realistic", {"duration=2"})));
   EXPECT_FALSE(batch::eligible(preset("paper-deadband", {"controller.adaptation=dual_layer"})));
   EXPECT_FALSE(batch::eligible(preset("paper-deadband", {"controller.adaptation=barrier"})));
   const Scenario other = preset("paper-deadband", {"duration=2", "controller.type=smc"});

@@ -1,9 +1,9 @@
-// quadtwist — several flights flown together in SIMD lanes (docs/architecture.md#batch,
-// docs/performance.md#lanes). A campaign's flights that differ only in the vehicle, the initial
-// state and the controller's nominal model run as one lane group: the control law is the one of
-// embedded/cascade.hpp instantiated on a lane type (docs/embedded.md#lanes), the plant is eq. (1)
-// with RK4 (docs/model.md) lane by lane, and each flight gets the RunResult of `simulate`, bit for
-// bit.
+// quadtwist — several flights flown together in SIMD lanes (docs/performance.md#lanes). A
+// campaign's flights that share the law's gains, the reference and the timing run as one lane
+// group: the control law is the one of embedded/cascade.hpp instantiated on a lane type
+// (docs/embedded.md#lanes), the plant is eq. (1) with RK4 (docs/model.md) in lanes, each flight
+// keeps its own vehicle, start, nominal model and realistic layers (docs/realistic-world.md), and
+// each gets the RunResult of `simulate`, bit for bit.
 #pragma once
 
 #include <span>
@@ -30,13 +30,14 @@ enum class LaneIsa { kDefault, kAvx2 };
 [[nodiscard]] int lane_width(LaneIsa isa = best_isa()) noexcept;
 [[nodiscard]] std::string_view name(LaneIsa isa) noexcept;
 
-/// Whether `sc` can fly in lanes: the ideal world (no wind, rotors, sensors or faults) and a law
-/// that does not adapt L (not astsmc with dual_layer or barrier).
+/// Whether `sc` can fly in lanes: a law that does not adapt L (not astsmc with dual_layer or
+/// barrier). Every layer of docs/realistic-world.md can (each lane has its own).
 [[nodiscard]] bool eligible(const Scenario& sc) noexcept;
 
-/// Whether `a` and `b` can share a lane group: both eligible and, bit for bit, the same but for
-/// vehicle, initial_state, controller.model and controller.thrust_floor (and the name,
-/// description, seed and decimation, which an ideal run without a time series does not read).
+/// Whether `a` and `b` can share a lane group: both eligible and, bit for bit, the same law
+/// parameters (but controller.model and controller.thrust_floor), reference, disturbance, sample
+/// time, substeps, duration, coupling and metrics parameters. The vehicle, the initial state,
+/// the seed, the wind, rotors, sensors and faults may differ: each lane has its own.
 [[nodiscard]] bool compatible(const Scenario& a, const Scenario& b) noexcept;
 
 /// Flies 1 … lane_width(isa) flights, pairwise compatible, together: result i is
