@@ -358,14 +358,8 @@ int lane_width(LaneIsa isa) noexcept {
 
 std::string_view name(LaneIsa isa) noexcept { return isa == LaneIsa::kAvx2 ? "avx2" : "default"; }
 
-bool eligible(const Scenario& sc) noexcept {
-  const ControllerParams& c = sc.controller;
-  return !(c.type == ControllerType::kAstsmc &&
-           (c.adaptation == Adaptation::kDualLayer || c.adaptation == Adaptation::kBarrier));
-}
-
 bool compatible(const Scenario& a, const Scenario& b) noexcept {
-  if (!eligible(a) || !eligible(b) || a.coupling != b.coupling) return false;
+  if (a.coupling != b.coupling) return false;
   if (!same_bits(a.metrics.steady_after, b.metrics.steady_after) ||
       !same_bits(a.metrics.settle_band, b.metrics.settle_band) ||
       !same_bits(a.metrics.hf_cutoff, b.metrics.hf_cutoff)) {

@@ -132,11 +132,9 @@ std::vector<FlightRecord> fly_lanes(const Campaign& c, std::span<const FlightDra
     const std::shared_ptr<const TimeInputs> table = inputs ? inputs->get(scs[i]) : nullptr;
     // The longest run of flights from i that can share a lane group.
     std::vector<const Scenario*> group = {&scs[i]};
-    if (batch::eligible(scs[i])) {
-      while (group.size() < width && i + group.size() < scs.size() &&
-             batch::compatible(scs[i], scs[i + group.size()])) {
-        group.push_back(&scs[i + group.size()]);
-      }
+    while (group.size() < width && i + group.size() < scs.size() &&
+           batch::compatible(scs[i], scs[i + group.size()])) {
+      group.push_back(&scs[i + group.size()]);
     }
     if (group.size() == 1) {
       out.push_back(record_of(c, draws[i], controller, scs[i],

@@ -108,6 +108,10 @@ TEST(Lanes, EachLaneGetsTheBitsOfItsFlightAlone) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
       {"paper-deadband", {"duration=3"}},  // astsmc, eq. (13) with the dead band
       {"paper-deadband", {"duration=2", "controller.adaptation=shtessel"}},
+      // The laws that adapt L; the barrier law leaves its reaching phase at its own sample in
+      // each lane.
+      {"paper-deadband", {"duration=3", "controller.adaptation=dual_layer"}},
+      {"paper-deadband", {"duration=3", "controller.adaptation=barrier"}},
       {"paper-deadband", {"duration=2", "controller.switching_form=literal"}},
       {"paper-deadband", {"duration=2", "substeps=3", "controller.type=stsmc"}},
       {"paper-deadband", {"duration=2", "controller.type=smc"}},
@@ -149,6 +153,10 @@ TEST(Lanes, TheRealisticLayersFlyInEachLaneWithItsOwnDraws) {
       {"paper-realistic",
        {"duration=2", "controller.type=pid", "vehicle.coupling=none", "actuators.model=ideal"}},
       {"paper-rotor-fault", {"duration=3"}},
+      {"paper-realistic",
+       {"duration=2", "controller.adaptation=dual_layer", "controller.anti_windup=freeze"}},
+      {"paper-realistic",
+       {"duration=3", "controller.adaptation=barrier", "controller.anti_windup=freeze"}},
       {"paper-realistic",
        {"duration=2",
         "faults=[{type: sensor_dropout, channel: position, t_start: 0.5, t_end: 0.9}, {type: "
@@ -212,9 +220,8 @@ TEST(Lanes, EveryKernelOfThisCpuIsTested) {
   }
 }
 
-TEST(Lanes, OnlyFlightsThatDifferInVehicleStartAndModelShareAGroup) {
+TEST(Lanes, OnlyFlightsWithTheSameLawReferenceAndTimingShareAGroup) {
   const Scenario base = preset("paper-deadband", {"duration=2"});
-  EXPECT_TRUE(batch::eligible(base));
   EXPECT_TRUE(batch::compatible(
       base, preset("paper-deadband",
                    {"duration=2", "vehicle.mass=1.2", "seed=9", "controller.model.drag=0.03"})));
@@ -224,10 +231,13 @@ TEST(Lanes, OnlyFlightsThatDifferInVehicleStartAndModelShareAGroup) {
     SCOPED_TRACE(set);
     EXPECT_FALSE(batch::compatible(base, preset("paper-deadband", {"duration=2", set})));
   }
-  // The laws that adapt L fly alone; the realistic layers do not keep a flight out.
-  EXPECT_TRUE(batch::eligible(preset("paper-realistic", {"duration=2"})));
-  EXPECT_FALSE(batch::eligible(preset("paper-deadband", {"controller.adaptation=dual_layer"})));
-  EXPECT_FALSE(batch::eligible(preset("paper-deadband", {"controller.adaptation=barrier"})));
+  // The realistic layers may differ between lanes; the gain law may not.
+  EXPECT_TRUE(batch::compatible(
+      preset("paper-realistic", {"duration=2", "seed=3"}),
+      preset("paper-realistic",
+             {"duration=2", "seed=4", "wind.turbulence.w20=12", "actuators.time_constant=0.03"})));
+  EXPECT_FALSE(batch::compatible(
+      base, preset("paper-deadband", {"duration=2", "controller.adaptation=dual_layer"})));
   const Scenario other = preset("paper-deadband", {"duration=2", "controller.type=smc"});
   const std::vector<const Scenario*> mixed = {&base, &other};
   EXPECT_THROW((void)batch::simulate_lanes(mixed), std::invalid_argument);

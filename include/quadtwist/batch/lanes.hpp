@@ -30,11 +30,7 @@ enum class LaneIsa { kDefault, kAvx2 };
 [[nodiscard]] int lane_width(LaneIsa isa = best_isa()) noexcept;
 [[nodiscard]] std::string_view name(LaneIsa isa) noexcept;
 
-/// Whether `sc` can fly in lanes: a law that does not adapt L (not astsmc with dual_layer or
-/// barrier). Every layer of docs/realistic-world.md can (each lane has its own).
-[[nodiscard]] bool eligible(const Scenario& sc) noexcept;
-
-/// Whether `a` and `b` can share a lane group: both eligible and, bit for bit, the same law
+/// Whether `a` and `b` can share a lane group: bit for bit the same law
 /// parameters (but controller.model and controller.thrust_floor), reference, disturbance, sample
 /// time, substeps, duration, coupling and metrics parameters. The vehicle, the initial state,
 /// the seed, the wind, rotors, sensors and faults may differ: each lane has its own.

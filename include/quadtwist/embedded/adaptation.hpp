@@ -60,50 +60,51 @@ struct DualLayerState {
 };
 
 /// One forward-Euler step of the dual-layer adaptation of axis i with s = s_k (the
-/// super-twisting z is the caller's). Every right-hand side uses the values at k.
-template <class T>
-inline void dual_layer_advance(const DualLayerParams<T>& p, int i, T s, T ts,
+/// super-twisting z is the caller's). Every right-hand side uses the values at k. T may be a
+/// lane type of the scalar P (docs/embedded.md#lanes).
+template <class T, class P = T>
+inline void dual_layer_advance(const DualLayerParams<P>& p, int i, T s, P ts,
                                DualLayerState<T>& st) noexcept {
   const T l = st.l, ubar = st.ubar, r = st.r;
   const T delta = l - math::abs(ubar) / p.alpha - p.margin[i];
-  st.ubar = ubar + (ts / p.tau) * (l * sign(s) - ubar);
-  T next = l - ts * (p.r0[i] + r) * sign(delta);
-  next = next < p.l_min[i] ? p.l_min[i] : (next > p.l_max[i] ? p.l_max[i] : next);
+  st.ubar = ubar + (ts / p.tau) * (l * embedded::sign(s) - ubar);
+  T next = l - ts * (p.r0[i] + r) * embedded::sign(delta);
+  const T lo = p.l_min[i], hi = p.l_max[i];
+  next = pick(next < lo, lo, pick(next > hi, hi, next));
   st.l = next;
   const T rn = r + ts * p.gamma[i] * math::abs(delta);
-  st.r = rn > p.r_max[i] ? p.r_max[i] : rn;
+  const T r_max = p.r_max[i];
+  st.r = pick(rn > r_max, r_max, rn);
 }
 
 /// The state of one axis of the barrier law.
 template <class T>
 struct BarrierState {
-  T l = T(0);            ///< L of the reaching phase
-  bool entered = false;  ///< the barrier phase has begun
+  T l = T(0);                        ///< L of the reaching phase
+  Mask<T> entered = Mask<T>(false);  ///< the barrier phase has begun
 };
 
-/// L_k of axis i at sample k with s = s_k.
-template <class T>
-[[nodiscard]] inline T barrier_gain(const BarrierParams<T>& p, int i, T s,
+/// L_k of axis i at sample k with s = s_k: the state L in the reaching phase; after it
+/// min(F w/(w − |s|), l_max) while |s| < w, else l_max.
+template <class T, class P = T>
+[[nodiscard]] inline T barrier_gain(const BarrierParams<P>& p, int i, T s,
                                     const BarrierState<T>& st) noexcept {
-  if (!st.entered) return st.l;
-  const T w = p.width[i], a = math::abs(s);
-  if (!(a < w)) return p.l_max[i];
+  const T w = p.width[i], a = math::abs(s), l_max = p.l_max[i];
   const T l = p.l_floor[i] * w / (w - a);
-  return l < p.l_max[i] ? l : p.l_max[i];
+  return pick(st.entered, pick(a < w, pick(l < l_max, l, l_max), l_max), st.l);
 }
 
-/// Step 7 of axis i: the reaching-phase growth (skipped when `grow` is false, the
-/// anti-windup freeze), then the phase test on s_k.
-template <class T>
-inline void barrier_advance(const BarrierParams<T>& p, int i, T s, T ts, bool grow,
+/// Step 7 of axis i: the reaching-phase growth (skipped where `grow` is false, the
+/// anti-windup freeze), then the phase test on s_k; nothing once the barrier phase has begun.
+template <class T, class P = T, class M = bool>
+inline void barrier_advance(const BarrierParams<P>& p, int i, T s, P ts, const M& grow,
                             BarrierState<T>& st) noexcept {
-  if (st.entered) return;
+  const Mask<T> reaching = !st.entered;
   const T a = math::abs(s);
-  if (grow) {
-    const T l = st.l + ts * p.k_reach[i] * a;
-    st.l = l < p.l_max[i] ? l : p.l_max[i];
-  }
-  if (a <= p.width[i] / T(2)) st.entered = true;
+  const T l = st.l + ts * p.k_reach[i] * a;
+  const T l_max = p.l_max[i];
+  assign_if(reaching && grow, st.l, pick(l < l_max, l, l_max));
+  st.entered = st.entered || (reaching && a <= T(p.width[i] / P(2)));
 }
 
 }  // namespace quadtwist::embedded

@@ -26,8 +26,7 @@ namespace quadtwist::embedded {
 ///     (docs/controller.md#smc)
 ///   pid:      v = −Kp e − Kd ė − Ki ∫e (docs/controller.md#pid), no surface, no gains.
 /// T is the type of the states and signals; P, the type of the parameters, is T itself or, when
-/// T is a lane type of several flights, its scalar (docs/embedded.md#lanes). The laws that adapt
-/// L (dual_layer, barrier) run on scalars only.
+/// T is a lane type of several flights, its scalar (docs/embedded.md#lanes).
 template <class T, class P = T>
 class AxisLaws {
  public:
@@ -47,14 +46,14 @@ class AxisLaws {
     for (int i = 0; i < kNumAxes; ++i) {
       integral_[i] = z_[i] = a_[i] = s_[i] = T(0);
       dual_[i] = {T(p_.dual_layer.l_init[i]), T(0), T(0)};
-      barrier_[i] = {T(p_.barrier.l_init[i]), false};
+      barrier_[i] = {T(p_.barrier.l_init[i]), M(false)};
       lk_[i] = adaptation_l_init(i);
       if (pid) {
         lambda1_[i] = T(0);
       } else if (p_.type == ControllerType::kStsmc) {
         lambda1_[i] = p_.lambda1[i];
       } else if (adapts_l()) {
-        if constexpr (kScalar<T>) lambda1_[i] = adaptation_a0(i) * math::sqrt(lk_[i]);
+        lambda1_[i] = adaptation_a0(i) * math::sqrt(lk_[i]);
       } else {
         lambda1_[i] = p_.lambda1_init[i];
       }
@@ -90,18 +89,16 @@ class AxisLaws {
     T sw = T(0);
     switch (kType) {
       case ControllerType::kAstsmc:
-        if constexpr (kScalar<T>) {
-          if (adapts_l()) {
-            // λ2 = L_k, λ1 = a0 √L_k (docs/controller.md#dual-layer, #barrier); integral form.
-            const T l = p_.adaptation == Adaptation::kDualLayer
-                            ? dual_[i].l
-                            : barrier_gain(p_.barrier, i, s, barrier_[i]);
-            lk_[i] = l;
-            lambda1_[i] = adaptation_a0(i) * math::sqrt(l);
-            lambda2_[i] = l;
-            sw = -lambda1_[i] * sig_half(s) + z_[i];
-            break;
-          }
+        if (adapts_l()) {
+          // λ2 = L_k, λ1 = a0 √L_k (docs/controller.md#dual-layer, #barrier); integral form.
+          const T l = p_.adaptation == Adaptation::kDualLayer
+                          ? dual_[i].l
+                          : barrier_gain(p_.barrier, i, s, barrier_[i]);
+          lk_[i] = l;
+          lambda1_[i] = adaptation_a0(i) * math::sqrt(l);
+          lambda2_[i] = l;
+          sw = -lambda1_[i] * sig_half(s) + z_[i];
+          break;
         }
         lambda2_[i] = current_lambda2(i);
         sw = p_.switching_form == SwitchingForm::kIntegral
@@ -152,16 +149,18 @@ class AxisLaws {
       const T sg = embedded::sign(s_[i]);
       switch (kType) {
         case ControllerType::kAstsmc: {
-          if constexpr (kScalar<T>) {
-            if (adapts_l()) {
-              if (!freeze) z_[i] += -ts * lambda2_[i] * sg;  // z ← z − Ts L_k sign(s_k)
-              if (p_.adaptation == Adaptation::kDualLayer) {
-                if (!freeze) dual_layer_advance(p_.dual_layer, i, s_[i], ts, dual_[i]);
-              } else {
-                barrier_advance(p_.barrier, i, s_[i], ts, !freeze, barrier_[i]);
-              }
-              break;
+          if (adapts_l()) {
+            assign_if(go, z_[i], z_[i] + -ts * lambda2_[i] * sg);  // z ← z − Ts L_k sign(s_k)
+            if (p_.adaptation == Adaptation::kDualLayer) {
+              DualLayerState<T> next = dual_[i];
+              dual_layer_advance(p_.dual_layer, i, s_[i], ts, next);
+              assign_if(go, dual_[i].l, next.l);
+              assign_if(go, dual_[i].ubar, next.ubar);
+              assign_if(go, dual_[i].r, next.r);
+            } else {
+              barrier_advance(p_.barrier, i, s_[i], ts, go, barrier_[i]);
             }
+            break;
           }
           // A frozen lane keeps z (w) and λ1.
           if (p_.switching_form == SwitchingForm::kIntegral) {
@@ -204,9 +203,7 @@ class AxisLaws {
   /// the L of `lambda2_now`.
   [[nodiscard]] T lambda1_now(int i) const noexcept {
     if (p_.type == ControllerType::kPid) return T(0);
-    if constexpr (kScalar<T>) {
-      if (adapts_l()) return adaptation_a0(i) * math::sqrt(l_now(i));
-    }
+    if (adapts_l()) return adaptation_a0(i) * math::sqrt(l_now(i));
     return lambda1_[i];
   }
   /// λ2 of the current λ1 (after the last `advance`); for the L laws L_N, except on a
@@ -226,15 +223,13 @@ class AxisLaws {
 
  private:
   [[nodiscard]] T current_lambda2(int i) const noexcept {
-    if constexpr (kScalar<T>) {
-      if (adapts_l()) return l_now(i);
-    }
+    if (adapts_l()) return l_now(i);
     return p_.type == ControllerType::kStsmc ? T(p_.lambda2[i])
                                              : lambda2_of(lambda1_[i], p_.chi[i], p_.epsilon[i]);
   }
   [[nodiscard]] T l_now(int i) const noexcept {
     if (p_.adaptation == Adaptation::kDualLayer) return dual_[i].l;
-    return barrier_[i].entered ? lk_[i] : barrier_[i].l;
+    return pick(barrier_[i].entered, lk_[i], barrier_[i].l);
   }
   [[nodiscard]] P adaptation_a0(int i) const noexcept {
     return p_.adaptation == Adaptation::kDualLayer ? p_.dual_layer.a0[i] : p_.barrier.a0[i];
