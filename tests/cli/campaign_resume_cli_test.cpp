@@ -169,6 +169,26 @@ TEST(CampaignCli, MpiRanksGiveTheSameOutputsAsOneThread) {
   expect_same_outputs(dir / "j1", dir / "mpi");
 }
 
+// --- Lanes ---------------------------------------------------------------------------------
+
+TEST(CampaignCli, NoLanesGivesTheSameFiles) {
+  // docs/performance.md#lanes: flights fly in SIMD lane groups unless --no-lanes. This campaign
+  // draws two gains, so some neighbours share a group and some fly alone; pid diverges on some.
+  const test::TempDir dir("campaign_lanes");
+  const fs::path file = dir / "c.yaml";
+  test::write_text(file, campaign_yaml(15));
+  const auto lanes = campaign(q(file) + " --out " + q(dir / "lanes") +
+                              " --jobs 2 --quiet --no-plots --no-html " + kSets);
+  ASSERT_EQ(lanes.exit_code, 0) << lanes.err;
+  const auto alone = campaign(q(file) + " --out " + q(dir / "alone") +
+                              " --jobs 2 --quiet --no-plots --no-html --no-lanes " + kSets);
+  ASSERT_EQ(alone.exit_code, 0) << alone.err;
+  for (const char* f : {"flights.csv", "summary.json", "report.md"}) {
+    EXPECT_TRUE(test::read_text(dir / "lanes" / f) == test::read_text(dir / "alone" / f)) << f;
+  }
+  expect_same_outputs(dir / "lanes", dir / "alone");
+}
+
 // --- Bad input -----------------------------------------------------------------------------
 
 struct Bad {
