@@ -24,7 +24,6 @@ namespace quadtwist::batch {
 
 namespace {
 
-using sim_detail::all_finite;
 using sim_detail::check_state;
 using sim_detail::describe;
 using sim_detail::Fault;
@@ -34,6 +33,12 @@ template <class T>
 bool same_bits(const T& a, const T& b) noexcept {
   return std::memcmp(&a, &b, sizeof(T)) == 0;  // T: a double or an array of doubles
 }
+
+// A new law or metrics parameter must be compared below (x86-64 sizes, as in time_inputs.cpp).
+#if defined(__x86_64__)
+static_assert(sizeof(embedded::Params<double>) == 1680, "compare the new field in same_law");
+static_assert(sizeof(MetricsParams) == 24, "compare the new field in compatible");
+#endif
 
 /// The law's parameters of a and b bit for bit the same, but the nominal model and the floor.
 bool same_law(const embedded::Params<double>& a, const embedded::Params<double>& b) noexcept {

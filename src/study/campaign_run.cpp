@@ -88,12 +88,14 @@ void fly_units(const CampaignPlan& plan, const std::vector<std::int64_t>& units,
   const auto chunks = chunks_of(units, lane_chunk(o.lanes));
   parallel_for(chunks.size(), o.jobs, [&](std::size_t t) {
     const auto [begin, end] = chunks[t];
+    std::vector<campaign::FlightDraw> all;
+    for (std::size_t u = begin; u < end; ++u) all.push_back(plan.draw(units[u]));
     for (const std::string& ctl : c.controllers) {
       if (o.stop != nullptr && o.stop->load()) return;
       std::vector<campaign::FlightDraw> draws;
       for (std::size_t u = begin; u < end; ++u) {
         if (o.skip != nullptr && o.skip->count({units[u], ctl}) > 0) continue;
-        draws.push_back(plan.draw(units[u]));
+        draws.push_back(all[u - begin]);
       }
       const std::vector<campaign::FlightRecord> rs = campaign::fly_lanes(c, draws, ctl, &inputs);
       std::lock_guard lock(m);
