@@ -129,6 +129,11 @@ set_source_files_properties(src/batch/kernel_default.cpp PROPERTIES
 set_source_files_properties(src/batch/kernel_avx2.cpp PROPERTIES
   COMPILE_OPTIONS "${QUADTWIST_LANE_AVX2_OPTIONS}")
 target_compile_definitions(quadtwist PUBLIC QUADTWIST_VERSION="${PROJECT_VERSION}")
+# One build of the library serves the CLI (a position-independent executable, as g++ makes by
+# default), the tests and the Python module (a shared object, which needs position-independent
+# code); -fno-semantic-interposition keeps the calls inside the library direct and inlinable.
+set_target_properties(quadtwist PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(quadtwist PRIVATE -fno-semantic-interposition)
 # errno is never read: let sqrt inline (results are unchanged, IEEE sqrt is exact).
 target_compile_options(quadtwist PRIVATE -fno-math-errno)
 # `reproduce` section 9 (src/study/reproduce_survival.cpp) flies campaigns/envelope-laws.yaml and
@@ -157,6 +162,17 @@ if(QUADTWIST_MPI)
   if(MPI_CXX_FOUND)
     target_link_libraries(quadtwist_cli PRIVATE MPI::MPI_CXX)
     target_compile_definitions(quadtwist_cli PRIVATE QUADTWIST_HAVE_MPI=1)
+    # The run path holds just the MPI library folders, in the build tree as installed: the
+    # build tree's default path, padded for its rewrite at install, ends in an empty entry,
+    # which the loader reads as the current folder (libraries would be looked up there first).
+    set(quadtwist_mpi_dirs "")
+    foreach(lib IN LISTS MPI_CXX_LIBRARIES)
+      get_filename_component(dir "${lib}" DIRECTORY)
+      list(APPEND quadtwist_mpi_dirs "${dir}")
+    endforeach()
+    list(REMOVE_DUPLICATES quadtwist_mpi_dirs)
+    set_target_properties(quadtwist_cli PROPERTIES BUILD_WITH_INSTALL_RPATH ON
+      INSTALL_RPATH "${quadtwist_mpi_dirs}")
   endif()
 endif()
 target_link_libraries(quadtwist_cli PRIVATE quadtwist CLI11::CLI11 TBB::tbb nlohmann_json::nlohmann_json quadtwist_warnings)

@@ -29,6 +29,13 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch/kernel_symbols.sh ${PROJECT_BINARY_DIR})
 endif()
 
+# The CLI's run path has no empty or relative entry (the loader would search the current folder).
+find_program(QUADTWIST_READELF readelf)
+if(QUADTWIST_READELF)
+  add_test(NAME cli.run_path
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_path.sh $<TARGET_FILE:quadtwist_cli>)
+endif()
+
 # The docs stand on their own: every link in README.md and docs/ resolves inside the
 # repository, and no doc, --help text or generated report.md refers to the spec.
 add_test(NAME docs.links

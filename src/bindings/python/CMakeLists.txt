@@ -8,38 +8,7 @@ endif()
 message(STATUS "quadtwist: Python module for ${QUADTWIST_PYTHON_EXECUTABLE} "
                "(pybind11 ${pybind11_VERSION})")
 
-# A shared object needs position-independent code, and the library is built as a plain
-# static library for the CLI. quadtwist_pic compiles the same sources with -fPIC for the
-# module only, with the library's own include directories, definitions, options and links
-# (copied from the target, so it follows changes made to it above this point).
-get_target_property(quadtwist_lib_sources quadtwist SOURCES)
-get_target_property(quadtwist_lib_dir quadtwist SOURCE_DIR)
-set(quadtwist_pic_sources "")
-foreach(src IN LISTS quadtwist_lib_sources)
-  if(IS_ABSOLUTE "${src}")
-    list(APPEND quadtwist_pic_sources "${src}")
-  else()
-    list(APPEND quadtwist_pic_sources "${quadtwist_lib_dir}/${src}")
-  endif()
-endforeach()
-add_library(quadtwist_pic STATIC EXCLUDE_FROM_ALL ${quadtwist_pic_sources})
-# Source properties are per directory: the lane kernels' options again (CMakeLists.txt).
-set_source_files_properties(${quadtwist_lib_dir}/src/batch/kernel_default.cpp PROPERTIES
-  COMPILE_OPTIONS "${QUADTWIST_LANE_KERNEL_OPTIONS}")
-set_source_files_properties(${quadtwist_lib_dir}/src/batch/kernel_avx2.cpp PROPERTIES
-  COMPILE_OPTIONS "${QUADTWIST_LANE_AVX2_OPTIONS}")
-foreach(prop INCLUDE_DIRECTORIES INTERFACE_INCLUDE_DIRECTORIES COMPILE_DEFINITIONS
-             INTERFACE_COMPILE_DEFINITIONS COMPILE_OPTIONS INTERFACE_COMPILE_OPTIONS
-             COMPILE_FEATURES INTERFACE_COMPILE_FEATURES LINK_LIBRARIES INTERFACE_LINK_LIBRARIES)
-  get_target_property(value quadtwist ${prop})
-  if(value)
-    set_property(TARGET quadtwist_pic PROPERTY ${prop} "${value}")
-  endif()
-endforeach()
-# -fno-semantic-interposition: calls inside the library stay direct (as without -fPIC).
-set_target_properties(quadtwist_pic PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_compile_options(quadtwist_pic PRIVATE -fno-semantic-interposition)
-
+# The module links the library itself: it is built position-independent (CMakeLists.txt).
 # NO_EXTRAS: no LTO or stripping (the library it links is built without LTO).
 pybind11_add_module(quadtwist_python MODULE NO_EXTRAS module.cpp convert.cpp runs.cpp studies.cpp
                     controller.cpp)
@@ -47,7 +16,7 @@ set_target_properties(quadtwist_python PROPERTIES
   OUTPUT_NAME quadtwist
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 find_package(Threads REQUIRED)
-target_link_libraries(quadtwist_python PRIVATE quadtwist_pic yaml-cpp Threads::Threads quadtwist_warnings)
+target_link_libraries(quadtwist_python PRIVATE quadtwist yaml-cpp Threads::Threads quadtwist_warnings)
 # The static library's symbols stay inside the module.
 target_link_options(quadtwist_python PRIVATE -Wl,--exclude-libs,ALL)
 
