@@ -9,7 +9,7 @@ pkgs=(build-essential cmake g++ libeigen3-dev libyaml-cpp-dev libcli11-dev nlohm
       python3-dev pybind11-dev python3-numpy python3-pytest  # Python module (docs/python.md)
       clang-15 libfuzzer-15-dev                            # fuzzing harnesses
       gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm  # embedded law (docs/embedded.md)
-      libxsimd-dev                                         # batched kernel prototype, bench/batch (docs/performance.md)
+      libxsimd-dev                                         # SIMD lanes of campaign flights (docs/performance.md#lanes)
       chromium)                    # report.html is tested in headless Chromium
 # npm installs report.html's plotting library; Debian's npm package unless an npm is already on
 # the PATH (a nodejs package that bundles npm conflicts with Debian's npm).
