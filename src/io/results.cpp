@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -207,6 +208,19 @@ void write_file_atomic(const fs::path& path, const std::string& text) {
 
 namespace {
 
+/// False when stoll, stoull and stod would all find no number at the start of s (each would
+/// throw): after blanks and a sign, none of them starts but on a digit, a '.' (".5", and the
+/// hexadecimal "0x"), or "inf" / "nan" in any case. A scenario's words (law, reference and
+/// model names) skip the three throws.
+bool may_be_number(const std::string& s) {
+  std::size_t i = 0;
+  while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i])) != 0) ++i;
+  if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+  if (i == s.size()) return false;
+  const char c = s[i];
+  return (c >= '0' && c <= '9') || c == '.' || c == 'i' || c == 'I' || c == 'n' || c == 'N';
+}
+
 json yaml_to_json(const YAML::Node& n) {
   if (n.IsMap()) {
     json j = json::object();
@@ -220,7 +234,7 @@ json yaml_to_json(const YAML::Node& n) {
   }
   if (n.IsNull() || !n.IsDefined()) return nullptr;
   const std::string& s = n.Scalar();
-  if (n.Tag() != "!") {  // plain scalar: number if it reads as one
+  if (n.Tag() != "!" && may_be_number(s)) {  // plain scalar: number if it reads as one
     try {
       std::size_t pos = 0;
       const long long i = std::stoll(s, &pos);
