@@ -161,7 +161,10 @@ if(QUADTWIST_MPI)
   find_package(MPI COMPONENTS CXX QUIET)
   if(MPI_CXX_FOUND)
     target_link_libraries(quadtwist_cli PRIVATE MPI::MPI_CXX)
-    target_compile_definitions(quadtwist_cli PRIVATE QUADTWIST_HAVE_MPI=1)
+    # The C API only: without the deprecated C++ bindings that <mpi.h> would pull in, the
+    # linker (--as-needed) leaves out their library, which the start of every command paid for.
+    target_compile_definitions(quadtwist_cli PRIVATE QUADTWIST_HAVE_MPI=1 OMPI_SKIP_MPICXX=1
+                                                     MPICH_SKIP_MPICXX=1)
     # The run path holds just the MPI library folders, in the build tree as installed: the
     # build tree's default path, padded for its rewrite at install, ends in an empty entry,
     # which the loader reads as the current folder (libraries would be looked up there first).
