@@ -165,20 +165,14 @@ if(QUADTWIST_MPI)
     # linker (--as-needed) leaves out their library, which the start of every command paid for.
     target_compile_definitions(quadtwist_cli PRIVATE QUADTWIST_HAVE_MPI=1 OMPI_SKIP_MPICXX=1
                                                      MPICH_SKIP_MPICXX=1)
-    # The run path holds just the MPI library folders, in the build tree as installed: the
-    # build tree's default path, padded for its rewrite at install, ends in an empty entry,
-    # which the loader reads as the current folder (libraries would be looked up there first).
-    set(quadtwist_mpi_dirs "")
-    foreach(lib IN LISTS MPI_CXX_LIBRARIES)
-      get_filename_component(dir "${lib}" DIRECTORY)
-      list(APPEND quadtwist_mpi_dirs "${dir}")
-    endforeach()
-    list(REMOVE_DUPLICATES quadtwist_mpi_dirs)
-    set_target_properties(quadtwist_cli PROPERTIES BUILD_WITH_INSTALL_RPATH ON
-      INSTALL_RPATH "${quadtwist_mpi_dirs}")
   endif()
 endif()
 target_link_libraries(quadtwist_cli PRIVATE quadtwist CLI11::CLI11 TBB::tbb nlohmann_json::nlohmann_json quadtwist_warnings)
+# The run path: the folders of the linked libraries outside the system's (MPI's on Debian), the
+# same in the build tree as installed. The build tree's default path, padded for its rewrite at
+# install, ends in an empty entry, which the loader reads as the current folder.
+set_target_properties(quadtwist_cli PROPERTIES BUILD_WITH_INSTALL_RPATH ON
+  INSTALL_RPATH_USE_LINK_PATH ON)
 
 if(QUADTWIST_BUILD_TESTS)
   enable_testing()
