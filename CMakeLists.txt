@@ -151,25 +151,38 @@ configure_file(src/study/study_files.hpp.in ${PROJECT_BINARY_DIR}/generated/stud
 target_include_directories(quadtwist PRIVATE $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 include(src/html/html.cmake)  # report.html
 
+include(GNUInstallDirs)
 add_executable(quadtwist_cli app/main.cpp app/compare.cpp app/reproduce.cpp app/campaign.cpp
-  app/tune.cpp)
+  app/mpi_ranks.cpp app/tune.cpp)
 set_target_properties(quadtwist_cli PROPERTIES OUTPUT_NAME quadtwist)
-# MPI campaigns (docs/campaigns.md): when OpenMPI is found the one binary shares flights among the
-# ranks of `mpirun -np K quadtwist campaign ...`; without mpirun it runs as before.
+# MPI campaigns (docs/campaigns.md): when OpenMPI is found, `mpirun -np K quadtwist campaign ...`
+# shares the flights among K ranks; without a launcher it runs as one process. MPI lives in the
+# module quadtwist-mpi.so (app/mpi_plugin.hpp), opened only under a launcher, so no other command
+# loads MPI's libraries at start-up (docs/performance.md#start-up).
 option(QUADTWIST_MPI "Build campaigns with MPI when found" ON)
 if(QUADTWIST_MPI)
   find_package(MPI COMPONENTS CXX QUIET)
   if(MPI_CXX_FOUND)
-    target_link_libraries(quadtwist_cli PRIVATE MPI::MPI_CXX)
-    # The C API only: without the deprecated C++ bindings that <mpi.h> would pull in, the
-    # linker (--as-needed) leaves out their library, which the start of every command paid for.
-    target_compile_definitions(quadtwist_cli PRIVATE QUADTWIST_HAVE_MPI=1 OMPI_SKIP_MPICXX=1
-                                                     MPICH_SKIP_MPICXX=1)
+    add_library(quadtwist_mpi MODULE app/mpi_plugin.cpp)
+    set_target_properties(quadtwist_mpi PROPERTIES OUTPUT_NAME quadtwist-mpi PREFIX ""
+      CXX_VISIBILITY_PRESET hidden BUILD_WITH_INSTALL_RPATH ON INSTALL_RPATH_USE_LINK_PATH ON)
+    # The C API only: no deprecated C++ bindings through <mpi.h>, so the linker (--as-needed)
+    # leaves out their library.
+    target_compile_definitions(quadtwist_mpi PRIVATE OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
+    target_link_libraries(quadtwist_mpi PRIVATE MPI::MPI_CXX quadtwist_warnings)
+    install(TARGETS quadtwist_mpi LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/quadtwist)
+    # Installed, the module is found from bin/ through this relative folder.
+    file(RELATIVE_PATH quadtwist_plugin_reldir ${CMAKE_INSTALL_FULL_BINDIR}
+      ${CMAKE_INSTALL_FULL_LIBDIR}/quadtwist)
+    target_compile_definitions(quadtwist_cli PRIVATE QUADTWIST_HAVE_MPI=1
+      QUADTWIST_PLUGIN_RELDIR="${quadtwist_plugin_reldir}")
+    target_link_libraries(quadtwist_cli PRIVATE ${CMAKE_DL_LIBS})
+    add_dependencies(quadtwist_cli quadtwist_mpi)
   endif()
 endif()
 target_link_libraries(quadtwist_cli PRIVATE quadtwist CLI11::CLI11 TBB::tbb nlohmann_json::nlohmann_json quadtwist_warnings)
-# The run path: the folders of the linked libraries outside the system's (MPI's on Debian), the
-# same in the build tree as installed. The build tree's default path, padded for its rewrite at
+# The run path: the folders of the linked libraries outside the system's, the same in the build
+# tree as installed (none on Debian). The build tree's default path, padded for its rewrite at
 # install, ends in an empty entry, which the loader reads as the current folder.
 set_target_properties(quadtwist_cli PROPERTIES BUILD_WITH_INSTALL_RPATH ON
   INSTALL_RPATH_USE_LINK_PATH ON)
@@ -205,7 +218,6 @@ endif()
 
 # `cmake --install`: the library, its headers, the CLI and the CMake package
 # quadtwist::quadtwist (find_package(quadtwist); examples/cmake-consumer uses it).
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS quadtwist EXPORT quadtwistTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

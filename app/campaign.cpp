@@ -21,15 +21,12 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "mpi_ranks.hpp"
 #include "quadtwist/campaign/flight.hpp"
 #include "quadtwist/io/results.hpp"
 #include "quadtwist/metrics/named.hpp"
 #include "quadtwist/report/campaign.hpp"
 #include "quadtwist/study/campaign_run.hpp"
-
-#ifdef QUADTWIST_HAVE_MPI
-#include <mpi.h>
-#endif
 
 namespace quadtwist::app {
 
@@ -39,79 +36,6 @@ namespace {
 
 std::atomic<bool> g_stop{false};
 extern "C" void on_signal(int) { g_stop.store(true); }
-
-/// The ranks of an MPI run (1 and 0 without MPI or without mpirun).
-struct Ranks {
-  int size = 1, rank = 0;
-  bool mpi = false;
-};
-
-Ranks start_mpi() {
-  Ranks r;
-#ifdef QUADTWIST_HAVE_MPI
-  // Only under a launcher: a plain `quadtwist campaign` never touches MPI.
-  const bool launched = std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr ||
-                        std::getenv("PMIX_RANK") != nullptr || std::getenv("PMI_RANK") != nullptr;
-  if (launched) {
-    int provided = 0;
-    MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
-    MPI_Comm_size(MPI_COMM_WORLD, &r.size);
-    MPI_Comm_rank(MPI_COMM_WORLD, &r.rank);
-    r.mpi = true;
-  }
-#endif
-  return r;
-}
-
-void stop_mpi(const Ranks& r) {
-#ifdef QUADTWIST_HAVE_MPI
-  if (r.mpi) MPI_Finalize();
-#else
-  (void)r;
-#endif
-}
-
-/// Every rank's lines reach rank 0 (a no-op without MPI).
-std::vector<std::string> gather_lines(const Ranks& r, const std::vector<std::string>& mine) {
-#ifdef QUADTWIST_HAVE_MPI
-  if (r.mpi && r.size > 1) {
-    std::string blob;
-    for (const std::string& l : mine) blob += l + "\n";
-    int len = static_cast<int>(blob.size());
-    std::vector<int> lens(static_cast<std::size_t>(r.size)), offs(static_cast<std::size_t>(r.size));
-    MPI_Gather(&len, 1, MPI_INT, lens.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
-    std::string all;
-    if (r.rank == 0) {
-      int total = 0;
-      for (int i = 0; i < r.size; ++i) {
-        offs[static_cast<std::size_t>(i)] = total;
-        total += lens[static_cast<std::size_t>(i)];
-      }
-      all.resize(static_cast<std::size_t>(total));
-    }
-    MPI_Gatherv(blob.data(), len, MPI_CHAR, all.data(), lens.data(), offs.data(), MPI_CHAR, 0,
-                MPI_COMM_WORLD);
-    std::vector<std::string> out;
-    std::istringstream in(all);
-    for (std::string l; std::getline(in, l);) out.push_back(l);
-    return out;
-  }
-#endif
-  (void)r;
-  return mine;
-}
-
-bool any_rank(const Ranks& r, bool mine) {
-#ifdef QUADTWIST_HAVE_MPI
-  if (r.mpi && r.size > 1) {
-    int in = mine ? 1 : 0, out = 0;
-    MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-    return out != 0;
-  }
-#endif
-  (void)r;
-  return mine;
-}
 
 /// Progress on stderr: done/total, flights per second, ETA; at most every half second.
 class Progress {
@@ -155,8 +79,8 @@ class Progress {
   std::mutex m_;
 };
 
-std::string partial_name(const Ranks& r) {
-  return r.size > 1 ? fmt::format("flights.partial-{}.jsonl", r.rank) : "flights.partial.jsonl";
+std::string partial_name(const MpiRanks& r) {
+  return r.size() > 1 ? fmt::format("flights.partial-{}.jsonl", r.rank()) : "flights.partial.jsonl";
 }
 
 std::string read_text(const fs::path& p) {
@@ -208,11 +132,7 @@ void write_campaign_outputs(const fs::path& dir, const campaign::Campaign& c,
 }
 
 int cmd_campaign(const CampaignArgs& a) {
-  const Ranks ranks = start_mpi();
-  struct Finalize {
-    const Ranks& r;
-    ~Finalize() { stop_mpi(r); }
-  } finalize{ranks};
+  const MpiRanks ranks;  // MPI only under a launcher (app/mpi_ranks.hpp)
   const campaign::Campaign c = campaign::parse_campaign(
       [&] {
         std::error_code ec;
@@ -228,7 +148,7 @@ int cmd_campaign(const CampaignArgs& a) {
   auto unit_of = [&](const FlightRecord& r) { return plan.unit_of(r); };
   const fs::path out =
       a.out.empty() ? fs::path("results") / fs::path(a.file).stem() : fs::path(a.out);
-  const bool root = ranks.rank == 0;
+  const bool root = ranks.rank() == 0;
 
   // Every flight's scenario must be valid before any flight starts; the first bad flight
   // (by index) is reported, whatever the thread count.
@@ -272,12 +192,10 @@ int cmd_campaign(const CampaignArgs& a) {
     }
   }
   if (root) write_file_atomic(manifest, c.manifest);
-#ifdef QUADTWIST_HAVE_MPI
-  if (ranks.mpi) MPI_Barrier(MPI_COMM_WORLD);
-#endif
+  ranks.barrier();
   // This rank's share of the remaining work: flights i with i mod size == rank.
   std::vector<std::int64_t> todo;
-  for (std::int64_t i = ranks.rank; i < units; i += ranks.size) {
+  for (std::int64_t i = ranks.rank(); i < units; i += ranks.size()) {
     bool all = true;
     for (const std::string& ctl : c.controllers) all = all && done.count({i, ctl}) > 0;
     if (!all) todo.push_back(i);
@@ -289,7 +207,7 @@ int cmd_campaign(const CampaignArgs& a) {
         c.flights,
         c.sweeps.empty() ? std::string() : fmt::format(" × {} sweep values", plan.points().size()),
         nc, total, c.duration, done.size(), out.string(),
-        ranks.size > 1 ? fmt::format(" on {} MPI ranks", ranks.size) : std::string());
+        ranks.size() > 1 ? fmt::format(" on {} MPI ranks", ranks.size()) : std::string());
   }
   const fs::path part_path = out / partial_name(ranks);
   // A torn last line (a kill mid-write) is ended first, so the next record starts clean.
@@ -302,8 +220,8 @@ int cmd_campaign(const CampaignArgs& a) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   std::vector<std::string> mine;  // records finished by this rank in this session
-  Progress progress(total, static_cast<std::int64_t>(done.size()) / ranks.size, a.quiet || !root,
-                    ranks.size);
+  Progress progress(total, static_cast<std::int64_t>(done.size()) / ranks.size(), a.quiet || !root,
+                    ranks.size());
   study::DoneSet skip;
   for (const auto& [key, r] : done) skip.insert(key);
   study::fly_units(plan, todo, {a.jobs, &skip, &g_stop, !a.no_lanes}, [&](const FlightRecord& r) {
@@ -315,7 +233,7 @@ int cmd_campaign(const CampaignArgs& a) {
   });
   progress.finish();
   std::fclose(part);
-  const bool stopped = any_rank(ranks, g_stop.load());
+  const bool stopped = ranks.any(g_stop.load());
   if (stopped) {
     if (root) {
       std::cerr << fmt::format(
@@ -327,9 +245,7 @@ int cmd_campaign(const CampaignArgs& a) {
   }
   // Memory: one copy of the records at a time (the lines are freed as they are parsed, the
   // records are moved into flight order), about 2 KB per run.
-  std::vector<std::string> gathered =
-      ranks.size > 1 ? gather_lines(ranks, mine) : std::vector<std::string>(std::move(mine));
-  std::vector<std::string>().swap(mine);
+  std::vector<std::string> gathered = ranks.gather_lines(std::move(mine));
   if (!root) return kExitOk;
   for (std::string& line : gathered) {
     FlightRecord r;

@@ -20,3 +20,15 @@ cmake -S "$src/examples/cmake-consumer" -B "$work/consumer" -DCMAKE_PREFIX_PATH=
 cmake --build "$work/consumer" > "$work/build.log" || { cat "$work/build.log"; exit 1; }
 "$work/consumer/quadtwist_consumer" paper-deadband
 "$work/prefix/bin/quadtwist" --version
+# The MPI module (docs/campaigns.md#mpi-many-processes-one-machine-or-a-cluster): installed in
+# lib/quadtwist/ when built, and found from bin/ by a campaign under mpirun.
+if [[ -e "$build/quadtwist-mpi.so" ]]; then
+  module=$(find "$work/prefix" -path '*/quadtwist/quadtwist-mpi.so' | head -n 1)
+  [[ -n "$module" ]] || { echo "not installed: lib*/quadtwist/quadtwist-mpi.so" >&2; exit 1; }
+  if command -v mpirun > /dev/null; then
+    mpirun --oversubscribe --allow-run-as-root -np 2 "$work/prefix/bin/quadtwist" campaign \
+      "$src/campaigns/smoke.yaml" --set duration=1 --out "$work/mpi" --quiet --no-plots --no-html
+    [[ -s "$work/mpi/flights.csv" ]] || { echo "the installed MPI campaign wrote no flights" >&2; exit 1; }
+    echo "installed: $module, used by mpirun -np 2 quadtwist campaign"
+  fi
+fi

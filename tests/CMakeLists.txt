@@ -12,6 +12,10 @@ target_compile_definitions(quadtwist_tests PRIVATE
   QUADTWIST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   QUADTWIST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(quadtwist_tests quadtwist_cli)
+if(TARGET quadtwist_mpi)  # the MPI module (app/mpi_plugin.hpp)
+  target_compile_definitions(quadtwist_tests PRIVATE
+    QUADTWIST_MPI_PLUGIN="$<TARGET_FILE:quadtwist_mpi>")
+endif()
 gtest_discover_tests(quadtwist_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # Cross-check against an independent implementation of the documented definitions in plain

@@ -149,8 +149,9 @@ TEST(CampaignCli, MpiRanksGiveTheSameOutputsAsOneThread) {
   GTEST_SKIP() << "MPI under the address sanitizer: checked by the release build";
 #endif
   if (std::system("command -v mpirun >/dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
-  if (std::system(("ldd '" + std::string(QUADTWIST_BIN) + "' | grep -q libmpi").c_str()) != 0)
-    GTEST_SKIP() << "quadtwist is built without MPI";
+#ifndef QUADTWIST_MPI_PLUGIN
+  GTEST_SKIP() << "quadtwist is built without MPI";
+#endif
   const test::TempDir dir("campaign_mpi");
   const fs::path file = dir / "c.yaml";
   test::write_text(file, campaign_yaml(15));
@@ -167,6 +168,39 @@ TEST(CampaignCli, MpiRanksGiveTheSameOutputsAsOneThread) {
     EXPECT_TRUE(test::read_text(dir / "j1" / f) == test::read_text(dir / "mpi" / f)) << f;
   }
   expect_same_outputs(dir / "j1", dir / "mpi");
+}
+
+TEST(CampaignCli, NoCommandLoadsMpiAtStartUp) {
+  // docs/performance.md#start-up: MPI is in the module quadtwist-mpi.so, opened under a
+  // launcher only, so the binary itself does not need libmpi.
+  const int status =
+      std::system(("ldd '" + std::string(QUADTWIST_BIN) + "' | grep -q libmpi").c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << "quadtwist links libmpi";
+}
+
+TEST(CampaignCli, ALauncherWithoutTheMpiModuleIsOneLineAndExit2) {
+#ifndef QUADTWIST_MPI_PLUGIN
+  GTEST_SKIP() << "quadtwist is built without MPI";
+#endif
+  // A copy of the binary in a folder without the module, told by the environment that mpirun
+  // started it: the campaign must not run as K independent copies writing one --out.
+  const test::TempDir dir("campaign_no_module");
+  const fs::path bin = dir / "quadtwist";
+  fs::copy_file(QUADTWIST_BIN, bin);
+  fs::permissions(bin, fs::perms::owner_all);
+  const fs::path file = dir / "c.yaml";
+  test::write_text(file, campaign_yaml(3));
+  const std::string cmd = "OMPI_COMM_WORLD_SIZE=2 '" + bin.string() + "' campaign " + q(file) +
+                          " --out " + q(dir / "out") + " --quiet --no-plots --no-html " + kSets +
+                          " >" + q(dir / "log") + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  const std::string log = test::read_text(dir / "log");
+  ASSERT_TRUE(WIFEXITED(status)) << log;
+  EXPECT_EQ(WEXITSTATUS(status), 2) << log;
+  EXPECT_EQ(test::count_char(log, '\n'), 1u) << log;
+  EXPECT_TRUE(contains(log, "quadtwist-mpi.so")) << log;
+  EXPECT_TRUE(contains(log, (dir / "quadtwist-mpi.so").string())) << log;
+  EXPECT_FALSE(fs::exists(dir / "out" / "flights.partial.jsonl")) << "flights ran";
 }
 
 // --- Lanes ---------------------------------------------------------------------------------

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The CLI's run path has no empty entry: the loader reads an empty entry as the current folder,
 # so a library file there would be loaded in place of the installed one.
-#   tests/app/run_path.sh BINARY
+#   tests/cli/run_path.sh BINARY
 set -euo pipefail
 bin="$1"
 path=$(readelf -d "$bin" | sed -n 's/.*(\(RUNPATH\|RPATH\)).*\[\(.*\)\]$/\2/p')
