@@ -51,6 +51,7 @@ add_library(quadtwist
   src/io/scenario_sections.cpp
   src/io/scenario_yaml.cpp
   src/io/scenario_print.cpp
+  src/io/scenario_tree.cpp
   src/io/schema.cpp
   src/io/presets.cpp
   src/io/results.cpp

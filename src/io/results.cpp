@@ -2,7 +2,6 @@
 
 #include <fmt/compile.h>
 #include <unistd.h>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <atomic>
@@ -17,6 +16,7 @@
 
 #include "csv_row.hpp"
 #include "quadtwist/io/scenario_io.hpp"
+#include "scenario_tree.hpp"
 
 namespace quadtwist {
 
@@ -208,57 +208,6 @@ void write_file_atomic(const fs::path& path, const std::string& text) {
 
 namespace {
 
-/// False when stoll, stoull and stod would all find no number at the start of s (each would
-/// throw): after blanks and a sign, none of them starts but on a digit, a '.' (".5", and the
-/// hexadecimal "0x"), or "inf" / "nan" in any case. A scenario's words (law, reference and
-/// model names) skip the three throws.
-bool may_be_number(const std::string& s) {
-  std::size_t i = 0;
-  while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i])) != 0) ++i;
-  if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
-  if (i == s.size()) return false;
-  const char c = s[i];
-  return (c >= '0' && c <= '9') || c == '.' || c == 'i' || c == 'I' || c == 'n' || c == 'N';
-}
-
-json yaml_to_json(const YAML::Node& n) {
-  if (n.IsMap()) {
-    json j = json::object();
-    for (const auto& kv : n) j[kv.first.Scalar()] = yaml_to_json(kv.second);
-    return j;
-  }
-  if (n.IsSequence()) {
-    json j = json::array();
-    for (const auto& v : n) j.push_back(yaml_to_json(v));
-    return j;
-  }
-  if (n.IsNull() || !n.IsDefined()) return nullptr;
-  const std::string& s = n.Scalar();
-  if (n.Tag() != "!" && may_be_number(s)) {  // plain scalar: number if it reads as one
-    try {
-      std::size_t pos = 0;
-      const long long i = std::stoll(s, &pos);
-      if (pos == s.size()) return i;
-    } catch (...) {
-    }
-    try {  // a seed up to 2^64 − 1 stays an exact unsigned integer
-      std::size_t pos = 0;
-      if (!s.empty() && s[0] != '-') {
-        const unsigned long long u = std::stoull(s, &pos);
-        if (pos == s.size()) return u;
-      }
-    } catch (...) {
-    }
-    try {
-      std::size_t pos = 0;
-      const double d = std::stod(s, &pos);
-      if (pos == s.size()) return d;
-    } catch (...) {
-    }
-  }
-  return s;
-}
-
 json axes_json(const Vec6& v) {
   json j = json::object();
   for (int i = 0; i < 6; ++i) j[std::string(kAxisNames[static_cast<std::size_t>(i)])] = v[i];
@@ -298,7 +247,7 @@ json faults_json(const Scenario& sc, const RunResult& r) {
 }  // namespace
 
 std::string scenario_json(const Scenario& sc) {
-  return yaml_to_json(YAML::Load(to_yaml(sc))).dump();
+  return detail::to_json(detail::scenario_tree(sc)).dump();
 }
 
 std::string summary_json(const Scenario& sc, const RunResult& r, const RunInfo& info) {
@@ -379,7 +328,7 @@ std::string summary_json(const Scenario& sc, const RunResult& r, const RunInfo& 
   }
   j["metrics"] = metrics;
   j["faults"] = faults_json(sc, r);
-  j["scenario"] = yaml_to_json(YAML::Load(to_yaml(sc)));
+  j["scenario"] = detail::to_json(detail::scenario_tree(sc));
   return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 

@@ -4,8 +4,6 @@ namespace quadtwist::detail {
 
 namespace {
 
-std::string num(double v) { return fmt::format("{}", v); }
-
 /// The field `field` of fault `e`, which every fault of its type must give.
 YAML::Node required(const Reader& r, const YAML::Node& e, const std::string& path,
                     const char* field, const std::string& type) {
@@ -72,26 +70,28 @@ void read_faults(const Reader& r, const YAML::Node& n, Scenario& sc) {
   }
 }
 
-std::string faults_yaml(const Scenario& sc) {
-  if (sc.faults.empty()) return "faults: []\n";
-  std::string y = "faults:\n";
+void add_faults(YNode& root, const Scenario& sc) {
+  YNode faults = list(/*flow=*/false);
   for (const FaultParams& f : sc.faults) {
-    std::string fields;
+    YNode e = map(/*flow=*/true);
+    e.add("type", plain(std::string(to_string(f.type))));
     switch (f.type) {
       case FaultType::kRotor:
-        fields = fmt::format("rotor: {}, effectiveness: {}", f.rotor, num(f.effectiveness));
+        e.add("rotor", plain(fmt::format("{}", f.rotor)));
+        e.add("effectiveness", number(f.effectiveness));
         break;
       case FaultType::kThrustLimit:
-        fields = fmt::format("scale: {}", num(f.scale));
+        e.add("scale", number(f.scale));
         break;
       case FaultType::kSensorDropout:
-        fields = fmt::format("channel: {}", to_string(f.channel));
+        e.add("channel", plain(std::string(to_string(f.channel))));
         break;
     }
-    y += fmt::format("  - {{type: {}, {}, t_start: {}, t_end: {}}}\n", to_string(f.type), fields,
-                     num(f.t_start), f.t_end ? num(*f.t_end) : std::string("null"));
+    e.add("t_start", number(f.t_start));
+    e.add("t_end", f.t_end ? number(*f.t_end) : plain("null"));
+    faults.items.push_back(std::move(e));
   }
-  return y;
+  root.add("faults", std::move(faults));
 }
 
 }  // namespace quadtwist::detail

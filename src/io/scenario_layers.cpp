@@ -9,12 +9,6 @@ namespace quadtwist::detail {
 
 namespace {
 
-std::string num(double v) { return fmt::format("{}", v); }
-std::string list3(const Vec3& v) {
-  return fmt::format("[{}, {}, {}]", num(v[0]), num(v[1]), num(v[2]));
-}
-std::string opt(const std::optional<double>& v) { return v ? num(*v) : std::string("null"); }
-
 /// The enum value of one word of the schema's enum key `key` (YAML text → enum value); an
 /// unknown word fails naming the schema's words.
 template <class E>
@@ -189,49 +183,71 @@ void validate_layers(const Reader& r, const Scenario& sc) {
   }
 }
 
-std::string layers_yaml(const Scenario& sc) {
-  std::string y;
-  auto line = [&y](const std::string& s) { y += s + "\n"; };
-  line(fmt::format("seed: {}", sc.seed));
+namespace {
+
+YNode vec3(const Vec3& v) {
+  YNode l = list(/*flow=*/true);
+  for (int i = 0; i < 3; ++i) l.items.push_back(number(v[i]));
+  return l;
+}
+
+YNode opt(const std::optional<double>& v) { return v ? number(*v) : plain("null"); }
+
+}  // namespace
+
+void add_layers(YNode& root, const Scenario& sc) {
+  root.add("seed", plain(fmt::format("{}", sc.seed)));
   const WindParams& w = sc.wind;
-  line("wind:");
-  line("  mean: " + list3(w.mean));
-  if (w.gusts.empty()) {
-    line("  gusts: []");
-  } else {
-    line("  gusts:");
-    for (const GustParams& g : w.gusts) {
-      line(fmt::format("    - {{t_start: {}, rise: {}, hold: {}, fall: {}, amplitude: {}}}",
-                       num(g.t_start), num(g.rise), num(g.hold), num(g.fall), list3(g.amplitude)));
-    }
+  YNode wind = map(/*flow=*/false);
+  wind.add("mean", vec3(w.mean));
+  YNode gusts = list(/*flow=*/false);
+  for (const GustParams& g : w.gusts) {
+    YNode e = map(/*flow=*/true);
+    e.add("t_start", number(g.t_start));
+    e.add("rise", number(g.rise));
+    e.add("hold", number(g.hold));
+    e.add("fall", number(g.fall));
+    e.add("amplitude", vec3(g.amplitude));
+    gusts.items.push_back(std::move(e));
   }
+  wind.add("gusts", std::move(gusts));
   const TurbulenceParams& t = w.turbulence;
-  line(fmt::format("  turbulence: {{model: {}, w20: {}, altitude: {}, airspeed: {}, heading: {}}}",
-                   t.model == TurbulenceModel::kDryden ? "dryden" : "none", num(t.w20),
-                   num(t.altitude), opt(t.airspeed), opt(t.heading)));
+  YNode turb = map(/*flow=*/true);
+  turb.add("model", plain(t.model == TurbulenceModel::kDryden ? "dryden" : "none"));
+  turb.add("w20", number(t.w20));
+  turb.add("altitude", number(t.altitude));
+  turb.add("airspeed", opt(t.airspeed));
+  turb.add("heading", opt(t.heading));
+  wind.add("turbulence", std::move(turb));
+  root.add("wind", std::move(wind));
   const ActuatorParams& a = sc.actuators;
-  line("actuators:");
-  line(fmt::format("  model: {}", a.model == ActuatorModel::kRotors ? "rotors" : "ideal"));
-  line(fmt::format("  layout: {}", a.layout == RotorLayout::kX ? "x" : "plus"));
-  line("  arm: " + num(a.arm));
-  line("  thrust_coefficient: " + num(a.thrust_coefficient));
-  line("  yaw_coefficient: " + num(a.yaw_coefficient));
-  line("  speed_min: " + num(a.speed_min));
-  line("  speed_max: " + num(a.speed_max));
-  line("  time_constant: " + num(a.time_constant));
-  line(fmt::format("  allocation: {}", a.allocation == AllocationMethod::kPx4 ? "px4" : "clip"));
+  YNode act = map(/*flow=*/false);
+  act.add("model", plain(a.model == ActuatorModel::kRotors ? "rotors" : "ideal"));
+  act.add("layout", plain(a.layout == RotorLayout::kX ? "x" : "plus"));
+  act.add("arm", number(a.arm));
+  act.add("thrust_coefficient", number(a.thrust_coefficient));
+  act.add("yaw_coefficient", number(a.yaw_coefficient));
+  act.add("speed_min", number(a.speed_min));
+  act.add("speed_max", number(a.speed_max));
+  act.add("time_constant", number(a.time_constant));
+  act.add("allocation", plain(a.allocation == AllocationMethod::kPx4 ? "px4" : "clip"));
+  root.add("actuators", std::move(act));
   const SensorParams& s = sc.sensors;
-  line("sensors:");
-  line(fmt::format("  model: {}", s.model == SensorModel::kNoisy ? "noisy" : "ideal"));
+  YNode sens = map(/*flow=*/false);
+  sens.add("model", plain(s.model == SensorModel::kNoisy ? "noisy" : "ideal"));
   auto ch = [&](const char* name, const SensorChannel& c) {
-    line(fmt::format("  {}: {{std: {}, bias: {}, rate: {}, delay: {}}}", name, num(c.std),
-                     num(c.bias), num(c.rate), num(c.delay)));
+    YNode m = map(/*flow=*/true);
+    m.add("std", number(c.std));
+    m.add("bias", number(c.bias));
+    m.add("rate", number(c.rate));
+    m.add("delay", number(c.delay));
+    sens.add(name, std::move(m));
   };
   ch("position", s.position);
   ch("velocity", s.velocity);
   ch("attitude", s.attitude);
   ch("rates", s.rates);
-  return y;
+  root.add("sensors", std::move(sens));
 }
 
 }  // namespace quadtwist::detail

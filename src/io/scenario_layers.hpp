@@ -7,6 +7,7 @@
 #include <string>
 
 #include "../detail/yaml_reader.hpp"
+#include "scenario_tree.hpp"
 
 namespace quadtwist::detail {
 
@@ -17,7 +18,8 @@ void read_sensors(const Reader& r, const YAML::Node& n, Scenario& sc);
 /// Checks that need several sections (rotors need coupling: attitude; sensor rates and
 /// delays against sample_time). Called after every section is read.
 void validate_layers(const Reader& r, const Scenario& sc);
-/// `seed:`, `wind:`, `actuators:` and `sensors:` as YAML lines (every key, re-runnable).
-[[nodiscard]] std::string layers_yaml(const Scenario& sc);
+/// `seed`, `wind`, `actuators` and `sensors` appended to the resolved scenario's tree
+/// (scenario_tree.hpp; every key, re-runnable).
+void add_layers(YNode& root, const Scenario& sc);
 
 }  // namespace quadtwist::detail

@@ -1,196 +1,207 @@
 // quadtwist — a resolved scenario as YAML (io/scenario_io.hpp `to_yaml`): every key, in the
-// order `quadtwist show` prints it, re-runnable.
+// order `quadtwist show` prints it, re-runnable. The printer builds the tree of
+// scenario_tree.hpp, which summary.json's `scenario` object is built from as well.
 #include <fmt/format.h>
-#include <yaml-cpp/eventhandler.h>
-#include <yaml-cpp/yaml.h>
 
-#include <algorithm>
-#include <filesystem>
-#include <fstream>
-#include <iostream>
-#include <optional>
-#include <sstream>
-#include <string_view>
+#include <cmath>
+#include <string>
+#include <utility>
 
-#include "../detail/yaml_reader.hpp"
-#include "quadtwist/io/presets.hpp"
 #include "quadtwist/io/scenario_io.hpp"
-#include "quadtwist/io/schema.hpp"
 #include "scenario_faults.hpp"
 #include "scenario_layers.hpp"
+#include "scenario_tree.hpp"
 
 namespace quadtwist {
 
 using namespace detail;
 
-// Printing --------------------------------------------------------------------------------
-
 namespace {
 
-std::string num(double v) { return fmt::format("{}", v); }
-
 template <int N>
-std::string list(const Eigen::Matrix<double, N, 1>& v) {
-  std::string s = "[";
-  for (int i = 0; i < N; ++i) s += (i ? ", " : "") + num(v[i]);
-  return s + "]";
+YNode vec(const Eigen::Matrix<double, N, 1>& v) {
+  YNode l = list(/*flow=*/true);
+  for (int i = 0; i < N; ++i) l.items.push_back(number(v[i]));
+  return l;
 }
 
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') out += '\\';
-    if (ch == '\n') {
-      out += "\\n";
-      continue;
-    }
-    out += ch;
+/// mass, drag, rot_drag, inertia, gravity: the vehicle and the controller's model.
+YNode vehicle_map(const VehicleParams& v) {
+  YNode m = map(/*flow=*/true);
+  m.add("mass", number(v.mass));
+  m.add("drag", number(v.drag));
+  m.add("rot_drag", number(v.rot_drag));
+  m.add("inertia", vec<3>(v.inertia));
+  m.add("gravity", number(v.gravity));
+  return m;
+}
+
+YNode reference_map(const ReferenceParams& r) {
+  YNode m = map(/*flow=*/false);
+  switch (r.type) {
+    case ReferenceType::kHelix:
+      m.add("type", plain("helix"));
+      m.add("center", vec<2>(r.center));
+      m.add("radius", number(r.radius));
+      m.add("omega", number(r.omega));
+      m.add("z0", number(r.z0));
+      m.add("climb_rate", number(r.climb_rate));
+      break;
+    case ReferenceType::kLemniscate:
+      m.add("type", plain("lemniscate"));
+      m.add("center", vec<2>(r.center));
+      m.add("amplitude", number(r.amplitude));
+      m.add("omega", number(r.omega));
+      m.add("z0", number(r.z0));
+      break;
+    case ReferenceType::kSetpoint:
+      m.add("type", plain("setpoint"));
+      m.add("position", vec<3>(r.position));
+      break;
   }
-  return out + "\"";
+  YNode yaw = map(/*flow=*/true);
+  if (r.yaw.type == YawType::kConstant) {
+    yaw.add("type", plain("constant"));
+    yaw.add("value", number(r.yaw.value));
+  } else {
+    yaw.add("type", plain("sine"));
+    yaw.add("offset", number(r.yaw.offset));
+    yaw.add("amplitude", number(r.yaw.amplitude));
+    yaw.add("omega", number(r.yaw.omega));
+  }
+  m.add("yaw", std::move(yaw));
+  return m;
 }
 
-std::string vehicle_block(const VehicleParams& v) {
-  return fmt::format("mass: {}, drag: {}, rot_drag: {}, inertia: {}, gravity: {}", num(v.mass),
-                     num(v.drag), num(v.rot_drag), list<3>(v.inertia), num(v.gravity));
+YNode disturbance_list(const std::vector<DisturbanceTerm>& terms) {
+  YNode l = list(/*flow=*/false);
+  for (const DisturbanceTerm& t : terms) {
+    YNode e = map(/*flow=*/true);
+    if (t.type == DisturbanceType::kSine) {
+      e.add("type", plain("sine"));
+      e.add("amplitude", vec<6>(t.amplitude));
+      e.add("omega", vec<6>(t.omega));
+      e.add("phase", vec<6>(t.phase));
+      e.add("offset", vec<6>(t.offset));
+    } else {
+      e.add("type", plain("step"));
+      e.add("offset", vec<6>(t.offset));
+      e.add("t_on", vec<6>(t.t_on));
+      if (t.t_off.array().isFinite().any()) {  // absent when no axis switches off
+        YNode off = list(/*flow=*/true);
+        for (int a = 0; a < 6; ++a) {
+          off.items.push_back(std::isfinite(t.t_off[a]) ? number(t.t_off[a]) : plain("null"));
+        }
+        e.add("t_off", std::move(off));
+      }
+    }
+    l.items.push_back(std::move(e));
+  }
+  return l;
+}
+
+YNode controller_map(const ControllerParams& c) {
+  YNode m = map(/*flow=*/false);
+  m.add("type", plain(std::string(to_string(c.type))));
+  m.add("model", vehicle_map(c.model));
+  // Every key is written, also those of the other controller types (docs/scenario-reference.md
+  // keeps them), so `--controller OTHER` on this file runs with the same gains as on the
+  // original.
+  m.add("alpha1", number(c.alpha1)).note =
+      "sliding-mode family (astsmc, stsmc, smc): surface, eqs. (8)-(9)";
+  m.add("beta1", vec<6>(c.beta1));
+  m.add("beta2", vec<6>(c.beta2));
+  m.add("beta3", vec<6>(c.beta3));
+  m.add("omega1", vec<6>(c.omega1)).note = "astsmc (docs/controller.md)";
+  m.add("gamma1", vec<6>(c.gamma1));
+  m.add("chi", vec<6>(c.chi));
+  m.add("epsilon", vec<6>(c.epsilon));
+  m.add("lambda1_init", vec<6>(c.lambda1_init));
+  m.add("mu", vec<6>(c.mu));
+  m.add("adaptation", plain(std::string(to_string(c.adaptation))));
+  m.add("lambda1_min", vec<6>(c.lambda1_min));
+  m.add("eta", vec<6>(c.eta));
+  m.add("switching_form",
+        plain(c.switching_form == SwitchingForm::kIntegral ? "integral" : "literal"));
+  YNode dual = map(/*flow=*/false);
+  dual.add("a0", vec<6>(c.dual_layer.a0));
+  dual.add("l_init", vec<6>(c.dual_layer.l_init));
+  dual.add("alpha", number(c.dual_layer.alpha));
+  dual.add("margin", vec<6>(c.dual_layer.margin));
+  dual.add("tau", number(c.dual_layer.tau));
+  dual.add("r0", vec<6>(c.dual_layer.r0));
+  dual.add("gamma", vec<6>(c.dual_layer.gamma));
+  dual.add("l_min", vec<6>(c.dual_layer.l_min));
+  dual.add("l_max", vec<6>(c.dual_layer.l_max));
+  dual.add("r_max", vec<6>(c.dual_layer.r_max));
+  m.add("dual_layer", std::move(dual)).comment =
+      "adaptation: dual_layer (docs/controller.md#dual-layer)";
+  YNode barrier = map(/*flow=*/false);
+  barrier.add("a0", vec<6>(c.barrier.a0));
+  barrier.add("l_init", vec<6>(c.barrier.l_init));
+  barrier.add("width", vec<6>(c.barrier.width));
+  barrier.add("l_floor", vec<6>(c.barrier.l_floor));
+  barrier.add("k_reach", vec<6>(c.barrier.k_reach));
+  barrier.add("l_max", vec<6>(c.barrier.l_max));
+  m.add("barrier", std::move(barrier)).comment = "adaptation: barrier (docs/controller.md#barrier)";
+  m.add("lambda1", vec<6>(c.lambda1)).note = "stsmc (docs/controller.md)";
+  m.add("lambda2", vec<6>(c.lambda2));
+  m.add("k", vec<6>(c.k)).note = "smc (docs/controller.md)";
+  m.add("boundary_layer", vec<6>(c.boundary_layer));
+  m.add("kp", vec<6>(c.kp)).note = "pid (docs/controller.md)";
+  m.add("ki", vec<6>(c.ki));
+  m.add("kd", vec<6>(c.kd));
+  YNode filter = map(/*flow=*/true);
+  filter.add("omega_n", number(c.command_filter.omega_n));
+  filter.add("zeta", number(c.command_filter.zeta));
+  m.add("command_filter", std::move(filter)).note =
+      "attitude-command path (docs/controller.md), all controllers";
+  m.add("thrust_floor", number(c.thrust_floor));
+  if (c.max_tilt > 0.0) {
+    m.add("max_tilt", number(c.max_tilt));
+  } else {
+    m.add("max_tilt", plain("null")).comment = "none";
+  }
+  m.add("anti_windup", plain(c.anti_windup == AntiWindup::kFreeze ? "freeze" : "none")).comment =
+      "all controllers (docs/controller.md#anti-windup)";
+  return m;
 }
 
 }  // namespace
 
-std::string to_yaml(const Scenario& sc) {
-  std::string y;
-  auto line = [&y](const std::string& s) { y += s + "\n"; };
-  if (!sc.name.empty()) line("name: " + quoted(sc.name));
-  if (!sc.description.empty()) line("description: " + quoted(sc.description));
-  line("duration: " + num(sc.duration));
-  line("sample_time: " + num(sc.sample_time));
-  line(fmt::format("substeps: {}", sc.substeps));
-  line(fmt::format("vehicle: {{{}, coupling: {}}}", vehicle_block(sc.vehicle),
-                   sc.coupling == Coupling::kAttitude ? "attitude" : "none"));
+YNode detail::scenario_tree(const Scenario& sc) {
+  YNode root = map(/*flow=*/false);
+  if (!sc.name.empty()) root.add("name", quoted(sc.name));
+  if (!sc.description.empty()) root.add("description", quoted(sc.description));
+  root.add("duration", number(sc.duration));
+  root.add("sample_time", number(sc.sample_time));
+  root.add("substeps", plain(fmt::format("{}", sc.substeps)));
+  YNode vehicle = vehicle_map(sc.vehicle);
+  vehicle.add("coupling", plain(sc.coupling == Coupling::kAttitude ? "attitude" : "none"));
+  root.add("vehicle", std::move(vehicle));
   const InitialState& is = sc.initial_state;
-  line(fmt::format("initial_state: {{position: {}, velocity: {}, attitude: {}, rates: {}}}",
-                   list<3>(is.position), list<3>(is.velocity), list<3>(is.attitude),
-                   list<3>(is.rates)));
-  const ReferenceParams& r = sc.reference;
-  line("reference:");
-  switch (r.type) {
-    case ReferenceType::kHelix:
-      line("  type: helix");
-      line("  center: " + list<2>(r.center));
-      line("  radius: " + num(r.radius));
-      line("  omega: " + num(r.omega));
-      line("  z0: " + num(r.z0));
-      line("  climb_rate: " + num(r.climb_rate));
-      break;
-    case ReferenceType::kLemniscate:
-      line("  type: lemniscate");
-      line("  center: " + list<2>(r.center));
-      line("  amplitude: " + num(r.amplitude));
-      line("  omega: " + num(r.omega));
-      line("  z0: " + num(r.z0));
-      break;
-    case ReferenceType::kSetpoint:
-      line("  type: setpoint");
-      line("  position: " + list<3>(r.position));
-      break;
-  }
-  if (r.yaw.type == YawType::kConstant) {
-    line(fmt::format("  yaw: {{type: constant, value: {}}}", num(r.yaw.value)));
-  } else {
-    line(fmt::format("  yaw: {{type: sine, offset: {}, amplitude: {}, omega: {}}}",
-                     num(r.yaw.offset), num(r.yaw.amplitude), num(r.yaw.omega)));
-  }
-  if (sc.disturbance.empty()) {
-    line("disturbance: []");
-  } else {
-    line("disturbance:");
-    for (const DisturbanceTerm& t : sc.disturbance) {
-      if (t.type == DisturbanceType::kSine) {
-        line(fmt::format("  - {{type: sine, amplitude: {}, omega: {}, phase: {}, offset: {}}}",
-                         list<6>(t.amplitude), list<6>(t.omega), list<6>(t.phase),
-                         list<6>(t.offset)));
-      } else {
-        std::string off;
-        if (t.t_off.allFinite()) {
-          off = ", t_off: " + list<6>(t.t_off);
-        } else if (t.t_off.array().isFinite().any()) {
-          off = ", t_off: [";
-          for (int a = 0; a < 6; ++a) {
-            off += (a ? ", " : "") +
-                   (std::isfinite(t.t_off[a]) ? num(t.t_off[a]) : std::string("null"));
-          }
-          off += "]";
-        }
-        line(fmt::format("  - {{type: step, offset: {}, t_on: {}{}}}", list<6>(t.offset),
-                         list<6>(t.t_on), off));
-      }
-    }
-  }
-  const ControllerParams& c = sc.controller;
-  line("controller:");
-  line(fmt::format("  type: {}", to_string(c.type)));
-  line(fmt::format("  model: {{{}}}", vehicle_block(c.model)));
-  // Every key is written, also those of the other controller types (docs/scenario-reference.md
-  // keeps them), so
-  // `--controller OTHER` on this file runs with the same gains as on the original.
-  line("  # sliding-mode family (astsmc, stsmc, smc): surface, eqs. (8)-(9)");
-  line("  alpha1: " + num(c.alpha1));
-  line("  beta1: " + list<6>(c.beta1));
-  line("  beta2: " + list<6>(c.beta2));
-  line("  beta3: " + list<6>(c.beta3));
-  line("  # astsmc (docs/controller.md)");
-  line("  omega1: " + list<6>(c.omega1));
-  line("  gamma1: " + list<6>(c.gamma1));
-  line("  chi: " + list<6>(c.chi));
-  line("  epsilon: " + list<6>(c.epsilon));
-  line("  lambda1_init: " + list<6>(c.lambda1_init));
-  line("  mu: " + list<6>(c.mu));
-  line(fmt::format("  adaptation: {}", to_string(c.adaptation)));
-  line("  lambda1_min: " + list<6>(c.lambda1_min));
-  line("  eta: " + list<6>(c.eta));
-  line(fmt::format("  switching_form: {}",
-                   c.switching_form == SwitchingForm::kIntegral ? "integral" : "literal"));
-  line("  dual_layer:  # adaptation: dual_layer (docs/controller.md#dual-layer)");
-  line("    a0: " + list<6>(c.dual_layer.a0));
-  line("    l_init: " + list<6>(c.dual_layer.l_init));
-  line("    alpha: " + num(c.dual_layer.alpha));
-  line("    margin: " + list<6>(c.dual_layer.margin));
-  line("    tau: " + num(c.dual_layer.tau));
-  line("    r0: " + list<6>(c.dual_layer.r0));
-  line("    gamma: " + list<6>(c.dual_layer.gamma));
-  line("    l_min: " + list<6>(c.dual_layer.l_min));
-  line("    l_max: " + list<6>(c.dual_layer.l_max));
-  line("    r_max: " + list<6>(c.dual_layer.r_max));
-  line("  barrier:  # adaptation: barrier (docs/controller.md#barrier)");
-  line("    a0: " + list<6>(c.barrier.a0));
-  line("    l_init: " + list<6>(c.barrier.l_init));
-  line("    width: " + list<6>(c.barrier.width));
-  line("    l_floor: " + list<6>(c.barrier.l_floor));
-  line("    k_reach: " + list<6>(c.barrier.k_reach));
-  line("    l_max: " + list<6>(c.barrier.l_max));
-  line("  # stsmc (docs/controller.md)");
-  line("  lambda1: " + list<6>(c.lambda1));
-  line("  lambda2: " + list<6>(c.lambda2));
-  line("  # smc (docs/controller.md)");
-  line("  k: " + list<6>(c.k));
-  line("  boundary_layer: " + list<6>(c.boundary_layer));
-  line("  # pid (docs/controller.md)");
-  line("  kp: " + list<6>(c.kp));
-  line("  ki: " + list<6>(c.ki));
-  line("  kd: " + list<6>(c.kd));
-  line("  # attitude-command path (docs/controller.md), all controllers");
-  line(fmt::format("  command_filter: {{omega_n: {}, zeta: {}}}", num(c.command_filter.omega_n),
-                   num(c.command_filter.zeta)));
-  line("  thrust_floor: " + num(c.thrust_floor));
-  line(c.max_tilt > 0.0 ? "  max_tilt: " + num(c.max_tilt) : "  max_tilt: null  # none");
-  line(fmt::format("  anti_windup: {}  # all controllers (docs/controller.md#anti-windup)",
-                   c.anti_windup == AntiWindup::kFreeze ? "freeze" : "none"));
-  line(fmt::format("metrics: {{steady_after: {}, settle_band: {}, hf_cutoff: {}}}",
-                   num(sc.metrics.steady_after), num(sc.metrics.settle_band),
-                   num(sc.metrics.hf_cutoff)));
-  line(fmt::format("output: {{decimation: {}}}", sc.decimation));
-  y += layers_yaml(sc);
-  y += faults_yaml(sc);
-  return y;
+  YNode start = map(/*flow=*/true);
+  start.add("position", vec<3>(is.position));
+  start.add("velocity", vec<3>(is.velocity));
+  start.add("attitude", vec<3>(is.attitude));
+  start.add("rates", vec<3>(is.rates));
+  root.add("initial_state", std::move(start));
+  root.add("reference", reference_map(sc.reference));
+  root.add("disturbance", disturbance_list(sc.disturbance));
+  root.add("controller", controller_map(sc.controller));
+  YNode metrics = map(/*flow=*/true);
+  metrics.add("steady_after", number(sc.metrics.steady_after));
+  metrics.add("settle_band", number(sc.metrics.settle_band));
+  metrics.add("hf_cutoff", number(sc.metrics.hf_cutoff));
+  root.add("metrics", std::move(metrics));
+  YNode output = map(/*flow=*/true);
+  output.add("decimation", plain(fmt::format("{}", sc.decimation)));
+  root.add("output", std::move(output));
+  add_layers(root, sc);
+  add_faults(root, sc);
+  return root;
 }
+
+std::string to_yaml(const Scenario& sc) { return render_yaml(scenario_tree(sc)); }
 
 }  // namespace quadtwist
