@@ -20,6 +20,7 @@
 
 #include "campaign.hpp"
 #include "commands.hpp"
+#include "mpi_ranks.hpp"
 #include "quadtwist/control/theory.hpp"
 #include "quadtwist/html/report.hpp"
 #include "quadtwist/io/plot.hpp"
@@ -365,6 +366,7 @@ int main(int argc, char** argv) {
   campaign->add_flag("--no-lanes", camp.no_lanes,
                      "fly every flight on its own instead of several at a time in SIMD lanes "
                      "(docs/performance.md#lanes); the files are the same");
+  campaign->footer([] { return "\n" + mpi_status(); });
 
   TuneArgs tun;
   std::string tune_controllers;

@@ -71,6 +71,23 @@ std::vector<std::string> mpi_plugin_candidates() {
   return out;
 }
 
+std::string mpi_status() {
+#ifdef QUADTWIST_HAVE_MPI
+  std::error_code ec;
+  for (const std::string& path : mpi_plugin_candidates()) {
+    if (fs::exists(path, ec)) {
+      return "MPI: under mpirun or srun the flights are shared among the ranks (module " + path +
+             ")";
+    }
+  }
+  return "MPI: built with MPI, but its module quadtwist-mpi.so is not next to this binary nor "
+         "installed with it: a campaign under mpirun will stop with exit code 2";
+#else
+  return "MPI: this build has none (install OpenMPI, Debian libopenmpi-dev, and rebuild): a "
+         "campaign runs as one process";
+#endif
+}
+
 MpiRanks::MpiRanks() {
 #ifdef QUADTWIST_HAVE_MPI
   if (!launched()) return;  // a plain `quadtwist campaign` never touches MPI

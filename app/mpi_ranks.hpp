@@ -43,4 +43,8 @@ class MpiRanks {
 /// Where the CLI looks for the MPI module, in order (for messages and tests).
 [[nodiscard]] std::vector<std::string> mpi_plugin_candidates();
 
+/// One line for `quadtwist campaign --help`: whether `mpirun` would share the flights among
+/// ranks, and the module it would open (or why it could not).
+[[nodiscard]] std::string mpi_status();
+
 }  // namespace quadtwist::app

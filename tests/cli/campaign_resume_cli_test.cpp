@@ -201,6 +201,23 @@ TEST(CampaignCli, ALauncherWithoutTheMpiModuleIsOneLineAndExit2) {
   EXPECT_TRUE(contains(log, "quadtwist-mpi.so")) << log;
   EXPECT_TRUE(contains(log, (dir / "quadtwist-mpi.so").string())) << log;
   EXPECT_FALSE(fs::exists(dir / "out" / "flights.partial.jsonl")) << "flights ran";
+  // And its help says so before anyone starts mpirun.
+  const std::string help_cmd = "'" + bin.string() + "' campaign --help >" + q(dir / "help");
+  ASSERT_EQ(std::system(help_cmd.c_str()), 0);
+  EXPECT_TRUE(contains(test::read_text(dir / "help"), "will stop with exit code 2"));
+}
+
+TEST(CampaignCli, HelpNamesTheMpiModule) {
+  const auto r = campaign("--help");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+#ifdef QUADTWIST_MPI_PLUGIN
+  EXPECT_TRUE(contains(r.out, std::string("MPI: under mpirun or srun the flights are shared "
+                                          "among the ranks (module ") +
+                                  QUADTWIST_MPI_PLUGIN + ")"))
+      << r.out;
+#else
+  EXPECT_TRUE(contains(r.out, "MPI: this build has none")) << r.out;
+#endif
 }
 
 // --- Lanes ---------------------------------------------------------------------------------
