@@ -12,8 +12,8 @@ namespace quadtwist::detail {
 using json = nlohmann::json;
 
 YNode& YNode::add(std::string key, YNode value) {
-  entries.emplace_back(std::move(key), std::move(value));
-  return entries.back().second;
+  entries.push_back(YEntry{std::move(key), std::move(value)});
+  return entries.back().value;
 }
 
 YNode plain(std::string text) {
@@ -69,7 +69,7 @@ std::string inline_text(const YNode& n) {
     case YNode::Kind::kMap: {
       std::string s = "{";
       for (std::size_t i = 0; i < n.entries.size(); ++i) {
-        s += (i ? ", " : "") + n.entries[i].first + ": " + inline_text(n.entries[i].second);
+        s += (i ? ", " : "") + n.entries[i].key + ": " + inline_text(n.entries[i].value);
       }
       return s + "}";
     }

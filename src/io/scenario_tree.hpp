@@ -18,19 +18,26 @@
 
 namespace quadtwist::detail {
 
+struct YEntry;
+
 struct YNode {
   enum class Kind { kPlain, kQuoted, kMap, kList };
   Kind kind = Kind::kPlain;
   /// Maps and lists: on one line (`{a: 1, b: [1, 2]}`) instead of one entry per line.
   bool flow = false;
   std::string text;  ///< kPlain: as written (a number, a word, `null`); kQuoted: the string
-  std::vector<std::pair<std::string, YNode>> entries;  ///< kMap, in order
-  std::vector<YNode> items;                            ///< kList
-  std::string comment;  ///< written after the entry on its line: `key: value  # comment`
-  std::string note;     ///< a comment line written before the entry (block maps)
+  std::vector<YEntry> entries;  ///< kMap, in order (a struct: std::pair needs complete types)
+  std::vector<YNode> items;     ///< kList
+  std::string comment;          ///< written after the entry on its line: `key: value  # comment`
+  std::string note;             ///< a comment line written before the entry (block maps)
 
   /// Appends `key: value` to a map; returns the value, for chaining notes and comments.
   YNode& add(std::string key, YNode value);
+};
+
+struct YEntry {
+  std::string key;
+  YNode value;
 };
 
 /// A plain scalar: a number as the shortest text that reads back to the same double.
