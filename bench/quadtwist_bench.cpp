@@ -11,6 +11,10 @@
 //   BM_CampaignLanes           the same 8 with campaign::fly_lanes (SIMD lane groups)
 //   BM_LaneGroups/<kernel>     their 8 runs alone (simulate) or in lane groups of each kernel
 //   BM_RunCsv/...              a whole run with timeseries.csv written (wall time)
+//   BM_SummaryJson/<preset>    summary.json of a finished run: the resolved scenario and
+//                              the metrics as JSON text (part of every run's fixed cost)
+//   BM_ScenarioYamlReadBack    the printed scenario read back by yaml-cpp, which the summary
+//                              did before it was built from the printer's tree
 //
 // The step benchmarks report allocs_per_step and the runs allocs_per_run (operator new
 // calls, counted by alloc_counter.cpp);
@@ -18,6 +22,7 @@
 // seconds per second).
 #include <benchmark/benchmark.h>
 #include <unistd.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -377,6 +382,35 @@ class TempDir {
  private:
   fs::path path_;
 };
+
+/// summary.json of a run of `preset` (0.1 s simulated, so the result has every metric), as
+/// `quadtwist run` writes it at the end: docs/performance.md#start-up.
+void BM_SummaryJson(benchmark::State& state, const char* preset) {
+  const qt::Scenario sc = qt::load_scenario(preset, {"duration=0.1"}).scenario;
+  const qt::RunResult r = qt::simulate(sc, nullptr);
+  const qt::RunInfo info{preset, preset, "bench"};
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    std::string text = qt::summary_json(sc, r, info);
+    bytes = text.size();
+    benchmark::DoNotOptimize(text);
+  }
+  state.counters["bytes"] = static_cast<double>(bytes);
+}
+BENCHMARK_CAPTURE(BM_SummaryJson, paper_deadband, "paper-deadband")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SummaryJson, paper_realistic, "paper-realistic")
+    ->Unit(benchmark::kMicrosecond);
+
+/// The YAML round trip summary.json's scenario no longer makes (docs/performance.md#start-up):
+/// the resolved scenario printed and parsed again by yaml-cpp.
+void BM_ScenarioYamlReadBack(benchmark::State& state) {
+  const qt::Scenario sc = qt::load_scenario("paper-realistic").scenario;
+  for (auto _ : state) {
+    YAML::Node n = YAML::Load(qt::to_yaml(sc));
+    benchmark::DoNotOptimize(n);
+  }
+}
+BENCHMARK(BM_ScenarioYamlReadBack)->Unit(benchmark::kMicrosecond);
 
 void BM_RunCsv(benchmark::State& state, qt::ControllerType type, double duration) {
   const qt::Scenario sc = qb::scenario(type, duration);
