@@ -13,6 +13,7 @@ option(QUADTWIST_BUILD_TESTS "Build the tests" ON)
 option(QUADTWIST_BUILD_BENCH "Build the benchmarks" ON)
 option(QUADTWIST_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(QUADTWIST_FUZZ "Build the libFuzzer harnesses (tests/fuzz, needs clang++-15)" OFF)
+include(cmake/pgo.cmake)  # QUADTWIST_PGO: profile-guided optimisation (docs/performance.md#pgo)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -182,6 +183,8 @@ if(QUADTWIST_MPI)
   endif()
 endif()
 target_link_libraries(quadtwist_cli PRIVATE quadtwist CLI11::CLI11 TBB::tbb nlohmann_json::nlohmann_json quadtwist_warnings)
+# The library only: the loop and everything it calls live there; app/ parses and prints.
+quadtwist_pgo(quadtwist)
 # The run path: the folders of the linked libraries outside the system's, the same in the build
 # tree as installed (none on Debian). The build tree's default path, padded for its rewrite at
 # install, ends in an empty entry, which the loader reads as the current folder.

@@ -40,6 +40,10 @@ if(QUADTWIST_READELF)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_path.sh $<TARGET_FILE:quadtwist_cli>)
 endif()
 
+# QUADTWIST_PGO refuses an unknown value and a profile-guided build without a profile.
+add_test(NAME cmake.pgo_options
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake/pgo_options.sh ${PROJECT_SOURCE_DIR})
+
 # The docs stand on their own: every link in README.md and docs/ resolves inside the
 # repository, and no doc, --help text or generated report.md refers to the spec.
 add_test(NAME docs.links
