@@ -5,7 +5,8 @@
 #include <fmt/format.h>
 
 #include <cctype>
-#include <stdexcept>
+#include <cerrno>
+#include <cstdlib>
 
 namespace quadtwist::detail {
 
@@ -102,9 +103,9 @@ void render_entries(std::string& out, const YNode& m, std::size_t indent) {
   }
 }
 
-/// False when stoll, stoull and stod would all find no number at the start of s (each would
-/// throw): after blanks and a sign, none of them starts but on a digit, a '.' (".5", and the
-/// hexadecimal "0x"), or "inf" / "nan" in any case. Words skip the three throws.
+/// False when strtoll, strtoull and strtod would all find no number at the start of s: after
+/// blanks and a sign, none of them starts but on a digit, a '.' (".5", and the hexadecimal
+/// "0x"), or "inf" / "nan" in any case. Most words skip the three reads.
 bool may_be_number(const std::string& s) {
   std::size_t i = 0;
   while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i])) != 0) ++i;
@@ -112,6 +113,17 @@ bool may_be_number(const std::string& s) {
   if (i == s.size()) return false;
   const char c = s[i];
   return (c >= '0' && c <= '9') || c == '.' || c == 'i' || c == 'I' || c == 'n' || c == 'N';
+}
+
+/// What std::stoll, std::stoull and std::stod accept with pos == s.size(), without their
+/// exceptions (a word such as `none` or `integral` made all three throw): strto* reading the
+/// whole text with no range error.
+template <class T, class Read>
+bool read_whole(const std::string& s, T& out, Read read) {
+  char* stop = nullptr;
+  errno = 0;
+  out = read(s.c_str(), &stop);
+  return stop == s.c_str() + s.size() && errno != ERANGE;
 }
 
 }  // namespace
@@ -126,26 +138,21 @@ json plain_scalar_json(const std::string& s) {
   // YAML's null words (the core schema); the printer writes `null` only.
   if (s.empty() || s == "~" || s == "null" || s == "Null" || s == "NULL") return nullptr;
   if (may_be_number(s)) {
-    try {
-      std::size_t pos = 0;
-      const long long i = std::stoll(s, &pos);
-      if (pos == s.size()) return i;
-    } catch (const std::logic_error&) {
+    const int saved = errno;
+    json out;
+    long long i = 0;
+    unsigned long long u = 0;
+    double d = 0.0;
+    if (read_whole(s, i, [](const char* b, char** e) { return std::strtoll(b, e, 10); })) {
+      out = i;
+    } else if (s[0] != '-' &&  // a seed up to 2^64 − 1 stays an exact unsigned integer
+               read_whole(s, u, [](const char* b, char** e) { return std::strtoull(b, e, 10); })) {
+      out = u;
+    } else if (read_whole(s, d, [](const char* b, char** e) { return std::strtod(b, e); })) {
+      out = d;
     }
-    try {  // a seed up to 2^64 − 1 stays an exact unsigned integer
-      std::size_t pos = 0;
-      if (s[0] != '-') {
-        const unsigned long long u = std::stoull(s, &pos);
-        if (pos == s.size()) return u;
-      }
-    } catch (const std::logic_error&) {
-    }
-    try {
-      std::size_t pos = 0;
-      const double d = std::stod(s, &pos);
-      if (pos == s.size()) return d;
-    } catch (const std::logic_error&) {
-    }
+    errno = saved;
+    if (!out.is_null()) return out;
   }
   return s;
 }

@@ -12,26 +12,16 @@
 #include "quadtwist/io/presets.hpp"
 #include "quadtwist/io/results.hpp"
 #include "quadtwist/io/scenario_io.hpp"
+// plain_scalar_json, the rule itself (internal to the library).
+#include "../src/io/scenario_tree.hpp"
 
 namespace quadtwist {
 namespace {
 
 using nlohmann::json;
 
-json oracle(const YAML::Node& n) {
-  if (n.IsMap()) {
-    json j = json::object();
-    for (const auto& kv : n) j[kv.first.Scalar()] = oracle(kv.second);
-    return j;
-  }
-  if (n.IsSequence()) {
-    json j = json::array();
-    for (const auto& v : n) j.push_back(oracle(v));
-    return j;
-  }
-  if (n.IsNull()) return nullptr;
-  const std::string& s = n.Scalar();
-  if (n.Tag() == "!") return s;  // quoted
+/// A plain scalar as std::stoll, then std::stoull (not for a '-'), then std::stod read it whole.
+json sto_reading(const std::string& s) {
   try {
     std::size_t pos = 0;
     const long long i = std::stoll(s, &pos);
@@ -51,6 +41,23 @@ json oracle(const YAML::Node& n) {
   } catch (const std::exception&) {
   }
   return s;
+}
+
+json oracle(const YAML::Node& n) {
+  if (n.IsMap()) {
+    json j = json::object();
+    for (const auto& kv : n) j[kv.first.Scalar()] = oracle(kv.second);
+    return j;
+  }
+  if (n.IsSequence()) {
+    json j = json::array();
+    for (const auto& v : n) j.push_back(oracle(v));
+    return j;
+  }
+  if (n.IsNull()) return nullptr;
+  const std::string& s = n.Scalar();
+  if (n.Tag() == "!") return s;  // quoted
+  return sto_reading(s);
 }
 
 void expect_same_json(const Scenario& sc, const std::string& what) {
@@ -124,6 +131,66 @@ TEST(ScenarioJson, ScalarsHaveTheirJsonTypes) {
   EXPECT_TRUE(k["disturbance"][0]["t_off"][1].is_null());
   EXPECT_EQ(k["disturbance"][0]["t_off"][2], 2);
   EXPECT_FALSE(k["disturbance"][1].contains("t_off"));
+}
+
+// The rule reads without exceptions (strto*): on the edges of every reading (signs, blanks,
+// the int64 and uint64 limits, overflow and underflow, inf and nan, hexadecimal, words that
+// start like a number) it must give what the std::sto* functions give.
+TEST(ScenarioJson, PlainScalarsReadAsTheStoFunctionsDo) {
+  const char* cases[] = {"0",
+                         "-0",
+                         "12",
+                         "-12",
+                         "+5",
+                         " 7",
+                         "7 ",
+                         "007",
+                         "9223372036854775807",
+                         "9223372036854775808",
+                         "-9223372036854775808",
+                         "-9223372036854775809",
+                         "18446744073709551615",
+                         "18446744073709551616",
+                         "0.001",
+                         "-2.5e-3",
+                         "1e5",
+                         ".5",
+                         "5.",
+                         "1e400",
+                         "-1e400",
+                         "1e-400",
+                         "4.9e-324",
+                         "inf",
+                         "-inf",
+                         "infinity",
+                         "INF",
+                         "nan",
+                         "NaN",
+                         "nan(1)",
+                         "0x10",
+                         "0x1p3",
+                         "-",
+                         "+",
+                         ".",
+                         "e5",
+                         "1 2",
+                         "12abc",
+                         "none",
+                         "integral",
+                         "normal",
+                         "nearest",
+                         "paper",
+                         "true",
+                         "~x",
+                         "null x"};
+  for (const char* c : cases) {
+    EXPECT_EQ(detail::plain_scalar_json(c).dump(), sto_reading(c).dump()) << '"' << c << '"';
+  }
+  EXPECT_TRUE(detail::plain_scalar_json("null").is_null());
+  EXPECT_TRUE(detail::plain_scalar_json("").is_null());
+  EXPECT_TRUE(detail::plain_scalar_json("18446744073709551615").is_number_unsigned());
+  EXPECT_TRUE(detail::plain_scalar_json("-12").is_number_integer());
+  EXPECT_EQ(detail::plain_scalar_json("integral"), "integral");
 }
 
 }  // namespace
