@@ -19,6 +19,13 @@ if(QUADTWIST_PGO STREQUAL "use")
     message(FATAL_ERROR "QUADTWIST_PGO=use: no profile (*.gcda) in ${QUADTWIST_PGO_DIR}; "
       "make one with `bash scripts/pgo.sh`, or configure with -DQUADTWIST_PGO=OFF")
   endif()
+  # The counts are named by the object's path below the build folder: a profile of another
+  # layout would be skipped without a word (-Wno-missing-profile), so check the sample loop's.
+  set(quadtwist_pgo_probe "CMakeFiles#quadtwist.dir#src#sim#simulator.cpp.gcda")
+  if(NOT EXISTS "${QUADTWIST_PGO_DIR}/${quadtwist_pgo_probe}")
+    message(FATAL_ERROR "QUADTWIST_PGO=use: ${QUADTWIST_PGO_DIR} has no ${quadtwist_pgo_probe}, "
+      "so it is not a profile of this project's build; make one with `bash scripts/pgo.sh`")
+  endif()
 endif()
 
 # The counts of an object are found by its path below the build folder (the instrumented and

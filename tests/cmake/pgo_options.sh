@@ -25,4 +25,8 @@ expect no_profile "QUADTWIST_PGO=use: no profile (\*.gcda) in $tmp/empty; make o
 # Counts without the stamp scripts/pgo.sh writes last: an interrupted training is no profile.
 touch "$tmp/empty/x.gcda"
 expect no_stamp "QUADTWIST_PGO=use: no profile" -DQUADTWIST_PGO=use -DQUADTWIST_PGO_DIR="$tmp/empty"
+# A finished profile of something else (no counts of the sample loop's object).
+date >"$tmp/empty/stamp"
+expect other_layout "has no CMakeFiles#quadtwist.dir#src#sim#simulator.cpp.gcda, so it is not a profile of this project" \
+  -DQUADTWIST_PGO=use -DQUADTWIST_PGO_DIR="$tmp/empty"
 exit $fail
