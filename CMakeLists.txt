@@ -185,6 +185,9 @@ endif()
 target_link_libraries(quadtwist_cli PRIVATE quadtwist CLI11::CLI11 TBB::tbb nlohmann_json::nlohmann_json quadtwist_warnings)
 # The library only: the loop and everything it calls live there; app/ parses and prints.
 quadtwist_pgo(quadtwist)
+# `quadtwist --version` names the build (docs/performance.md#pgo).
+quadtwist_pgo_kind(quadtwist_build_kind)
+target_compile_definitions(quadtwist_cli PRIVATE QUADTWIST_BUILD_KIND="${quadtwist_build_kind}")
 # The run path: the folders of the linked libraries outside the system's, the same in the build
 # tree as installed (none on Debian). The build tree's default path, padded for its rewrite at
 # install, ends in an empty entry, which the loader reads as the current folder.

@@ -254,7 +254,10 @@ int main(int argc, char** argv) {
   CLI::App app{
       "quadtwist — adaptive super-twisting sliding-mode control of a quadrotor "
       "(reference implementation; documentation in docs/, start at README.md)"};
-  app.set_version_flag("--version", std::string("quadtwist ") + QUADTWIST_VERSION);
+  // "quadtwist 0.1.0 (profile-guided build)": the library's build kind, docs/performance.md#pgo.
+  const std::string version =
+      std::string("quadtwist ") + QUADTWIST_VERSION + " (" + QUADTWIST_BUILD_KIND + " build)";
+  app.set_version_flag("--version", version);
   app.require_subcommand(1);
 
   std::string scenario, out_dir, controller, delta;
@@ -262,7 +265,6 @@ int main(int argc, char** argv) {
   bool no_timeseries = false, no_plots = false, no_html = false;
   const char* no_html_doc = "do not write report.html (docs/report-html.md)";
 
-  const std::string version = std::string("quadtwist ") + QUADTWIST_VERSION;
   auto add_scenario = [&](CLI::App* sub, bool required = true) {
     CLI::Option* opt = sub->add_option("SCENARIO", scenario,
                                        "YAML file, '-' for standard input, or a preset name");

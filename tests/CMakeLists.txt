@@ -11,6 +11,9 @@ target_compile_definitions(quadtwist_tests PRIVATE
   QUADTWIST_BIN="$<TARGET_FILE:quadtwist_cli>"
   QUADTWIST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   QUADTWIST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+quadtwist_pgo_kind(quadtwist_test_build_kind)  # what `--version` must name (cmake/pgo.cmake)
+target_compile_definitions(quadtwist_tests PRIVATE
+  QUADTWIST_TEST_BUILD_KIND="${quadtwist_test_build_kind}")
 add_dependencies(quadtwist_tests quadtwist_cli)
 if(TARGET quadtwist_mpi)  # the MPI module (app/mpi_plugin.hpp)
   target_compile_definitions(quadtwist_tests PRIVATE

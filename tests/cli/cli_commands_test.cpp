@@ -190,6 +190,14 @@ TEST_P(CliHelp, VersionExitsZero) {
   EXPECT_TRUE(contains(r.out, "quadtwist " QUADTWIST_VERSION)) << r.out;
 }
 
+// The version line names the build the library is (plain or profile-guided, QUADTWIST_PGO).
+TEST(CliVersion, NamesTheBuildKind) {
+  const test::CommandResult r = test::run_cli("--version");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "quadtwist " QUADTWIST_VERSION " (" QUADTWIST_TEST_BUILD_KIND " build)\n");
+  EXPECT_EQ(test::run_cli("run --version").out, r.out);
+}
+
 INSTANTIATE_TEST_SUITE_P(Subcommands, CliHelp,
                          ::testing::Values("", "run", "presets", "show", "check"),
                          [](const ::testing::TestParamInfo<const char*>& info) {
