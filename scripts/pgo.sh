@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The profile-guided release build (docs/performance.md#pgo), bit for bit the outputs of a plain
-# one and about 5 % faster: the CLI built instrumented (build/pgo-train), flown on the training
+# one and 3–6 % faster: the CLI built instrumented (build/pgo-train), flown on the training
 # set (scripts/pgo-train.sh), its counts (build/pgo-profile) used by `cmake --preset release`.
 # Then build as usual: `cmake --build --preset release [--target quadtwist_cli]`.
 set -euo pipefail
