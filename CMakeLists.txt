@@ -154,7 +154,7 @@ target_include_directories(quadtwist PRIVATE $<BUILD_INTERFACE:${PROJECT_BINARY_
 include(src/html/html.cmake)  # report.html
 
 include(GNUInstallDirs)
-add_executable(quadtwist_cli app/main.cpp app/compare.cpp app/reproduce.cpp app/campaign.cpp
+add_executable(quadtwist_cli app/main.cpp app/run.cpp app/check.cpp app/compare.cpp app/reproduce.cpp app/campaign.cpp
   app/mpi_ranks.cpp app/tune.cpp)
 set_target_properties(quadtwist_cli PROPERTIES OUTPUT_NAME quadtwist)
 # MPI campaigns (docs/campaigns.md): when OpenMPI is found, `mpirun -np K quadtwist campaign ...`

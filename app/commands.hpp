@@ -1,4 +1,4 @@
-// quadtwist CLI — the commands beyond `run`, and what they share.
+// quadtwist CLI — the commands, and what they share.
 #pragma once
 
 #include <cstdint>
@@ -61,6 +61,18 @@ bool plot_runs_parallel(const std::vector<RunRecord>& runs, int jobs,
                         const PlotOptions& options = {});
 bool plot_runs_parallel(const std::vector<const RunRecord*>& runs, int jobs,
                         const PlotOptions& options = {});
+
+/// The scenario (file, '-' or preset) with --set overrides and --controller NAME applied
+/// (docs/scenario-reference.md); bad input throws InputError.
+LoadedScenario load_with_controller(const std::string& spec, std::vector<std::string> sets,
+                                    const std::string& controller);
+/// quadtwist run (app/run.cpp): exit 0, or 3 when the flight diverged.
+int cmd_run(const std::string& spec, const std::vector<std::string>& sets,
+            const std::string& controller, std::string out_dir, bool no_timeseries, bool no_plots,
+            bool no_html);
+/// quadtwist check (app/check.cpp): exit 0, or 1 when a condition fails.
+int cmd_check(const std::string& spec, const std::vector<std::string>& sets,
+              const std::string& controller, const std::string& delta_text);
 
 struct CompareArgs {
   std::string scenario;

@@ -1,4 +1,5 @@
-// quadtwist — the command-line tool: a thin layer over the library.
+// quadtwist — the command-line tool: a thin layer over the library (its options and dispatch;
+// each command in its own file: run.cpp, check.cpp, compare.cpp, campaign.cpp, tune.cpp, ...).
 //   quadtwist run SCENARIO [--controller TYPE] [--set KEY=VALUE]... [--out DIR]
 //                 [--no-timeseries] [--no-plots] [--no-html]
 //   quadtwist report DIR   (report.html of an output folder, docs/report-html.md)
@@ -6,27 +7,20 @@
 // Exit codes (docs/metrics.md#outputs-of-a-run): 0 ok; 1 a theory condition fails (check); 2 bad
 // input; 3 diverged.
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
-#include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "campaign.hpp"
 #include "commands.hpp"
 #include "mpi_ranks.hpp"
-#include "quadtwist/control/theory.hpp"
 #include "quadtwist/html/report.hpp"
 #include "quadtwist/io/plot.hpp"
 #include "quadtwist/io/presets.hpp"
 #include "quadtwist/io/results.hpp"
-#include "quadtwist/io/run_output.hpp"
 #include "quadtwist/io/scenario_io.hpp"
 #include "quadtwist/io/schema.hpp"
 #include "quadtwist/sim/simulator.hpp"
@@ -36,219 +30,6 @@
 namespace fs = std::filesystem;
 using namespace quadtwist;
 using namespace quadtwist::app;
-
-namespace {
-
-std::string fmt_opt(const std::optional<double>& v, const char* unit) {
-  return v ? fmt::format("{:.3f} {}", *v, unit) : std::string("never");
-}
-
-/// A scenario name as one directory name: no separators, no leading dot.
-std::string safe_dir_name(const std::string& name) {
-  std::string s;
-  for (char c : name)
-    s += (c == '/' || c == '\\' || static_cast<unsigned char>(c) < 0x20) ? '_' : c;
-  if (s.empty() || s[0] == '.') s = "_" + s;
-  return s;
-}
-
-LoadedScenario load(const std::string& spec, std::vector<std::string> sets,
-                    const std::string& controller) {
-  if (!controller.empty()) {
-    const study::ControllerName n =
-        study::parse_controller_name(controller, "--controller " + controller, "controller.type");
-    for (std::string& s : n.overrides()) sets.push_back(std::move(s));
-  }
-  return load_scenario(spec, sets);
-}
-
-void print_summary(const LoadedScenario& ls, const RunResult& r, const fs::path& dir,
-                   bool timeseries) {
-  const Scenario& sc = ls.scenario;
-  const RunMetrics& m = r.metrics;
-  fmt::print("{} — {} on {}, coupling {}, {:g} s at Ts = {:g} s\n", ls.name,
-             to_string(sc.controller.type), ls.source,
-             sc.coupling == Coupling::kAttitude ? "attitude" : "none", sc.duration, sc.sample_time);
-  if (r.status == RunStatus::kOk) {
-    fmt::print("  status          ok\n");
-  } else {
-    fmt::print("  status          DIVERGED at t = {:.3f} s: {}\n", r.diverged_at, r.reason);
-  }
-  fmt::print("  settling time   {} (‖e_p‖ ≤ {:g} m to the {})\n", fmt_opt(m.settling_time, "s"),
-             sc.metrics.settle_band,
-             r.status == RunStatus::kOk ? "end" : "last sample before the divergence");
-  auto g = [](double v, bool have) { return have ? fmt::format("{:.4g}", v) : std::string("—"); };
-  const bool any = m.samples > 0, steady = m.steady_samples > 0;
-  fmt::print("  RMSE [m]        x {}  y {}  z {}   (t ≥ {:g} s: x {}  y {}  z {})\n",
-             g(m.axes[0].rmse, any), g(m.axes[1].rmse, any), g(m.axes[2].rmse, any),
-             sc.metrics.steady_after, g(m.axes[0].rmse_steady, steady),
-             g(m.axes[1].rmse_steady, steady), g(m.axes[2].rmse_steady, steady));
-  fmt::print("  chattering [/s] u1 {:.4g} N  u2 {:.4g} N·m  u3 {:.4g} N·m  u4 {:.4g} N·m\n",
-             m.chattering[0], m.chattering[1], m.chattering[2], m.chattering[3]);
-  if (r.has_gains) {
-    fmt::print("  final λ1        x {:.4g}  y {:.4g}  z {:.4g}  φ {:.4g}  θ {:.4g}  ψ {:.4g}\n",
-               m.lambda1_final[0], m.lambda1_final[1], m.lambda1_final[2], m.lambda1_final[3],
-               m.lambda1_final[4], m.lambda1_final[5]);
-  }
-  fmt::print("  events          thrust floor {}, asin clamp {}, max tilt {}\n",
-             r.events.thrust_floor, r.events.asin_clamp,
-             r.events.max_tilt_phi + r.events.max_tilt_theta);
-  fmt::print("  wrote           {}/{{{}summary.json, scenario.yaml}}\n", dir.string(),
-             timeseries ? "timeseries.csv, " : "");
-}
-
-int cmd_run(const std::string& spec, const std::vector<std::string>& sets,
-            const std::string& controller, std::string out_dir, bool no_timeseries, bool no_plots,
-            bool no_html) {
-  const LoadedScenario ls = load(spec, sets, controller);
-  if (out_dir.empty()) out_dir = (fs::path("results") / safe_dir_name(ls.name)).string();
-  const fs::path dir(out_dir);
-  // Long runs show progress on stderr (about every 2^16 samples; a line per 10 % off a TTY).
-  const bool tty = ::isatty(STDERR_FILENO) != 0;
-  int last_decile = 0;
-  const ProgressFn progress = [&](double f, double t) {
-    if (tty) {
-      std::cerr << fmt::format("\r  running {:5.1f} %  t = {:.1f} s", 100.0 * f, t) << std::flush;
-    } else if (static_cast<int>(f * 10.0) > last_decile) {
-      last_decile = static_cast<int>(f * 10.0);
-      std::cerr << fmt::format("  running {} %  t = {:.1f} s\n", 10 * last_decile, t);
-    }
-  };
-  // About 19 bytes per value, one value per column (the layers add columns).
-  const double row_bytes =
-      19.0 * static_cast<double>(timeseries_columns(layers_of(ls.scenario)).size());
-  const double csv_bytes = row_bytes * static_cast<double>(ls.scenario.samples()) /
-                           static_cast<double>(ls.scenario.decimation);
-  if (!no_timeseries && csv_bytes > 2e8) {
-    const double every = std::ceil(csv_bytes / 1e8) * static_cast<double>(ls.scenario.decimation);
-    std::cerr << fmt::format(
-        "note: the time series will be about {:.1f} GB. To log every {:g}th sample (about "
-        "100 MB; the metrics still use every sample) add --set output.decimation={:g}, "
-        "or --no-timeseries for none\n",
-        csv_bytes / 1e9, every, every);
-  }
-  const bool long_run =
-      static_cast<double>(ls.scenario.samples()) * static_cast<double>(ls.scenario.substeps) > 4e6;
-  // The figures are drawn from the rows kept in memory (docs/figures.md#from-memory).
-  const bool figures = !no_plots && !no_timeseries;
-  SeriesColumns series;
-  RunOutputOptions options;
-  options.timeseries = !no_timeseries;
-  options.series = figures ? &series : nullptr;
-  const RunResult r = run_and_write(ls, dir, options, nullptr, long_run ? &progress : nullptr);
-  if (long_run && tty) std::cerr << "\r" << std::string(40, ' ') << "\r";
-  print_summary(ls, r, dir, !no_timeseries);
-  if (!no_plots) {
-    if (no_timeseries) {
-      fmt::print("  figures         none (--no-timeseries: figures need the time series)\n");
-    } else if (plot_run_safe(dir, ls.scenario, series)) {
-      fmt::print("  figures         {}/figures/ (PNG and SVG)\n", dir.string());
-    }
-  }
-  series = SeriesColumns{};  // drawn: free the rows
-  // Also after a divergence (exit 3): the page shows the samples up to it.
-  print_html_line(write_html_safe(dir, no_html));
-  return r.status == RunStatus::kOk ? kExitOk : kExitDiverged;
-}
-
-std::optional<Vec6> parse_delta(const std::string& text) {
-  if (text.empty()) return std::nullopt;
-  std::string s = text;
-  for (char& ch : s) {
-    if (ch == '[' || ch == ']') ch = ' ';
-  }
-  std::vector<double> vals;
-  std::size_t pos = 0;
-  while (pos <= s.size()) {
-    const std::size_t comma = s.find(',', pos);
-    const std::string part =
-        s.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
-    char* end = nullptr;
-    const double v = std::strtod(part.c_str(), &end);
-    bool only_space = end != part.c_str();
-    for (const char* p = end; only_space && *p; ++p)
-      only_space = std::isspace(static_cast<unsigned char>(*p));
-    if (!only_space || !std::isfinite(v) || v < 0.0) {
-      throw InputError("--delta " + text, "",
-                       fmt::format("expected a non-negative number or 6 of them "
-                                   "(x, y, z, phi, theta, psi), got '{}'",
-                                   part));
-    }
-    vals.push_back(v);
-    if (comma == std::string::npos) break;
-    pos = comma + 1;
-  }
-  if (vals.size() == 1) return Vec6::Constant(vals[0]);
-  if (vals.size() != 6) {
-    throw InputError("--delta " + text, "",
-                     fmt::format("expected 1 or 6 values, got {}", vals.size()));
-  }
-  Vec6 d;
-  for (int i = 0; i < 6; ++i) d[i] = vals[static_cast<std::size_t>(i)];
-  return d;
-}
-
-int cmd_check(const std::string& spec, const std::vector<std::string>& sets,
-              const std::string& controller, const std::string& delta_text) {
-  const std::optional<Vec6> delta = parse_delta(delta_text);
-  const LoadedScenario ls = load(spec, sets, controller);
-  const Scenario& sc = ls.scenario;
-  const TheoryReport rep = check_theory(sc, delta);
-  fmt::print("{} — theory checks for {} (docs/controller.md#theory-checks-check)\n", ls.name,
-             to_string(sc.controller.type));
-  for (const Condition& c : rep.conditions) {
-    fmt::print("  [{}] {}: {}\n", c.holds ? " ok " : "FAIL", c.name, c.value);
-  }
-  const char* sym[6] = {"x", "y", "z", "phi", "theta", "psi"};
-  fmt::print("  disturbance-derivative bound delta ({}):\n   ",
-             rep.delta_from_scenario ? "from the scenario's disturbances: sum |a*w| over sines"
-                                     : "from --delta");
-  for (int i = 0; i < 6; ++i) {
-    fmt::print(" {} {}", sym[i],
-               std::isfinite(rep.delta[i]) ? fmt::format("{:.4g}", rep.delta[i]) : "unbounded");
-  }
-  fmt::print("\n");
-  if (!rep.delta.allFinite()) {
-    fmt::print(
-        "  note: a step disturbance has no bounded derivative, so eq. (24) gives no finite "
-        "bound on those axes; pass --delta V to assume one\n");
-  }
-  if (rep.has_bound) {
-    fmt::print(
-        "  eq. (24) lower bound on lambda1, and when the adaptive lambda1 first exceeds it:\n");
-    for (int i = 0; i < 6; ++i) {
-      std::string bound, met;
-      if (std::isnan(rep.bound[i])) {
-        bound = "none (epsilon <= 4)";
-      } else if (!std::isfinite(rep.bound[i])) {
-        bound = "unbounded";
-      } else {
-        bound = fmt::format("{:.3f}", rep.bound[i]);
-      }
-      const auto& m = rep.met_at[static_cast<std::size_t>(i)];
-      if (m) {
-        met = fmt::format("met at t = {:.2f} s", *m);
-      } else if (rep.diverged) {
-        met = fmt::format("not met before the run diverged at t = {:.3f} s (max lambda1 {:.3f})",
-                          rep.diverged_at, rep.lambda1_max[i]);
-      } else {
-        met = fmt::format("not met within {:g} s (max lambda1 {:.3f})", sc.duration,
-                          rep.lambda1_max[i]);
-      }
-      fmt::print("    {:<6} lambda1 > {:<10} {}\n", sym[i], bound, met);
-    }
-  } else if (!rep.bound_note.empty()) {
-    fmt::print("  {}\n", rep.bound_note);
-  } else {
-    fmt::print("  eq. (24) applies to astsmc only (its lambda2 follows eq. 22)\n");
-  }
-  const bool ok = rep.all_hold();
-  fmt::print("  verdict: {}\n",
-             ok ? "every condition holds" : "a condition fails: the proof does not apply");
-  return ok ? kExitOk : kExitCheckFailed;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -484,7 +265,7 @@ int main(int argc, char** argv) {
                          "give a SCENARIO (a file, '-' or a preset), or --keys for the "
                          "table of every scenario key");
       }
-      fmt::print("{}", to_yaml(load(scenario, sets, controller).scenario));
+      fmt::print("{}", to_yaml(load_with_controller(scenario, sets, controller).scenario));
       return kExitOk;
     }
     if (*check) return cmd_check(scenario, sets, controller, delta);
