@@ -34,8 +34,7 @@ function(quadtwist_pgo target)
   if(QUADTWIST_PGO STREQUAL "generate")
     target_compile_options(${target} PRIVATE -fprofile-generate=${QUADTWIST_PGO_DIR}
       -fprofile-update=atomic -fprofile-prefix-path=${PROJECT_BINARY_DIR})
-    target_link_options(${target} INTERFACE -fprofile-generate)
-    target_link_options(${target} PRIVATE -fprofile-generate)
+    target_link_options(${target} PUBLIC -fprofile-generate)  # every executable linking it
   elseif(QUADTWIST_PGO STREQUAL "use")
     # Code the training does not reach is optimised as without a profile (partial training);
     # a source edited since the training keeps its other functions' counts (coverage mismatch).
