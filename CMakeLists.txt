@@ -25,6 +25,9 @@ find_package(TBB REQUIRED)
 find_package(xsimd 8 REQUIRED CONFIG)
 # Tuning (docs/tuning.md): NLopt (Debian libnlopt-cxx-dev; nlopt.hpp wraps the C library).
 find_package(NLopt REQUIRED CONFIG)
+# The project's math (include/quadtwist/math/, docs/determinism.md): SLEEF's deterministic functions
+# (Debian libsleef-dev), the same bits on every machine.
+include(cmake/sleef.cmake)
 
 add_library(quadtwist_warnings INTERFACE)
 target_compile_options(quadtwist_warnings INTERFACE -Wall -Wextra -Wpedantic)
@@ -37,6 +40,8 @@ if(QUADTWIST_SANITIZE)
 endif()
 
 add_library(quadtwist
+  src/math/batched.cpp
+  src/math/batched_avx.cpp
   src/reference/reference.cpp
   src/disturbance/disturbance.cpp
   src/control/attitude_command.cpp
@@ -114,7 +119,7 @@ target_include_directories(quadtwist PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SO
 target_compile_features(quadtwist PUBLIC cxx_std_20)
 # Header-only or build-only dependencies stay out of the installed package's interface.
 target_link_libraries(quadtwist
-  PUBLIC Eigen3::Eigen fmt::fmt
+  PUBLIC Eigen3::Eigen fmt::fmt quadtwist::sleef
   PRIVATE yaml-cpp NLopt::nlopt TBB::tbb $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
           $<BUILD_INTERFACE:quadtwist_warnings>)
 # The headers only (Debian's xsimd target also names xtl, which the lanes do not use).
@@ -125,6 +130,9 @@ set(QUADTWIST_LANE_KERNEL_OPTIONS -ffp-contract=off)
 set(QUADTWIST_LANE_AVX2_OPTIONS -ffp-contract=off)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
   list(APPEND QUADTWIST_LANE_AVX2_OPTIONS -mavx2)
+endif()
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
+  set_source_files_properties(src/math/batched_avx.cpp PROPERTIES COMPILE_OPTIONS "-mavx")
 endif()
 set_source_files_properties(src/batch/kernel_default.cpp PROPERTIES
   COMPILE_OPTIONS "${QUADTWIST_LANE_KERNEL_OPTIONS}")
@@ -138,6 +146,9 @@ set_target_properties(quadtwist PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(quadtwist PRIVATE -fno-semantic-interposition)
 # errno is never read: let sqrt inline (results are unchanged, IEEE sqrt is exact).
 target_compile_options(quadtwist PRIVATE -fno-math-errno)
+# Every file of the library: no a·b + c contracted into an FMA (a CPU with FMA and one without
+# give the same bits), no -ffast-math, the default floating-point environment (docs/determinism.md).
+target_compile_options(quadtwist PRIVATE -ffp-contract=off)
 # `reproduce` section 9 (src/study/reproduce_survival.cpp) flies campaigns/envelope-laws.yaml and
 # tunings/envelope-laws.yaml as written (docs/campaigns.md#which-law-survives): their text is
 # compiled into the library.
@@ -240,6 +251,7 @@ find_dependency(fmt)
 find_dependency(yaml-cpp)
 find_dependency(NLopt)
 find_dependency(TBB)
+include("${CMAKE_CURRENT_LIST_DIR}/quadtwistSleef.cmake")  # quadtwist::sleef, the project's math
 include("${CMAKE_CURRENT_LIST_DIR}/quadtwistTargets.cmake")
 ]=])
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/quadtwistConfigVersion.cmake
@@ -247,6 +259,7 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/quadtwistConfigVersion.cm
 install(FILES ${PROJECT_BINARY_DIR}/quadtwistConfig.cmake
               ${PROJECT_BINARY_DIR}/quadtwistConfigVersion.cmake
         DESTINATION ${quadtwist_cmake_dir})
+install(FILES cmake/sleef.cmake DESTINATION ${quadtwist_cmake_dir} RENAME quadtwistSleef.cmake)
 if(QUADTWIST_BUILD_TESTS)
   # Install into a temporary prefix, build and run examples/cmake-consumer against it.
   set(quadtwist_consumer_args -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})

@@ -97,6 +97,7 @@ target_include_directories(quadtwist_fw_compare PRIVATE ${PROJECT_SOURCE_DIR}/in
                                                         ${fw_bin})
 target_compile_definitions(quadtwist_fw_compare PRIVATE QUADTWIST_FW_HOST)
 target_compile_options(quadtwist_fw_compare PRIVATE -ffp-contract=off -fno-math-errno)
+target_link_libraries(quadtwist_fw_compare PRIVATE quadtwist)  # the host law's math (math/math.hpp)
 target_link_libraries(quadtwist_fw_compare PRIVATE quadtwist_warnings)
 add_executable(quadtwist_fw_compare_dual host_compare.cpp ${fw_data_dual})
 target_include_directories(quadtwist_fw_compare_dual BEFORE PRIVATE ${fw_bin}/dual)
@@ -107,6 +108,7 @@ target_compile_definitions(quadtwist_fw_compare_dual PRIVATE QUADTWIST_FW_HOST
                                                              QUADTWIST_FW_TARGET_TOL=1e-3
                                                              QUADTWIST_FW_DOUBLE_TOL=5e-2)
 target_compile_options(quadtwist_fw_compare_dual PRIVATE -ffp-contract=off -fno-math-errno)
+target_link_libraries(quadtwist_fw_compare_dual PRIVATE quadtwist)
 target_link_libraries(quadtwist_fw_compare_dual PRIVATE quadtwist_warnings)
 
 foreach(variant fw fw-mutant fw-dual)

@@ -3,7 +3,8 @@
 //   1. the double law with the simulator's applied inputs (must be bit-identical: the
 //      recording and the law's one source are right),
 //   2. the emulated Cortex-M4F's float outputs (QEMU_OUT, printed by main.cpp) with the
-//      host's float law (same source, same inputs; libm may differ in the last ulp),
+//      host's float law (same source, same inputs; the target's libm and the host's SLEEF
+//      may differ in the last ulp),
 //   3. both float runs with the double law (the cost of single precision).
 // Exit 0 when every check holds, 1 otherwise.
 //   quadtwist_fw_compare QEMU_OUT
@@ -17,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "quadtwist/math/math.hpp"
 #include "trajectory_data.hpp"
 
 namespace {
@@ -28,7 +30,8 @@ using U4d = std::array<double, 4>;
 
 template <class T>
 std::vector<std::array<T, 4>> run_law(embedded::Params<T> p) {
-  embedded::Cascade<T> law(p);
+  // The host's math policy (docs/embedded.md#math): the simulator's law, bit for bit, in double.
+  embedded::Cascade<T, T, math::LawMath> law(p);
   const T ts = static_cast<T>(fw::kSampleTime);
   std::vector<std::array<T, 4>> u(fw::kSamples);
   for (int k = 0; k < fw::kSamples; ++k) {

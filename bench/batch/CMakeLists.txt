@@ -3,7 +3,7 @@
 #   quadtwist_batch        the kernel: batch_flights.cpp (project flags, the library) and one file
 #                          per ISA, each with its -m flag and -ffp-contract=off (no FMA contraction)
 #   quadtwist_batch_bench  Google Benchmark: 16 flights one after another vs in lanes
-#   quadtwist_batch_test   GoogleTest: glibc lanes == simulate bit for bit, xsimd lanes close
+#   quadtwist_batch_test   GoogleTest: scalar-math lanes == simulate bit for bit, xsimd lanes close
 find_package(xsimd 8 QUIET CONFIG)
 if(NOT xsimd_FOUND OR NOT CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
   message(STATUS "quadtwist: bench/batch skipped (needs xsimd 8 and x86-64)")
@@ -17,8 +17,8 @@ target_include_directories(quadtwist_batch SYSTEM PRIVATE ${xsimd_INCLUDE_DIRS})
 target_compile_options(quadtwist_batch PRIVATE -Werror)
 set_source_files_properties(batch_sse2.cpp PROPERTIES COMPILE_OPTIONS "-msse2;-ffp-contract=off")
 set_source_files_properties(batch_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off")
-set_source_files_properties(batch_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-ffp-contract=off;-Wno-maybe-uninitialized")
-# -Wno-maybe-uninitialized: GCC 12 warns inside its own avx512fintrin.h (_mm512_undefined_pd, GCC bug 105593).
+set_source_files_properties(batch_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-ffp-contract=off;-Wno-maybe-uninitialized;-Wno-uninitialized")
+# -Wno-(maybe-)uninitialized: GCC 12 warns inside its own avx512fintrin.h (_mm512_undefined_pd, GCC bug 105593).
 
 add_executable(quadtwist_batch_bench batch_bench.cpp)
 target_link_libraries(quadtwist_batch_bench PRIVATE quadtwist_batch benchmark::benchmark

@@ -2,7 +2,7 @@
 // (docs/performance.md#a-batched-kernel-measured). 16 flights of paper-deadband, stsmc, 20 s,
 // masses 0.85…1.225 kg and start positions spread over a metre:
 //   BM_Scalar               simulate(sc) of the 16 flights in turn
-//   BM_Batch/<isa>/<math>   the 16 flights in lanes (every ISA this CPU has, math glibc or xsimd)
+//   BM_Batch/<isa>/<math>   the 16 flights in lanes (every ISA this CPU has, math scalar or xsimd)
 // Counters: flights_per_s and samples_per_s (flight-samples), CPU time.
 // Two plain modes instead of the benchmarks:
 //   --compare                 per variant: bit-identical to simulate? max |ΔP| and |ΔX| at 20 s
@@ -91,7 +91,7 @@ int compare() {
   const qb::Batch b = qb::make_batch(f);
   for (qb::Isa isa : qb::kIsas) {
     if (!qb::supported(isa)) continue;
-    for (qb::Math m : {qb::Math::kGlibc, qb::Math::kXsimd}) {
+    for (qb::Math m : {qb::Math::kScalar, qb::Math::kXsimd}) {
       const std::vector<qb::LaneResult> got = qb::fly(b, isa, m);
       bool same = true;
       double dp = 0.0, dx = 0.0;
@@ -124,7 +124,7 @@ int profile(const std::string& variant, double duration) {
   } else {
     const qb::Batch b = qb::make_batch(f);
     for (qb::Isa isa : qb::kIsas) {
-      for (qb::Math m : {qb::Math::kGlibc, qb::Math::kXsimd}) {
+      for (qb::Math m : {qb::Math::kScalar, qb::Math::kXsimd}) {
         std::string n(qb::name(isa));
         n.append("/").append(qb::name(m));
         if (n != variant) continue;
@@ -156,7 +156,7 @@ int main(int argc, char** argv) {
                    std::string(qb::name(isa)).c_str());
       continue;
     }
-    for (qb::Math m : {qb::Math::kGlibc, qb::Math::kXsimd}) {
+    for (qb::Math m : {qb::Math::kScalar, qb::Math::kXsimd}) {
       std::string n = "BM_Batch/";
       n.append(qb::name(isa)).append("/").append(qb::name(m));
       benchmark::RegisterBenchmark(n.c_str(), BM_Batch, isa, m)->Unit(benchmark::kMillisecond);

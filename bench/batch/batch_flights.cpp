@@ -27,7 +27,7 @@ std::string_view name(Isa isa) noexcept {
   return "?";
 }
 
-std::string_view name(Math m) noexcept { return m == Math::kGlibc ? "glibc" : "xsimd"; }
+std::string_view name(Math m) noexcept { return m == Math::kScalar ? "scalar" : "xsimd"; }
 
 int lane_width(Isa isa) noexcept {
   switch (isa) {
@@ -86,8 +86,8 @@ class Inputs {
     in_.psi = r.psi;
     in_.dpsi = r.dpsi;
     in_.ddpsi = r.ddpsi;
-    in_.sin_psi = std::sin(r.psi);  // what Cascade::compute_as keeps while ψ_d stays
-    in_.cos_psi = std::cos(r.psi);
+    in_.sin_psi = math::sin(r.psi);  // what Cascade::compute_as keeps while ψ_d stays
+    in_.cos_psi = math::cos(r.psi);
     for (std::int64_t j = 0; j < substeps_; ++j) {
       const double tj = t + static_cast<double>(j) * h_;
       double* d = dist_.data() + 18 * j;

@@ -19,9 +19,9 @@ namespace quadtwist::batch {
 /// Flights per call of an ISA entry (larger batches are split by the scenario side).
 inline constexpr int kMaxLanes = 64;
 
-/// How a lane evaluates sin, cos, pow, asin, atan: glibc's scalar functions lane by lane
-/// (the bits of `simulate`) or xsimd's vector approximations.
-enum class Math { kGlibc, kXsimd };
+/// How a lane evaluates sin, cos, pow, asin, atan: the project's scalar functions lane by lane
+/// (quadtwist/math/math.hpp, the bits of `simulate`) or xsimd's vector approximations.
+enum class Math { kScalar, kXsimd };
 
 /// What every lane shares: the vehicle and controller parameters but the per-lane ones, and the
 /// loop constants. Units as in docs/scenario-reference.md.

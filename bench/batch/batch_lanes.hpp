@@ -6,9 +6,10 @@
 // Per lane it performs the IEEE operations of `simulate` (src/sim/simulator.cpp run_loop,
 // model/quadrotor.hpp rk4_step and state_derivative, embedded/cascade.hpp compute_as<kStsmc>,
 // embedded/axis_laws.hpp, embedded/attitude_command.hpp) in the same order; the ISA files are
-// compiled with -ffp-contract=off and nothing here calls fma. With Math::kGlibc every sin, cos,
-// pow, asin, atan is glibc's scalar function on the lane's own argument, so each lane gets the
-// bits of `simulate`; with Math::kXsimd they are xsimd's vector versions (not glibc's bits).
+// compiled with -ffp-contract=off and nothing here calls fma. With Math::kScalar every sincos,
+// pow, |v|^(2/3), asin, atan is the project's scalar function (quadtwist/math/math.hpp, SLEEF) on
+// the lane's own argument, so each lane gets the bits of `simulate`; with Math::kXsimd they are
+// xsimd's vector versions (not those bits).
 // sqrt is IEEE-exact in both.
 #pragma once
 
@@ -18,6 +19,7 @@
 #include <xsimd/xsimd.hpp>
 
 #include "batch_kernel.hpp"
+#include "quadtwist/math/math.hpp"  // always inline: no copy of this file's ISA is shared
 
 namespace quadtwist::batch {
 namespace {
@@ -34,49 +36,52 @@ template <class B>
 template <Math M>
 struct LaneMath;
 
-/// glibc's scalar functions, lane by lane.
+/// The project's scalar functions (quadtwist/math/math.hpp, always inline), lane by lane.
 template <>
-struct LaneMath<Math::kGlibc> {
-  template <class B>
-  [[gnu::always_inline]] static B pow(const B& v, double e) noexcept {
+struct LaneMath<Math::kScalar> {
+  template <class B, class F>
+  [[gnu::always_inline]] static B each(const B& v, F f) noexcept {
     alignas(64) double a[B::size];
     v.store_aligned(a);
-    for (std::size_t l = 0; l < B::size; ++l) a[l] = std::pow(a[l], e);
+    for (std::size_t l = 0; l < B::size; ++l) a[l] = f(a[l]);
     return B::load_aligned(a);
+  }
+  template <class B>
+  [[gnu::always_inline]] static B pow(const B& v, double e) noexcept {
+    return each(v, [e](double a) { return ::quadtwist::math::pow(a, e); });
+  }
+  template <class B>
+  [[gnu::always_inline]] static B pow_two_thirds(const B& v) noexcept {
+    return each(v, [](double a) { return ::quadtwist::math::pow_two_thirds(a); });
   }
   template <class B>
   [[gnu::always_inline]] static void sincos(const B& v, B& s, B& c) noexcept {
     alignas(64) double a[B::size], sa[B::size], ca[B::size];
     v.store_aligned(a);
-    for (std::size_t l = 0; l < B::size; ++l) {
-      sa[l] = std::sin(a[l]);
-      ca[l] = std::cos(a[l]);
-    }
+    for (std::size_t l = 0; l < B::size; ++l) ::quadtwist::math::sincos(a[l], sa[l], ca[l]);
     s = B::load_aligned(sa);
     c = B::load_aligned(ca);
   }
   template <class B>
   [[gnu::always_inline]] static B asin(const B& v) noexcept {
-    alignas(64) double a[B::size];
-    v.store_aligned(a);
-    for (std::size_t l = 0; l < B::size; ++l) a[l] = std::asin(a[l]);
-    return B::load_aligned(a);
+    return each(v, [](double a) { return ::quadtwist::math::asin(a); });
   }
   template <class B>
   [[gnu::always_inline]] static B atan(const B& v) noexcept {
-    alignas(64) double a[B::size];
-    v.store_aligned(a);
-    for (std::size_t l = 0; l < B::size; ++l) a[l] = std::atan(a[l]);
-    return B::load_aligned(a);
+    return each(v, [](double a) { return ::quadtwist::math::atan(a); });
   }
 };
 
-/// xsimd's vector functions (all lanes at once; not glibc's bits).
+/// xsimd's vector functions (all lanes at once; not the scalar functions' bits).
 template <>
 struct LaneMath<Math::kXsimd> {
   template <class B>
   [[gnu::always_inline]] static B pow(const B& v, double e) noexcept {
     return xsimd::pow(v, B(e));
+  }
+  template <class B>
+  [[gnu::always_inline]] static B pow_two_thirds(const B& v) noexcept {
+    return xsimd::pow(xsimd::abs(v), B(2.0 / 3.0));
   }
   template <class B>
   [[gnu::always_inline]] static void sincos(const B& v, B& s, B& c) noexcept {
@@ -234,6 +239,7 @@ class Kernel {
   [[gnu::always_inline]] static B sig(const B& v, double a) noexcept {
     if (a == 0.0) return sign_of(v);
     if (a == 0.5) return xsimd::sqrt(xsimd::abs(v)) * sign_of(v);
+    if (a == 2.0 / 3.0) return F::pow_two_thirds(v) * sign_of(v);  // decision 158
     return F::pow(xsimd::abs(v), a) * sign_of(v);
   }
 
@@ -376,8 +382,8 @@ class Kernel {
 
 template <class B>
 void run_lanes(const KernelArgs& a, Math m) noexcept {
-  if (m == Math::kGlibc) {
-    Kernel<B, Math::kGlibc>(*a.shared).run(a);
+  if (m == Math::kScalar) {
+    Kernel<B, Math::kScalar>(*a.shared).run(a);
   } else {
     Kernel<B, Math::kXsimd>(*a.shared).run(a);
   }

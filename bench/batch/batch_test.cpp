@@ -1,8 +1,8 @@
 // quadtwist — the batched kernel prototype against `simulate`
-// (docs/performance.md#a-batched-kernel-measured): the glibc lanes of every ISA this CPU has give
-// each flight the bits of `simulate` (final state, samples run, Σ ‖e_p‖²), with 11 flights (not a
-// multiple of 2, 4 or 8 lanes) of different masses and start positions, one of them diverging
-// early; the xsimd lanes stay within 1e-6 m.
+// (docs/performance.md#a-batched-kernel-measured): the scalar-math lanes of every ISA this CPU has
+// give each flight the bits of `simulate` (final state, samples run, Σ ‖e_p‖²), with 11 flights
+// (not a multiple of 2, 4 or 8 lanes) of different masses and start positions, one of them
+// diverging early; the xsimd lanes stay within 1e-6 m.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -82,7 +82,7 @@ TEST(BatchKernel, TheFlightsCoverAnEarlyStop) {
   }
 }
 
-TEST(BatchKernel, GlibcLanesAreSimulateBitForBit) {
+TEST(BatchKernel, ScalarMathLanesAreSimulateBitForBit) {
   const Reference& r = reference();
   const qb::Batch b = qb::make_batch(r.scenarios);
   int isas = 0;
@@ -92,7 +92,7 @@ TEST(BatchKernel, GlibcLanesAreSimulateBitForBit) {
       continue;
     }
     ++isas;
-    const std::vector<qb::LaneResult> got = qb::fly(b, isa, qb::Math::kGlibc);
+    const std::vector<qb::LaneResult> got = qb::fly(b, isa, qb::Math::kScalar);
     ASSERT_EQ(got.size(), r.scalar.size());
     for (std::size_t i = 0; i < got.size(); ++i) {
       const qb::LaneResult& want = r.scalar[i];

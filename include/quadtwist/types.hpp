@@ -8,6 +8,8 @@
 #include <cmath>
 #include <string_view>
 
+#include "quadtwist/math/math.hpp"
+
 namespace quadtwist {
 
 using Vec2 = Eigen::Vector2d;
@@ -28,11 +30,13 @@ inline constexpr int kNumAxes = 6;
   return static_cast<double>((v > 0.0) - (v < 0.0));
 }
 
-/// sig(v)^a = |v|^a sign(v) (eq. 3); sig(v)^0 = sign(v).
+/// sig(v)^a = |v|^a sign(v) (eq. 3); sig(v)^0 = sign(v); a = 2/3 (α2 at α1 = ½) is cbrt(v·v)
+/// (math/math.hpp, docs/decisions.md decision 158).
 [[nodiscard]] inline double sig(double v, double a) noexcept {
   if (a == 0.0) return sign(v);
   if (a == 0.5) return std::sqrt(std::abs(v)) * sign(v);  // the default α1: sqrt is exact
-  return std::pow(std::abs(v), a) * sign(v);
+  if (a == 2.0 / 3.0) return math::pow_two_thirds(v) * sign(v);
+  return math::pow(std::abs(v), a) * sign(v);
 }
 
 /// sig(v)^(1/2), the super-twisting term, with an exact square root.

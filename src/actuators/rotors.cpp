@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include "quadtwist/math/math.hpp"
+
 namespace quadtwist {
 
 namespace {
@@ -150,7 +152,7 @@ Rotors::Rotors(const ActuatorParams& p, double substep) noexcept
       f_max_(p.thrust_max()),
       f_cap_(f_max_) {
   if (substep > 0.0 && p_.time_constant > 0.0) {  // e^(−h/τ) is a constant of the run
-    decay_h_ = std::exp(-substep / p_.time_constant);
+    decay_h_ = math::exp(-substep / p_.time_constant);
     last_h_ = substep;
   }
 }
@@ -190,7 +192,7 @@ void Rotors::update_actual() noexcept {
 
 const Vec4& Rotors::advance(double h) noexcept {
   if (p_.time_constant > 0.0 && h != last_h_) {
-    decay_h_ = std::exp(-h / p_.time_constant);
+    decay_h_ = math::exp(-h / p_.time_constant);
     last_h_ = h;
   }
   return advance();

@@ -4,18 +4,21 @@
 // instantiates or emits (the law on lanes, its double helpers, the LaneOps below) has internal
 // linkage, so the copies compiled for one instruction set never stand in for another's. The
 // plant is eq. (1) with RK4 (model/quadrotor.hpp state_derivative and rk4_step_given) in the same
-// operations and order, lane by lane; pow, asin, atan and sincos call the C library's function
-// on each lane's own argument, +, −, ×, ÷, sqrt, abs and copysign are exact in SIMD: each lane
-// gets the bits of `simulate`. Build with -ffp-contract=off (no a·b + c contracted into an FMA).
+// operations and order, lane by lane; sincos, pow, cbrt, asin and atan are SLEEF's deterministic
+// vector forms (math/vector.hpp), whose lanes have the bits of the scalar math/math.hpp that
+// `simulate` calls, and +, −, ×, ÷, sqrt, abs and copysign are exact in SIMD: each lane gets the
+// bits of `simulate` (docs/determinism.md). Build with -ffp-contract=off (no a·b + c contracted
+// into an FMA).
 #pragma once
 
-#include <math.h>    // NOLINT(modernize-deprecated-headers): C functions only, no inline C++
 #include <stdint.h>  // NOLINT(modernize-deprecated-headers): before the law's own include
 #include <string.h>  // NOLINT(modernize-deprecated-headers)
 
 #include <xsimd/xsimd.hpp>
 
 #include "kernel.hpp"
+#include "quadtwist/math/math.hpp"    // always inline: no copy of this file's ISA is shared
+#include "quadtwist/math/vector.hpp"  // the same
 
 #ifndef QUADTWIST_LANE_ARCH
 #error "define QUADTWIST_LANE_ARCH (an xsimd architecture) before including kernel_impl.hpp"
@@ -35,7 +38,12 @@ using BM = B::batch_bool_type;
 constexpr int kW = static_cast<int>(B::size);
 static_assert(kW <= ::quadtwist::batch::kMaxWidth);
 
-/// f(v) on each lane.
+using R = typename B::register_type;
+/// Whether math/vector.hpp has SLEEF's vector form for this register (SSE2, AVX, AVX-512); else
+/// each lane calls the scalar function of math/math.hpp (the same bits).
+constexpr bool kVectorMath = requires(R r) { ::quadtwist::math::vec::cbrt(r); };
+
+/// f(v) on each lane (the scalar form).
 template <class F>
 [[gnu::always_inline]] inline B per_lane(const B& v, F f) noexcept {
   alignas(QUADTWIST_LANE_ARCH::alignment()) double a[kW];
@@ -45,12 +53,74 @@ template <class F>
 }
 
 [[gnu::always_inline]] inline void sincos_lanes(const B& v, B& s, B& c) noexcept {
-  alignas(QUADTWIST_LANE_ARCH::alignment()) double a[kW], sa[kW], ca[kW];
-  v.store_aligned(a);
-  for (int l = 0; l < kW; ++l) ::sincos(a[l], &sa[l], &ca[l]);
-  s = B::load_aligned(sa);
-  c = B::load_aligned(ca);
+  if constexpr (kVectorMath) {
+    R rs, rc;
+    ::quadtwist::math::vec::sincos(v, rs, rc);
+    s = rs;
+    c = rc;
+  } else {
+    alignas(QUADTWIST_LANE_ARCH::alignment()) double a[kW], sa[kW], ca[kW];
+    v.store_aligned(a);
+    for (int l = 0; l < kW; ++l) ::quadtwist::math::sincos(a[l], sa[l], ca[l]);
+    s = B::load_aligned(sa);
+    c = B::load_aligned(ca);
+  }
 }
+[[gnu::always_inline]] inline B asin_lanes(const B& v) noexcept {
+  if constexpr (kVectorMath) {
+    return B(::quadtwist::math::vec::asin(v));
+  } else {
+    return per_lane(v, [](double a) { return ::quadtwist::math::asin(a); });
+  }
+}
+[[gnu::always_inline]] inline B atan_lanes(const B& v) noexcept {
+  if constexpr (kVectorMath) {
+    return B(::quadtwist::math::vec::atan(v));
+  } else {
+    return per_lane(v, [](double a) { return ::quadtwist::math::atan(a); });
+  }
+}
+[[gnu::always_inline]] inline B pow_lanes(const B& b, double e) noexcept {
+  if constexpr (kVectorMath) {
+    return B(::quadtwist::math::vec::pow(b, B(e)));
+  } else {
+    return per_lane(b, [e](double a) { return ::quadtwist::math::pow(a, e); });
+  }
+}
+[[gnu::always_inline]] inline B cbrt_lanes(const B& v) noexcept {
+  if constexpr (kVectorMath) {
+    return B(::quadtwist::math::vec::cbrt(v));
+  } else {
+    return per_lane(v, [](double a) { return ::quadtwist::math::cbrt(a); });
+  }
+}
+
+/// The law's math policy on lanes (embedded/scalar.hpp, docs/embedded.md#math): the scalar
+/// ψ_d's sine and cosine as math/math.hpp, the lanes' asin, atan, pow and |v|^(2/3) in SLEEF's
+/// vector forms, with the scalar pow_two_thirds's guard lane by lane.
+struct KernelMath {
+  [[gnu::always_inline]] static double sin(double v) noexcept { return ::quadtwist::math::sin(v); }
+  [[gnu::always_inline]] static double cos(double v) noexcept { return ::quadtwist::math::cos(v); }
+  [[gnu::always_inline]] static B asin(const B& v) noexcept { return asin_lanes(v); }
+  [[gnu::always_inline]] static B atan(const B& v) noexcept { return atan_lanes(v); }
+  [[gnu::always_inline]] static B pow(const B& b, double e) noexcept { return pow_lanes(b, e); }
+  [[gnu::always_inline]] static B pow_two_thirds(const B& v) noexcept {
+    const B a = xsimd::abs(v);
+    // math::pow_two_thirds: cbrt(v·v) in [2^-500, 2^500]; outside it |v| scaled by 2^∓600 and
+    // the result by 2^±400 (exact), lane by lane.
+    const auto big = a > B(0x1p500), tiny = (a < B(0x1p-500)) & (a > B(0.0));
+    if (xsimd::any(big | tiny)) {
+      const B s = xsimd::select(big, a * B(0x1p-600), xsimd::select(tiny, a * B(0x1p600), a));
+      const B back = xsimd::select(big, B(0x1p400), xsimd::select(tiny, B(0x1p-400), B(1.0)));
+      const B r = cbrt_lanes(s * s);
+      return xsimd::select(big | tiny, r * back, r);
+    }
+    return cbrt_lanes(a * a);
+  }
+  [[gnu::always_inline]] static void pow_two_thirds3(const B (&v)[3], B (&y)[3]) noexcept {
+    for (int j = 0; j < 3; ++j) y[j] = pow_two_thirds(v[j]);
+  }
+};
 
 /// Lanes of a row of kMaxWidth doubles.
 [[gnu::always_inline]] inline B load_row(const double* row) noexcept {
@@ -75,15 +145,6 @@ struct LaneOps<B> {
   [[gnu::always_inline]] static B abs(const B& v) noexcept { return xsimd::abs(v); }
   [[gnu::always_inline]] static B copysign(const B& m, const B& s) noexcept {
     return xsimd::copysign(m, s);
-  }
-  [[gnu::always_inline]] static B pow(const B& b, double e) noexcept {
-    return per_lane(b, [e](double v) { return ::pow(v, e); });
-  }
-  [[gnu::always_inline]] static B asin(const B& v) noexcept {
-    return per_lane(v, [](double a) { return ::asin(a); });
-  }
-  [[gnu::always_inline]] static B atan(const B& v) noexcept {
-    return per_lane(v, [](double a) { return ::atan(a); });
   }
 };
 }  // namespace quadtwist::embedded
@@ -268,7 +329,7 @@ class Kernel final : public qb::LaneKernel {
     for (int i = 0; i < 12; ++i) x[i] = x[i] + sixth * (k1[i] + two * k2[i] + two * k3[i] + k4[i]);
   }
 
-  em::Cascade<B, double> law_;
+  em::Cascade<B, double, KernelMath> law_;
   em::Output<B> o_;
   B x_[12];
   B mass_, drag_, rot_drag_, gravity_, ix_, iy_, iz_, iy_iz_, iz_ix_, ix_iy_;

@@ -15,6 +15,7 @@
 
 #include "quadtwist/campaign/campaign.hpp"
 #include "quadtwist/io/scenario_io.hpp"
+#include "quadtwist/math/math.hpp"
 #include "quadtwist/random/streams.hpp"
 #include "quadtwist/study/controller_name.hpp"
 
@@ -65,7 +66,7 @@ double draw_value(const Distribution& d, const random::Words& w) noexcept {
       v = d.a + d.b * random::box_muller(u, random::uniform(w[1]))[0];
       break;
     case DistKind::kLognormal:
-      v = std::exp(d.a + d.b * random::box_muller(u, random::uniform(w[1]))[0]);
+      v = math::exp(d.a + d.b * random::box_muller(u, random::uniform(w[1]))[0]);
       break;
     case DistKind::kChoice: {
       const auto n = d.choices.size();

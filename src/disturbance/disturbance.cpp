@@ -1,5 +1,7 @@
 #include "quadtwist/disturbance/disturbance.hpp"
 
+#include "quadtwist/math/math.hpp"
+
 namespace quadtwist {
 
 DisturbanceModel::DisturbanceModel(std::vector<DisturbanceTerm> terms) : terms_(std::move(terms)) {
@@ -27,7 +29,7 @@ void DisturbanceModel::operator()(double t, Vec6& d) const noexcept {
         if (term.amplitude[i] != 0.0) {
           // Axes with the same (w, p) share one sin (bit-identical: same argument).
           const int j = same_[k][static_cast<std::size_t>(i)];
-          sn[i] = j < i ? sn[j] : std::sin(term.omega[i] * t + term.phase[i]);
+          sn[i] = j < i ? sn[j] : math::sin(term.omega[i] * t + term.phase[i]);
           d[i] += term.amplitude[i] * sn[i] + term.offset[i];
         } else {
           d[i] += term.offset[i];

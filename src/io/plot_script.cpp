@@ -13,6 +13,7 @@
 #include "quadtwist/control/theory.hpp"
 #include "quadtwist/io/results.hpp"
 #include "quadtwist/io/scenario_io.hpp"
+#include "quadtwist/math/math.hpp"
 
 namespace quadtwist::plot_detail {
 
@@ -257,7 +258,7 @@ void remove_data(const PlotData& pd) {
 /// A 1-2-5 tick step that puts at most about `ticks` labels on a span (narrow panels).
 double tick_step(double span, int ticks) {
   if (!(span > 0.0) || !std::isfinite(span)) return 1.0;
-  const double raw = span / ticks, mag = std::pow(10.0, std::floor(std::log10(raw)));
+  const double raw = span / ticks, mag = math::pow(10.0, std::floor(math::log10(raw)));
   const double r = raw / mag;
   constexpr double tol = 1e-9;  // r is 2 or 5 give or take the rounding of raw / mag
   return (r <= 1.0 + tol ? 1.0 : r <= 2.0 + tol ? 2.0 : r <= 5.0 + tol ? 5.0 : 10.0) * mag;

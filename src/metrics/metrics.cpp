@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numbers>
 
+#include "quadtwist/math/math.hpp"
+
 namespace quadtwist {
 
 MetricsAccumulator::MetricsAccumulator(double ts, double steady_after, double settle_band,
@@ -12,7 +14,7 @@ MetricsAccumulator::MetricsAccumulator(double ts, double steady_after, double se
   hf_valid_ = hf_cutoff > 0.0 && hf_cutoff < 0.5 * fs;
   if (hf_valid_) {
     const double w0 = 2.0 * std::numbers::pi * hf_cutoff / fs;
-    const double cw = std::cos(w0), alpha = std::sin(w0) / std::numbers::sqrt2;  // Q = 1/√2
+    const double cw = math::cos(w0), alpha = math::sin(w0) / std::numbers::sqrt2;  // Q = 1/√2
     const double a0 = 1.0 + alpha;
     b0_ = (1.0 + cw) / 2.0 / a0;
     b1_ = -(1.0 + cw) / a0;
@@ -90,10 +92,10 @@ void MetricsAccumulator::add_tilt(double phi, double theta) noexcept {
   // not exceed the tilt found so far cannot raise the maximum: skip its two cosines.
   const double bound = std::abs(phi) + std::abs(theta);
   if (bound <= max_tilt_bound_ && bound <= std::numbers::pi) return;
-  const double c = std::cos(phi) * std::cos(theta);
+  const double c = math::cos(phi) * math::cos(theta);
   if (c < min_cos_tilt_) {
     min_cos_tilt_ = c;
-    max_tilt_bound_ = std::acos(std::clamp(c, -1.0, 1.0));
+    max_tilt_bound_ = math::acos(std::clamp(c, -1.0, 1.0));
   }
 }
 
@@ -129,7 +131,7 @@ RunMetrics MetricsAccumulator::finish(const Vec6& lambda1_final, const Vec6& lam
     m.hf_fraction = f;
   }
   m.max_ep_steady = max_ep_steady_;
-  m.max_tilt_deg = std::acos(std::clamp(min_cos_tilt_, -1.0, 1.0)) * 180.0 / std::numbers::pi;
+  m.max_tilt_deg = math::acos(std::clamp(min_cos_tilt_, -1.0, 1.0)) * 180.0 / std::numbers::pi;
   m.limited_share = n_ > 0 ? static_cast<double>(n_limited_) / static_cast<double>(n_) : 0.0;
   if (n_rotor_ > 0) {
     m.saturation_share = static_cast<double>(n_saturated_) / static_cast<double>(n_rotor_);

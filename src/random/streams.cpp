@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "quadtwist/math/math.hpp"
+
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -34,15 +36,35 @@ Words philox_counter(std::uint64_t seed, const Words& c) noexcept {
 }
 
 std::array<double, 2> box_muller(double u0, double u1) noexcept {
-  const double radius = std::sqrt(-2.0 * std::log(u0));
+  const double radius = std::sqrt(-2.0 * math::log(u0));
   const double angle = 2.0 * std::numbers::pi * u1;
-  return {radius * std::cos(angle), radius * std::sin(angle)};
+  double s, c;  // math/math.hpp: the same bits on every machine
+  math::sincos(angle, s, c);
+  return {radius * c, radius * s};
 }
 
 double box_muller_cos(double u0, double u1) noexcept {
-  const double radius = std::sqrt(-2.0 * std::log(u0));
+  const double radius = std::sqrt(-2.0 * math::log(u0));
   const double angle = 2.0 * std::numbers::pi * u1;
-  return radius * std::cos(angle);
+  double s, c;  // the n0 of box_muller, bit for bit
+  math::sincos(angle, s, c);
+  return radius * c;
+}
+
+void box_muller_n(const double* u0, const double* u1, double* n0, double* n1, int n) noexcept {
+  constexpr int kMax = 16;
+  double lg[kMax], angle[kMax], s[kMax], c[kMax];
+  for (int i = 0; i < n; i += kMax) {
+    const int m = n - i < kMax ? n - i : kMax;
+    for (int l = 0; l < m; ++l) angle[l] = 2.0 * std::numbers::pi * u1[i + l];
+    math::log_n(u0 + i, lg, m);
+    math::sincos_n(angle, s, c, m);
+    for (int l = 0; l < m; ++l) {
+      const double radius = std::sqrt(-2.0 * lg[l]);
+      n0[i + l] = radius * c[l];
+      n1[i + l] = radius * s[l];
+    }
+  }
 }
 
 std::array<double, 2> normals2(std::uint64_t seed, std::uint64_t k, Stream stream) noexcept {

@@ -50,15 +50,35 @@ Sensors::Sensors(const SensorParams& p, double ts, std::uint64_t seed) {
 void Sensors::measure(std::int64_t k, const Vec12& x, Vec12& y) noexcept {
   const auto depth = static_cast<std::int64_t>(history_.size());
   history_[static_cast<std::size_t>(k % depth)] = x;
-  for (Channel& c : ch_) {
-    const std::int64_t j = measured_sample(k, c.n_s, c.n_d);
+  // The new noisy measurements' normals first, all in one batched Box–Muller: n0, n1, n2 of
+  // normals4(seed, j, noise stream) are box_muller of the block's (u0, u1) and the cosine half
+  // of its (u2, u3) (random/streams.hpp normals3_of, the same bits).
+  std::int64_t js[4];
+  double u0[8], u1[8], n0[8], n1[8];
+  int pairs = 0;
+  for (std::size_t i = 0; i < ch_.size(); ++i) {
+    Channel& c = ch_[i];
+    js[i] = measured_sample(k, c.n_s, c.n_d);
+    if (js[i] != c.held_j && c.std > 0.0) {
+      const random::Words& w = c.draws.at(static_cast<std::uint64_t>(js[i]));
+      for (int h = 0; h < 2; ++h) {
+        u0[pairs] = random::uniform(w[2 * h]);
+        u1[pairs] = random::uniform(w[2 * h + 1]);
+        ++pairs;
+      }
+    }
+  }
+  random::box_muller_n(u0, u1, n0, n1, pairs);
+  int next = 0;
+  for (std::size_t i = 0; i < ch_.size(); ++i) {
+    Channel& c = ch_[i];
+    const std::int64_t j = js[i];
     if (j != c.held_j) {  // a new measurement: taken at sample j, drawn at counter j
       const Vec12& xj = history_[static_cast<std::size_t>(j % depth)];
       Vec3 m = xj.segment<3>(c.state_index) + c.bias;
       if (c.std > 0.0) {
-        // n0, n1, n2 of normals4(seed, j, noise stream)
-        const auto n = random::normals3_of(c.draws.at(static_cast<std::uint64_t>(j)));
-        m += c.std * Vec3(n[0], n[1], n[2]);
+        m += c.std * Vec3(n0[next], n1[next], n0[next + 1]);
+        next += 2;
       }
       c.held = m;
       c.held_j = j;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "quadtwist/disturbance/disturbance.hpp"
+#include "quadtwist/math/math.hpp"
 
 namespace quadtwist::sim_detail {
 
@@ -47,8 +48,9 @@ class SinePlan {
   void operator()(double t, Vec6& d) const noexcept {
     for (int i = 0; i < kNumAxes; ++i) d[i] = 0.0;
     for (const Term& term : terms_) {
-      double sn[kNumAxes];
-      for (int j = 0; j < term.sines; ++j) sn[j] = std::sin(term.omega[j] * t + term.phase[j]);
+      double arg[kNumAxes], sn[kNumAxes];
+      for (int j = 0; j < term.sines; ++j) arg[j] = term.omega[j] * t + term.phase[j];
+      math::sin_n(arg, sn, term.sines);  // the distinct sines in vector calls: sin's bits
       for (int i = 0; i < kNumAxes; ++i) {
         if (term.amplitude[i] != 0.0) {
           d[i] += term.amplitude[i] * sn[term.sine[i]] + term.offset[i];

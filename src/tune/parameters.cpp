@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "quadtwist/math/math.hpp"
 #include "quadtwist/tune/tune.hpp"
 
 namespace quadtwist::tune {
@@ -15,8 +16,9 @@ namespace quadtwist::tune {
 double to_value(const Parameter& p, double y) noexcept {
   if (!(y > 0.0)) return p.lower;
   if (y >= 1.0) return p.upper;
-  const double x = p.log ? std::exp(std::log(p.lower) + y * (std::log(p.upper) - std::log(p.lower)))
-                         : p.lower + y * (p.upper - p.lower);
+  const double x =
+      p.log ? math::exp(math::log(p.lower) + y * (math::log(p.upper) - math::log(p.lower)))
+            : p.lower + y * (p.upper - p.lower);
   return std::clamp(x, p.lower, p.upper);
 }
 
@@ -24,7 +26,7 @@ double to_unit(const Parameter& p, double x) noexcept {
   if (std::isnan(x)) return 0.5;
   if (x <= p.lower) return 0.0;
   if (x >= p.upper) return 1.0;
-  return p.log ? (std::log(x) - std::log(p.lower)) / (std::log(p.upper) - std::log(p.lower))
+  return p.log ? (math::log(x) - math::log(p.lower)) / (math::log(p.upper) - math::log(p.lower))
                : (x - p.lower) / (p.upper - p.lower);
 }
 

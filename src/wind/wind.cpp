@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "quadtwist/math/math.hpp"
 #include "quadtwist/random/streams.hpp"
 
 namespace quadtwist {
@@ -11,10 +12,10 @@ double gust_shape(double tau, double rise, double hold, double fall) noexcept {
   // docs/realistic-world.md#wind: 1-cosine rise, hold, 1-cosine fall.
   constexpr double pi = std::numbers::pi;
   if (tau < 0.0) return 0.0;
-  if (tau < rise) return (1.0 - std::cos(pi * tau / rise)) / 2.0;
+  if (tau < rise) return (1.0 - math::cos(pi * tau / rise)) / 2.0;
   if (tau < rise + hold) return 1.0;
   const double tf = tau - rise - hold;
-  if (tf < fall) return (1.0 + std::cos(pi * tf / fall)) / 2.0;
+  if (tf < fall) return (1.0 + math::cos(pi * tf / fall)) / 2.0;
   return 0.0;
 }
 
@@ -25,10 +26,10 @@ DrydenScales dryden_scales(const TurbulenceParams& p, const Vec3& mean) noexcept
   const double h = std::max(p.altitude / kFt, 10.0);
   const double q = 0.177 + 0.000823 * h;
   s.length_w = h * kFt;
-  s.length_u = h / std::pow(q, 1.2) * kFt;
+  s.length_u = h / math::pow(q, 1.2) * kFt;
   s.length_v = s.length_u;
   s.sigma_w = 0.1 * p.w20;
-  s.sigma_u = s.sigma_w / std::pow(q, 0.4);
+  s.sigma_u = s.sigma_w / math::pow(q, 0.4);
   s.sigma_v = s.sigma_u;
   s.airspeed = p.airspeed ? *p.airspeed : std::max(mean.norm(), 1.0);
   s.tau_u = s.length_u / s.airspeed;
@@ -37,7 +38,7 @@ DrydenScales dryden_scales(const TurbulenceParams& p, const Vec3& mean) noexcept
   if (p.heading) {
     s.heading = *p.heading;
   } else {
-    s.heading = (mean[0] == 0.0 && mean[1] == 0.0) ? 0.0 : std::atan2(mean[1], mean[0]);
+    s.heading = (mean[0] == 0.0 && mean[1] == 0.0) ? 0.0 : math::atan2(mean[1], mean[0]);
   }
   return s;
 }
@@ -48,7 +49,7 @@ namespace {
 /// Σ_{m≥1} d_m y^m with d_m = −(−2)^m (m² + m + 2)/(2 m!): 1 − e^(−2y)(1 − 2y + 2y²).
 void qd_brackets(double y, double& g11, double& g22) noexcept {
   if (y > 0.25) {
-    const double e = std::exp(-2.0 * y);
+    const double e = math::exp(-2.0 * y);
     g11 = 1.0 - e * (1.0 + 2.0 * y + 2.0 * y * y);
     g22 = 1.0 - e * (1.0 - 2.0 * y + 2.0 * y * y);
     return;
@@ -73,7 +74,7 @@ Vec3 dryden_qd(double beta, double ts) noexcept {
   qd_brackets(y, g11, g22);
   // Q11 = [1 − e^(−2y)(1 + 2y + 2y²)]/(4β³), Q12 = e^(−2y) Ts²/2, Q22 = [1 − e^(−2y)(1 − 2y +
   // 2y²)]/(4β)
-  return Vec3(g11 / (4.0 * beta * beta * beta), std::exp(-2.0 * y) * ts * ts / 2.0,
+  return Vec3(g11 / (4.0 * beta * beta * beta), math::exp(-2.0 * y) * ts * ts / 2.0,
               g22 / (4.0 * beta));
 }
 
@@ -81,7 +82,7 @@ DrydenTurbulence::Second DrydenTurbulence::make_second(double sigma, double tau,
                                                        double ts) noexcept {
   Second c;
   const double beta = 1.0 / tau;
-  const double e = std::exp(-beta * ts);
+  const double e = math::exp(-beta * ts);
   c.phi11 = e * (1.0 + beta * ts);
   c.phi12 = e * ts;
   c.phi21 = -e * beta * beta * ts;
@@ -104,20 +105,28 @@ DrydenTurbulence::DrydenTurbulence(const TurbulenceParams& p, const Vec3& mean, 
       draws_u_(seed, random::Stream::kTurbulenceU),
       draws_v_(seed, random::Stream::kTurbulenceV),
       draws_w_(seed, random::Stream::kTurbulenceW) {
-  a_u_ = std::exp(-ts / sc_.tau_u);
-  s_u_ = sc_.sigma_u * std::sqrt(-std::expm1(-2.0 * ts / sc_.tau_u));  // σ_u √(1 − a²)
+  a_u_ = math::exp(-ts / sc_.tau_u);
+  s_u_ = sc_.sigma_u * std::sqrt(-math::expm1(-2.0 * ts / sc_.tau_u));  // σ_u √(1 − a²)
   v_ = make_second(sc_.sigma_v, sc_.tau_v, ts);
   w_ = make_second(sc_.sigma_w, sc_.tau_w, ts);
-  ch_ = std::cos(sc_.heading);
-  sh_ = std::sin(sc_.heading);
+  ch_ = math::cos(sc_.heading);
+  sh_ = math::sin(sc_.heading);
 }
 
 Vec3 DrydenTurbulence::sample(std::int64_t k) noexcept {
   // normals2(seed, k, stream) of streams 1–3, their Philox blocks drawn four samples ahead.
   const auto kk = static_cast<std::uint64_t>(k);
-  const double nu = random::normal0_of(draws_u_.at(kk));  // n1 unused
-  const auto nv = random::normals2_of(draws_v_.at(kk));
-  const auto nw = random::normals2_of(draws_w_.at(kk));
+  // n0 of stream 1 (n1 unused), n0 and n1 of streams 2 and 3: one batched Box–Muller of the
+  // three blocks' (u0, u1), the bits of normal0_of and normals2_of.
+  const random::Words* blocks[3] = {&draws_u_.at(kk), &draws_v_.at(kk), &draws_w_.at(kk)};
+  double u0[3], u1[3], n0[3], n1[3];
+  for (int i = 0; i < 3; ++i) {
+    u0[i] = random::uniform((*blocks[i])[0]);
+    u1[i] = random::uniform((*blocks[i])[1]);
+  }
+  random::box_muller_n(u0, u1, n0, n1, 3);
+  const double nu = n0[0];
+  const std::array<double, 2> nv = {n0[1], n1[1]}, nw = {n0[2], n1[2]};
   auto step = [](Second& c, const std::array<double, 2>& n, bool first) {
     if (first) {  // ξ_0 ~ N(0, P∞)
       c.xi1 = c.p11 * n[0];

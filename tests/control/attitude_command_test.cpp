@@ -104,7 +104,7 @@ TEST(AttitudeCommand, AsinClampCountsRoundingOverflow) {
   int overflows = 0;
   for (int n = 0; n < 20000; ++n) {
     const double p = psi(rng), r = mag(rng);
-    const double sp = std::sin(p), cp = std::cos(p);
+    const double sp = math::sin(p), cp = math::cos(p);  // the law's own (math/math.hpp)
     const Vec3 u_p(r * sp, -r * cp, -1.0);
     EventCounts ev;
     const AttitudeCommand c = attitude_command(u_p, p, floor, 0.0, ev);

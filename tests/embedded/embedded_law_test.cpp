@@ -65,7 +65,7 @@ TEST(EmbeddedLaw, ControllerIsTheDoubleCascade) {
     p.anti_windup = c.adaptation == Adaptation::kBarrier ? AntiWindup::kFreeze : AntiWindup::kNone;
     p.max_tilt = 0.4;
     auto ctrl = make_controller(p);
-    em::Cascade<double> core(to_embedded(p));
+    HostCascade<double> core(to_embedded(p));
     for (int k = 0; k < 2000; ++k) {
       Vec12 x;
       for (int i = 0; i < 12; ++i) x[i] = 2.0 * u(rng);

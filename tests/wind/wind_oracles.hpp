@@ -5,16 +5,17 @@
 #include <cmath>
 #include <numbers>
 
+#include "quadtwist/math/math.hpp"
 #include "quadtwist/wind/wind.hpp"
 
 namespace quadtwist::wind_oracles {
 
 inline double gust_formula(double tau, double rise, double hold, double fall) {
   if (tau < 0) return 0.0;
-  if (tau < rise) return (1 - std::cos(std::numbers::pi * tau / rise)) / 2;
+  if (tau < rise) return (1 - quadtwist::math::cos(std::numbers::pi * tau / rise)) / 2;
   if (tau < rise + hold) return 1.0;
   if (tau < rise + hold + fall)
-    return (1 + std::cos(std::numbers::pi * (tau - rise - hold) / fall)) / 2;
+    return (1 + quadtwist::math::cos(std::numbers::pi * (tau - rise - hold) / fall)) / 2;
   return 0.0;
 }
 

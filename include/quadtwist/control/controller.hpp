@@ -151,7 +151,12 @@ class Controller {
   [[nodiscard]] virtual bool has_gains() const noexcept = 0;
 };
 
-/// Eigen in, Eigen out around embedded::Cascade<double>; the arithmetic is all the core's. It is
+/// The embeddable law as the host runs it: its transcendental functions are SLEEF's
+/// deterministic ones (math/math.hpp, docs/embedded.md#math), the same bits on every machine.
+template <class T>
+using HostCascade = embedded::Cascade<T, T, math::LawMath>;
+
+/// Eigen in, Eigen out around HostCascade<double>; the arithmetic is all the core's. It is
 /// `final` and its per-sample members are inline, so a caller that holds one by value (the
 /// simulation loop) calls them directly, without the virtual dispatch.
 class CascadeController final : public Controller {
@@ -173,7 +178,7 @@ class CascadeController final : public Controller {
   [[nodiscard]] bool has_gains() const noexcept override { return core_.law().has_gains(); }
 
  private:
-  embedded::Cascade<double> core_;
+  HostCascade<double> core_;
 };
 
 /// Builds the controller of `p.type`. Parameters must be valid (io validates them).
@@ -185,7 +190,7 @@ class CascadeController final : public Controller {
 /// Surface acceleration A = β1 sig(e)^α1 + β2 sig(ė)^α2 + β3 e, α2 = 2α1/(1+α1) (eq. 9).
 [[nodiscard]] inline double surface_accel(double e, double de, double alpha1, double alpha2,
                                           double b1, double b2, double b3) noexcept {
-  return embedded::surface_accel(e, de, alpha1, alpha2, b1, b2, b3);
+  return embedded::surface_accel<math::LawMath>(e, de, alpha1, alpha2, b1, b2, b3);
 }
 [[nodiscard]] inline double surface_accel(double e, double de, double alpha1, double b1, double b2,
                                           double b3) noexcept {

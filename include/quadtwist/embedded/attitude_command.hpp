@@ -38,19 +38,21 @@ struct AttitudeCommand {
 ///   φ_d = asin(clamp((u_x sin ψ_d − u_y cos ψ_d)/u1, −1, 1)),
 ///   θ_d = atan((u_x cos ψ_d + u_y sin ψ_d)/u_z),  |φ_d|, |θ_d| ≤ max_tilt if max_tilt > 0.
 /// Counts every guard that fired into `ev`. u_p and the floor may be of a lane type T, the
-/// rest is its scalar P (docs/embedded.md#lanes).
-template <class T, class P, class C>
+/// rest is its scalar P (docs/embedded.md#lanes). Math: the policy of asin, atan, sin and cos
+/// (scalar.hpp, docs/embedded.md#math).
+template <class Math = BuiltinMath, class T, class P, class C>
 [[nodiscard]] inline AttitudeCommand<T> attitude_command_sc(const T (&u_p)[3], P sp, P cp,
                                                             T thrust_floor, P max_tilt,
                                                             EventCountsOf<C>& ev) noexcept;
-template <class T>
+template <class Math = BuiltinMath, class T>
 [[nodiscard]] inline AttitudeCommand<T> attitude_command(const T (&u_p)[3], T psi_d, T thrust_floor,
                                                          T max_tilt, EventCounts& ev) noexcept {
-  return attitude_command_sc(u_p, math::sin(psi_d), math::cos(psi_d), thrust_floor, max_tilt, ev);
+  return attitude_command_sc<Math>(u_p, Math::sin(psi_d), Math::cos(psi_d), thrust_floor, max_tilt,
+                                   ev);
 }
 
 /// attitude_command with sin ψ_d, cos ψ_d given (the cascade keeps them while ψ_d stays).
-template <class T, class P, class C>
+template <class Math, class T, class P, class C>
 [[nodiscard]] inline AttitudeCommand<T> attitude_command_sc(const T (&u_p)[3], P sp, P cp,
                                                             T thrust_floor, P max_tilt,
                                                             EventCountsOf<C>& ev) noexcept {
@@ -69,8 +71,8 @@ template <class T, class P, class C>
   count_if(above || below, ev.asin_clamp);
   assign_if(above, arg, T(1));
   assign_if(below, arg, T(-1));
-  c.phi = math::asin(arg);
-  c.theta = math::atan((ux * cp + uy * sp) / uz);
+  c.phi = Math::asin(arg);
+  c.theta = Math::atan((ux * cp + uy * sp) / uz);
   if (max_tilt > P(0) && math::isfinite(max_tilt)) {
     const T limit = max_tilt;
     const Mask<T> phi_over = math::abs(c.phi) > limit;

@@ -26,8 +26,9 @@ namespace quadtwist::embedded {
 ///     (docs/controller.md#smc)
 ///   pid:      v = −Kp e − Kd ė − Ki ∫e (docs/controller.md#pid), no surface, no gains.
 /// T is the type of the states and signals; P, the type of the parameters, is T itself or, when
-/// T is a lane type of several flights, its scalar (docs/embedded.md#lanes).
-template <class T, class P = T>
+/// T is a lane type of several flights, its scalar (docs/embedded.md#lanes). Math is the policy
+/// of its transcendental functions (scalar.hpp, docs/embedded.md#math).
+template <class T, class P = T, class Math = BuiltinMath>
 class AxisLaws {
  public:
   using M = Mask<T>;
@@ -78,12 +79,39 @@ class AxisLaws {
   template <ControllerType kType>
   [[gnu::always_inline]] T axis_as(int i, T e, T de) noexcept {
     if constexpr (kType == ControllerType::kPid) {
+      return axis_with<kType>(i, e, de, T(0));
+    } else {
+      return axis_with<kType>(i, e, de, sig_as(de, alpha2_, sig2_));
+    }
+  }
+  /// The three axes first … first + 2 (the position loop, or the attitude loop) of type kType:
+  /// v[j] = axis_as<kType>(first + j, e[j], de[j]), the same values; where sig(ė)^α2 is
+  /// |ė|^(2/3) the three powers come from one call of Math::pow_two_thirds3 (a vector call on
+  /// the host, docs/embedded.md#math).
+  template <ControllerType kType>
+  [[gnu::always_inline]] void axes_as(int first, const T (&e)[3], const T (&de)[3],
+                                      T (&v)[3]) noexcept {
+    if constexpr (kType != ControllerType::kPid && kTwoThirdsForm<P>) {
+      if (sig2_ == SigForm::kTwoThirds) {
+        T p23[3];
+        Math::pow_two_thirds3(de, p23);
+        for (int j = 0; j < 3; ++j) {
+          v[j] = axis_with<kType>(first + j, e[j], de[j], p23[j] * embedded::sign(de[j]));
+        }
+        return;
+      }
+    }
+    for (int j = 0; j < 3; ++j) v[j] = axis_as<kType>(first + j, e[j], de[j]);
+  }
+  /// axis_as with sig(ė)^α2 given (sig2; unused by pid).
+  template <ControllerType kType>
+  [[gnu::always_inline]] T axis_with(int i, T e, T de, T sig2) noexcept {
+    if constexpr (kType == ControllerType::kPid) {
       a_[i] = e;  // the integrand of ∫e
       return -p_.kp[i] * e - p_.kd[i] * de - p_.ki[i] * integral_[i];
     }
     // surface_accel (eq. 9) with the form of each sig chosen once per run: the same operations.
-    a_[i] = p_.beta1[i] * sig_as(e, p_.alpha1, sig1_) + p_.beta2[i] * sig_as(de, alpha2_, sig2_) +
-            p_.beta3[i] * e;
+    a_[i] = p_.beta1[i] * sig_as(e, p_.alpha1, sig1_) + p_.beta2[i] * sig2 + p_.beta3[i] * e;
     const T s = de + integral_[i];  // eq. (8): s = ė + ∫A dt
     s_[i] = s;
     T sw = T(0);
@@ -237,15 +265,21 @@ class AxisLaws {
   [[nodiscard]] P adaptation_l_init(int i) const noexcept {
     return p_.adaptation == Adaptation::kDualLayer ? p_.dual_layer.l_init[i] : p_.barrier.l_init[i];
   }
-  /// sig(v)^a of scalar.hpp as three forms: sign (a = 0), the square root (a = ½), pow.
-  enum class SigForm : uint8_t { kSign, kSqrt, kPow };
+  /// sig(v)^a of scalar.hpp as four forms: sign (a = 0), the square root (a = ½),
+  /// Math::pow_two_thirds (a = 2/3 in double, decision 158), Math::pow.
+  enum class SigForm : uint8_t { kSign, kSqrt, kTwoThirds, kPow };
   static SigForm sig_form(P a) noexcept {
-    return a == P(0) ? SigForm::kSign : (a == P(0.5) ? SigForm::kSqrt : SigForm::kPow);
+    if (a == P(0)) return SigForm::kSign;
+    if (a == P(0.5)) return SigForm::kSqrt;
+    return kTwoThirdsForm<P> && a == P(2) / P(3) ? SigForm::kTwoThirds : SigForm::kPow;
   }
   [[nodiscard, gnu::always_inline]] static T sig_as(T v, P a, SigForm f) noexcept {
     if (f == SigForm::kSign) return embedded::sign(v);
     if (f == SigForm::kSqrt) return math::sqrt(math::abs(v)) * embedded::sign(v);
-    return math::pow(math::abs(v), a) * embedded::sign(v);
+    if constexpr (kTwoThirdsForm<P>) {
+      if (f == SigForm::kTwoThirds) return Math::pow_two_thirds(v) * embedded::sign(v);
+    }
+    return Math::pow(math::abs(v), a) * embedded::sign(v);
   }
   Params<P> p_;
   bool adapts_l_;  ///< astsmc with dual_layer or barrier (the parameters do not change)

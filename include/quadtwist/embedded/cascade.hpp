@@ -49,8 +49,10 @@ struct Output {
 /// T is float or double, or a lane type holding one value of each of several flights, with P
 /// its scalar (docs/embedded.md#lanes): every lane then flies the same gains (Params<P>) with its
 /// own nominal model and thrust floor, and the reference (r) is shared; the laws that adapt L
-/// (dual_layer, barrier) run on scalars only.
-template <class T, class P = T>
+/// (dual_layer, barrier) run on scalars only. Math is the policy of the law's transcendental
+/// functions (scalar.hpp, docs/embedded.md#math): the target's libm by default, SLEEF on the
+/// host (quadtwist/math/math.hpp).
+template <class T, class P = T, class Math = BuiltinMath>
 class Cascade {
  public:
   using M = Mask<T>;
@@ -97,13 +99,15 @@ class Cascade {
     const Params<P>& p = law_.params();
     const Vehicle<T>& m = model_;
     // Step 2 — position loop: u_p = m (P̈_d + (k_f/m) V − G + v), G = (0, 0, −g) (eqs. 10, 12).
-    T u_p[3];
+    T u_p[3], e_p[3], de_p[3], v_p[3];
     for (int i = 0; i < 3; ++i) {
-      const T e = x[i] - r.pos[i];       // eq. (6)
-      const T de = x[6 + i] - r.vel[i];  // eq. (7)
-      const T v = law_.template axis_as<kType>(i, e, de);
+      e_p[i] = x[i] - r.pos[i];       // eq. (6)
+      de_p[i] = x[6 + i] - r.vel[i];  // eq. (7)
+    }
+    law_.template axes_as<kType>(0, e_p, de_p, v_p);
+    for (int i = 0; i < 3; ++i) {
       const T h = (m.drag / m.mass) * x[6 + i] + (i == 2 ? m.gravity : T(0));
-      u_p[i] = m.mass * (r.acc[i] + h + v);
+      u_p[i] = m.mass * (r.acc[i] + h + v_p[i]);
     }
     // Step 3 — eq. (2) and the command filter (docs/controller.md#attitude-command).
     const Count guards_before = guard_count();
@@ -111,11 +115,11 @@ class Cascade {
     // same values: computed again only when ψ_d changes.
     if (!(r.psi == psi_ && math::copysign(P(1), r.psi) == math::copysign(P(1), psi_))) {
       psi_ = r.psi;
-      sin_psi_ = math::sin(psi_);
-      cos_psi_ = math::cos(psi_);
+      sin_psi_ = Math::sin(psi_);
+      cos_psi_ = Math::cos(psi_);
     }
     const AttitudeCommand<T> cmd =
-        attitude_command_sc(u_p, sin_psi_, cos_psi_, thrust_floor_, p.max_tilt, events_);
+        attitude_command_sc<Math>(u_p, sin_psi_, cos_psi_, thrust_floor_, p.max_tilt, events_);
     guarded_ = guard_count() != guards_before;
     filter_.set_input(cmd.phi, cmd.theta);
     const T(&th_d)[2] = filter_.value();
@@ -130,13 +134,15 @@ class Cascade {
     const T att_d[3] = {th_d[0], th_d[1], r.psi};
     const T datt_d[3] = {dth_d[0], dth_d[1], r.dpsi};
     const T ddatt_d[3] = {ddth_d[0], ddth_d[1], r.ddpsi};
+    T e_a[3], de_a[3], v_a[3];
     for (int j = 0; j < 3; ++j) {
-      const int i = 3 + j;
-      const T e = x[i] - att_d[j];
-      const T de = x[6 + i] - datt_d[j];
-      const T v = law_.template axis_as<kType>(i, e, de);
+      e_a[j] = x[3 + j] - att_d[j];
+      de_a[j] = x[9 + j] - datt_d[j];
+    }
+    law_.template axes_as<kType>(3, e_a, de_a, v_a);
+    for (int j = 0; j < 3; ++j) {
       const T h = (gyro[j] + m.rot_drag * w[j]) / jd[j];
-      out.input.torque[j] = jd[j] * (ddatt_d[j] + h + v);
+      out.input.torque[j] = jd[j] * (ddatt_d[j] + h + v_a[j]);
     }
     out.input.u1 = cmd.u1;
     for (int j = 0; j < 3; ++j) {
@@ -175,7 +181,7 @@ class Cascade {
   [[nodiscard]] M guarded() const noexcept { return guarded_; }
 
   [[nodiscard]] const EventCountsOf<Count>& events() const noexcept { return events_; }
-  [[nodiscard]] const AxisLaws<T, P>& law() const noexcept { return law_; }
+  [[nodiscard]] const AxisLaws<T, P, Math>& law() const noexcept { return law_; }
   [[nodiscard]] const CommandFilter<T, P>& filter() const noexcept { return filter_; }
   [[nodiscard]] const Params<P>& params() const noexcept { return law_.params(); }
 
@@ -193,7 +199,7 @@ class Cascade {
     return events_.thrust_floor + events_.asin_clamp + events_.max_tilt_phi +
            events_.max_tilt_theta;
   }
-  AxisLaws<T, P> law_;
+  AxisLaws<T, P, Math> law_;
   CommandFilter<T, P> filter_;
   Vehicle<T> model_;  ///< the nominal model in use (p.model, or one per lane)
   T thrust_floor_;    ///< [N] (p.thrust_floor, or one per lane)

@@ -18,14 +18,16 @@
 //
 // Constraints (docs/embedded.md): header-only; no heap, no exceptions, no RTTI, no I/O; no
 // dependency but <stdint.h> and the compiler's math builtins (they lower to libm: sqrt,
-// pow, sin, cos, asin, atan), so it builds with arm-none-eabi-g++ and newlib without a C++
-// standard library; every array has a size known at compile time.
+// pow, cbrt, sin, cos, asin, atan), so it builds with arm-none-eabi-g++ and newlib without a C++
+// standard library; every array has a size known at compile time. The transcendental functions
+// are a policy of the templates (scalar.hpp BuiltinMath, docs/embedded.md#math): the target's
+// libm by default; the host passes SLEEF's deterministic functions (quadtwist/math/math.hpp).
 //
-// Floating point: the double instantiation performs the same operations in the same order
-// as the simulator always has (its results are bit-identical to the pre-docs/embedded.md code).
-// Compile with -ffp-contract=off (GCC contracts a·b + c into an FMA by default in C++ where
-// the target has one, e.g. Cortex-M4F) to get the same float results on every target, up to
-// the last-ulp differences of the libm transcendental functions.
+// Floating point: the double instantiation with the host's math policy is the simulator's law,
+// bit for bit (quadtwist::HostCascade, control/controller.hpp). Compile with -ffp-contract=off (GCC
+// contracts a·b + c into an FMA by default in C++ where the target has one, e.g. Cortex-M4F) to get
+// the same float results on every target, up to the last-ulp differences of the libm transcendental
+// functions.
 //
 // Use (one sample, docs/model.md#discrete-time-execution steps 2–4 and 7):
 //   quadtwist::embedded::Cascade<float> law(params);   // once

@@ -23,8 +23,9 @@ template <>
 inline constexpr bool kScalar<double> = true;
 
 /// What a lane type provides, specialized by its own header: `select(m, a, b)` (a where m, else
-/// b) and the math below (sqrt, abs, pow(v, e) with a scalar e, asin, atan,
-/// copysign), each lane by lane with the IEEE operations of the scalar type.
+/// b) and the exact math below (sqrt, abs, copysign), each lane by lane with the IEEE operations
+/// of the scalar type; its transcendental functions come with the law's math policy
+/// (BuiltinMath below).
 template <class T>
 struct LaneOps;
 
@@ -94,6 +95,8 @@ inline float asin(float v) noexcept { return __builtin_asinf(v); }
 inline double asin(double v) noexcept { return __builtin_asin(v); }
 inline float atan(float v) noexcept { return __builtin_atanf(v); }
 inline double atan(double v) noexcept { return __builtin_atan(v); }
+inline float cbrt(float v) noexcept { return __builtin_cbrtf(v); }
+inline double cbrt(double v) noexcept { return __builtin_cbrt(v); }
 inline float copysign(float m, float s) noexcept { return __builtin_copysignf(m, s); }
 inline double copysign(double m, double s) noexcept { return __builtin_copysign(m, s); }
 template <class T>
@@ -109,23 +112,69 @@ template <class T>
 inline T abs(const T& v) noexcept {
   return LaneOps<T>::abs(v);
 }
-template <class T, class E>
-inline T pow(const T& b, const E& e) noexcept {
-  return LaneOps<T>::pow(b, e);
-}
-template <class T>
-inline T asin(const T& v) noexcept {
-  return LaneOps<T>::asin(v);
-}
-template <class T>
-inline T atan(const T& v) noexcept {
-  return LaneOps<T>::atan(v);
-}
 template <class T>
 inline T copysign(const T& m, const T& s) noexcept {
   return LaneOps<T>::copysign(m, s);
 }
 }  // namespace math
+
+// ---- the law's math policy (docs/embedded.md#math) ----------------------------------------
+/// Whether sig(v)^(2/3) takes the form cbrt(v·v) (decision 158): in double. The float law keeps
+/// pow(|v|, 2/3): on a flight computer newlib's cbrtf and the host's part further than their
+/// powf do (docs/embedded.md#target-versus-host-float-versus-double).
+template <class P>
+inline constexpr bool kTwoThirdsForm = sizeof(P) == sizeof(double);
+
+/// The transcendental functions of the law, a policy of its templates (Cascade, AxisLaws,
+/// attitude_command, sig): `Math::sin(p)`, `cos(p)` of the scalar P; `asin(t)`, `atan(t)`,
+/// `pow(t, p)`, `pow_two_thirds(t)` = |t|^(2/3) of the signal type T and `pow_two_thirds3` of
+/// three of them (the axes of one loop, which a host may batch into one vector call). This one, the
+/// default, is the compiler's builtins, which lower to the target's libm (a flight computer's
+/// newlib); the host uses SLEEF's deterministic functions (quadtwist/math/math.hpp, math::LawMath),
+/// and the simulator's lanes their vector forms (src/batch/kernel_impl.hpp).
+struct BuiltinMath {
+  template <class T>
+  [[nodiscard, gnu::always_inline]] static T sin(const T& v) noexcept {
+    return math::sin(v);
+  }
+  template <class T>
+  [[nodiscard, gnu::always_inline]] static T cos(const T& v) noexcept {
+    return math::cos(v);
+  }
+  template <class T>
+  [[nodiscard, gnu::always_inline]] static T asin(const T& v) noexcept {
+    return math::asin(v);
+  }
+  template <class T>
+  [[nodiscard, gnu::always_inline]] static T atan(const T& v) noexcept {
+    return math::atan(v);
+  }
+  template <class T, class E>
+  [[nodiscard, gnu::always_inline]] static T pow(const T& b, const E& e) noexcept {
+    return math::pow(b, static_cast<T>(e));
+  }
+  /// |v|^(2/3) = cbrt(v·v) of a double v, |v| first scaled exactly by a power of two where v·v
+  /// would overflow or underflow (decision 158; quadtwist/math/math.hpp has the same form).
+  template <class T>
+  [[nodiscard, gnu::always_inline]] static T pow_two_thirds(const T& v) noexcept {
+    static_assert(kTwoThirdsForm<T>, "the cbrt form of |v|^(2/3) is the double law's");
+    T a = math::abs(v);
+    if (a > T(0x1p500)) {
+      a *= T(0x1p-600);
+      return math::cbrt(a * a) * T(0x1p400);
+    }
+    if (a < T(0x1p-500) && a > T(0)) {
+      a *= T(0x1p600);
+      return math::cbrt(a * a) * T(0x1p-400);
+    }
+    return math::cbrt(a * a);
+  }
+  /// pow_two_thirds of three axes, one after the other.
+  template <class T>
+  [[gnu::always_inline]] static void pow_two_thirds3(const T (&x)[3], T (&y)[3]) noexcept {
+    for (int j = 0; j < 3; ++j) y[j] = pow_two_thirds(x[j]);
+  }
+};
 
 /// sign(0) = 0 (docs/conventions.md).
 template <class T>
@@ -137,12 +186,16 @@ template <class T>
   }
 }
 
-/// sig(v)^a = |v|^a sign(v) (eq. 3); sig(v)^0 = sign(v); a = ½ uses the exact square root.
-template <class T>
+/// sig(v)^a = |v|^a sign(v) (eq. 3); sig(v)^0 = sign(v); a = ½ uses the exact square root,
+/// a = 2/3 in double Math::pow_two_thirds (decision 158), any other a Math::pow.
+template <class Math = BuiltinMath, class T>
 [[nodiscard, gnu::always_inline]] inline T sig(T v, T a) noexcept {
   if (a == T(0)) return sign(v);
   if (a == T(0.5)) return math::sqrt(math::abs(v)) * sign(v);
-  return math::pow(math::abs(v), a) * sign(v);
+  if constexpr (kTwoThirdsForm<T>) {
+    if (a == T(2) / T(3)) return Math::pow_two_thirds(v) * sign(v);
+  }
+  return Math::pow(math::abs(v), a) * sign(v);
 }
 
 /// sig(v)^(1/2), the super-twisting term.
@@ -158,9 +211,9 @@ template <class T>
 }
 
 /// Surface acceleration A = β1 sig(e)^α1 + β2 sig(ė)^α2 + β3 e (eq. 9), α2 = 2α1/(1+α1).
-template <class T>
+template <class Math = BuiltinMath, class T>
 [[nodiscard]] inline T surface_accel(T e, T de, T alpha1, T alpha2, T b1, T b2, T b3) noexcept {
-  return b1 * sig(e, alpha1) + b2 * sig(de, alpha2) + b3 * e;
+  return b1 * sig<Math>(e, alpha1) + b2 * sig<Math>(de, alpha2) + b3 * e;
 }
 
 /// α2 = 2α1/(1+α1) (eq. 9).

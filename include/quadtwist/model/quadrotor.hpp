@@ -53,9 +53,11 @@ struct PlantInput {
     const Vec3& wind = Vec3::Zero()) noexcept;
 
 inline Vec3 thrust_projection(double u1, double phi, double theta, double psi) noexcept {
-  const double cf = std::cos(phi), sf = std::sin(phi);
-  const double ct = std::cos(theta), st = std::sin(theta);
-  const double cp = std::cos(psi), sp = std::sin(psi);
+  // math/math.hpp: the same bits on every machine, the three angles in one vector call.
+  const double a[3] = {phi, theta, psi};
+  double s[3], c[3];
+  math::sincos3(a, s, c);
+  const double cf = c[0], sf = s[0], ct = c[1], st = s[1], cp = c[2], sp = s[2];
   // docs/model.md#equations-of-motion [decision]: the projection that eq. (2) inverts.
   return Vec3(u1 * (cf * st * cp + sf * sp), u1 * (cf * st * sp - sf * cp), u1 * cf * ct);
 }

@@ -53,9 +53,12 @@ using Words = std::array<std::uint32_t, 4>;
 [[nodiscard]] std::array<double, 2> box_muller(double u0, double u1) noexcept;
 
 /// The cosine half of box_muller alone, √(−2 ln u0) cos 2πu1: the same bits as
-/// box_muller(u0, u1)[0] (glibc's cos is the cosine of its sincos; checked for every 32-bit
-/// u1 in docs/performance.md), without the sine.
+/// box_muller(u0, u1)[0] (the cosine of the same sincos, math/math.hpp).
 [[nodiscard]] double box_muller_cos(double u0, double u1) noexcept;
+
+/// box_muller of n pairs at once (n0[i], n1[i] = box_muller(u0[i], u1[i])), the logarithms and
+/// the sines and cosines in vector calls: the same bits, pair by pair.
+void box_muller_n(const double* u0, const double* u1, double* n0, double* n1, int n) noexcept;
 
 /// n0, n1 of (seed, k, stream): one Philox block, one Box–Muller pair.
 [[nodiscard]] std::array<double, 2> normals2(std::uint64_t seed, std::uint64_t k,
