@@ -18,3 +18,8 @@ target_compile_options(quadtwist_embedded_bench PRIVATE -Werror -fno-math-errno)
 
 # The batched flight kernel prototype (docs/performance.md#a-batched-kernel-measured).
 add_subdirectory(batch)
+
+# The project's math against the C library's, one call each (docs/performance.md#math).
+add_executable(quadtwist_math_bench math_bench.cpp)
+target_link_libraries(quadtwist_math_bench PRIVATE quadtwist benchmark::benchmark quadtwist_warnings)
+target_compile_options(quadtwist_math_bench PRIVATE -Werror)
