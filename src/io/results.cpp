@@ -17,6 +17,7 @@
 
 #include "csv_row.hpp"
 #include "quadtwist/io/scenario_io.hpp"
+#include "quadtwist/requirements/evaluate.hpp"
 #include "scenario_tree.hpp"
 
 namespace quadtwist {
@@ -26,10 +27,12 @@ using nlohmann::json;
 
 const std::vector<std::string>& timeseries_columns() {
   static const std::vector<std::string> kCols = [] {
-    std::vector<std::string> c = {"t",     "x",   "y",   "z",   "phi",   "theta",
-                                  "psi",   "vx",  "vy",  "vz",  "dphi",  "dtheta",
-                                  "dpsi",  "x_d", "y_d", "z_d", "phi_d", "theta_d",
-                                  "psi_d", "u1",  "u2",  "u3",  "u4"};
+    // e_p and tilt_deg (after psi_d) are the values requirements read
+    // (docs/requirements.md#signals).
+    std::vector<std::string> c = {"t",     "x",   "y",   "z",     "phi",   "theta",   "psi",
+                                  "vx",    "vy",  "vz",  "dphi",  "dtheta", "dpsi",   "x_d",
+                                  "y_d",   "z_d", "phi_d", "theta_d", "psi_d", "e_p", "tilt_deg",
+                                  "u1",    "u2",  "u3",  "u4"};
     for (const char* prefix : {"s_", "lambda1_", "lambda2_"}) {
       for (std::string_view a : kAxisNames) c.push_back(prefix + std::string(a));
     }
@@ -93,6 +96,10 @@ void row_values(double t, const Vec12& x, const ControlOutput& c, const LayerRow
   *o++ = t;
   for (int i = 0; i < 12; ++i) *o++ = x[i];
   for (int i = 0; i < 6; ++i) *o++ = c.desired[i];
+  double derived[5];
+  requirements::derived_signals(x, c, derived);
+  *o++ = derived[3];  // e_p
+  *o++ = derived[4];  // tilt_deg
   *o++ = c.input.u1;
   for (int i = 0; i < 3; ++i) *o++ = c.input.torque[i];
   for (int i = 0; i < 6; ++i) *o++ = has_surface ? c.s[i] : nan;
@@ -116,8 +123,9 @@ void row_values(double t, const Vec12& x, const ControlOutput& c, const LayerRow
 
 std::vector<bool> blank_columns(const LayerRow& layers, bool has_surface, bool has_gains) {
   std::vector<bool> blank(timeseries_columns(layers).size(), false);
-  // t, x (12), desired (6), u1, torques (3), then s (6), lambda1 (6), lambda2 (6).
-  constexpr std::size_t kS = 23, kLambda = 29;
+  // t, x (12), desired (6), e_p, tilt_deg, u1, torques (3), then s (6), lambda1 (6),
+  // lambda2 (6).
+  constexpr std::size_t kS = 25, kLambda = 31;
   for (std::size_t i = 0; i < 6; ++i) blank[kS + i] = !has_surface;
   for (std::size_t i = 0; i < 12; ++i) blank[kLambda + i] = !has_gains;
   return blank;

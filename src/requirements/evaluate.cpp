@@ -16,7 +16,9 @@ namespace quadtwist::requirements {
 
 namespace {
 
-constexpr const char* kDerived[5] = {"e_x", "e_y", "e_z", "e_p", "tilt_deg"};
+// The signals beyond timeseries.csv's columns (e_p and tilt_deg are columns of it), in the order
+// of derived_signals.
+constexpr const char* kDerived[3] = {"e_x", "e_y", "e_z"};
 
 LayerRow all_layers() {
   LayerRow l;
@@ -83,7 +85,7 @@ std::vector<CheckFailure> check_requirements(const Scenario& sc) {
         } else {
           why = fmt::format(
               "unknown signal '{}' (nearest: '{}'; the signals are the columns "
-              "of timeseries.csv and e_x, e_y, e_z, e_p, tilt_deg)",
+              "of timeseries.csv and e_x, e_y, e_z)",
               s, nearest_name(s, cat.names));
         }
       } else if (cat.empty[static_cast<std::size_t>(it - cat.names.begin())]) {

@@ -127,7 +127,8 @@ inline bool parse_double(const std::string& s, double& v) {
 inline std::vector<std::string> spec_columns() {
   std::vector<std::string> c = {
       "t",    "x",   "y",   "z",   "phi",   "theta",   "psi",   "vx", "vy", "vz", "dphi", "dtheta",
-      "dpsi", "x_d", "y_d", "z_d", "phi_d", "theta_d", "psi_d", "u1", "u2", "u3", "u4"};
+      "dpsi", "x_d", "y_d", "z_d", "phi_d", "theta_d", "psi_d", "e_p", "tilt_deg",
+      "u1",   "u2",  "u3",  "u4"};
   for (const char* prefix : {"s_", "lambda1_", "lambda2_"}) {
     for (const char* a : {"x", "y", "z", "phi", "theta", "psi"})
       c.push_back(std::string(prefix) + a);

@@ -59,7 +59,7 @@ ABS_TOL = 1e-6
 REL_TOL = 1e-6
 T_TOL = 1e-9
 # columns docs/metrics.md#outputs-of-a-run requires (plus the raw-command columns the C++ writes, compared if present)
-REQUIRED = R.COLUMNS[:41]
+REQUIRED = R.COLUMNS[:43]
 
 
 from crosscheck_cases import *  # noqa: E402,F401,F403
@@ -196,6 +196,10 @@ def column_devs(crow, chead, rrows, nrow, rcols):
             tol = T_TOL
         elif col in ABS_COLS:
             tol = ABS_TOL
+        elif col == 'tilt_deg':
+            # degrees; acos is ill-conditioned near zero tilt (one ulp of the cosine there is
+            # 8.5e-7 deg), so the angle tolerance in degrees
+            tol = math.degrees(ABS_TOL)
         else:
             tol = REL_TOL * max([1.0] + [abs(v) for v in cv if math.isfinite(v)])
         worst, kworst, first_bad = 0.0, 0, None

@@ -59,7 +59,7 @@ from ref_layers import *  # noqa: E402,F401,F403
 
 COLUMNS = (['t', 'x', 'y', 'z', 'phi', 'theta', 'psi', 'vx', 'vy', 'vz',
             'dphi', 'dtheta', 'dpsi', 'x_d', 'y_d', 'z_d', 'phi_d', 'theta_d', 'psi_d',
-            'u1', 'u2', 'u3', 'u4'] +
+            'e_p', 'tilt_deg', 'u1', 'u2', 'u3', 'u4'] +
            ['s_' + a for a in ('x', 'y', 'z', 'phi', 'theta', 'psi')] +
            ['lambda1_' + a for a in ('x', 'y', 'z', 'phi', 'theta', 'psi')] +
            ['lambda2_' + a for a in ('x', 'y', 'z', 'phi', 'theta', 'psi')] +
@@ -353,7 +353,7 @@ def simulate(sc, log_all=False, variant=0, noise=0.0, noise_pattern=0, check_fin
             u_hist[j].append(U[j])
         # 5. log row k
         if k % sc.decimation == 0 or log_all:
-            row = [t] + list(X) + list(Pd) + [Thd[0], Thd[1], psid] + list(U)
+            row = [t] + list(X) + list(Pd) + [Thd[0], Thd[1], psid, epn, tilt] + list(U)
             row += list(s) if has_s else [None] * 6
             row += (list(lam1) + list(lam2)) if has_lam else [None] * 12
             row += [phr, thr, ux, uy, uz]

@@ -73,13 +73,7 @@ double rho_from_csv(const SeriesColumns& ts, const std::string& formula, double 
         v[k] = ey;
       } else if (n == "e_z") {
         v[k] = ez;
-      } else if (n == "e_p") {
-        v[k] = std::sqrt(ex * ex + ey * ey + ez * ez);
-      } else if (n == "tilt_deg") {
-        v[k] =
-            std::acos(std::clamp(std::cos(col("phi")[k]) * std::cos(col("theta")[k]), -1.0, 1.0)) *
-            180.0 / M_PI;
-      } else {
+      } else {  // e_p and tilt_deg are columns: requirements read the logged values
         v[k] = col(n)[k];
       }
     }
@@ -118,6 +112,25 @@ TEST(Requirements, RunRobustnessIsTheTimeSeriesRobustness) {
     EXPECT_EQ(e.at("holds").get<bool>(), rho >= 0.0) << req.name;
   }
   EXPECT_EQ(finite, 4);
+  // The logged e_p and tilt_deg are ‖p − p_d‖ and acos(cos φ cos θ) in degrees (tilt to 1e-6°:
+  // acos is ill-conditioned near zero tilt, one ulp of the cosine is 8.5e-7° there).
+  {
+    const auto col = [&](const char* n) -> const std::vector<double>& {
+      for (std::size_t i = 0; i < ts.names.size(); ++i) {
+        if (ts.names[i] == n) return ts.values[i];
+      }
+      throw std::runtime_error(std::string("no column ") + n);
+    };
+    for (std::size_t k = 0; k < ts.rows(); k += 7) {
+      const double ex = col("x")[k] - col("x_d")[k], ey = col("y")[k] - col("y_d")[k],
+                   ez = col("z")[k] - col("z_d")[k];
+      EXPECT_NEAR(col("e_p")[k], std::sqrt(ex * ex + ey * ey + ez * ez), 1e-15) << k;
+      const double tilt =
+          std::acos(std::clamp(std::cos(col("phi")[k]) * std::cos(col("theta")[k]), -1.0, 1.0)) *
+          180.0 / M_PI;
+      EXPECT_NEAR(col("tilt_deg")[k], tilt, 2e-6) << k;
+    }
+  }
   // The window of `late` lies past the end of the 6-s run: eventually over nothing is −∞.
   EXPECT_EQ(q["late"]["robustness"], "-inf");
   EXPECT_FALSE(q["late"]["holds"].get<bool>());

@@ -14,7 +14,8 @@
 namespace quadtwist::requirements {
 
 /// The signals of a run of `sc`: every column of its timeseries.csv (with the layers' that are
-/// on) and e_x, e_y, e_z (x − x_d, …), e_p (‖e_p‖), tilt_deg (acos(cos φ cos θ) in degrees).
+/// on; e_p = ‖e_p‖ and tilt_deg = acos(cos φ cos θ) in degrees among them) and e_x, e_y, e_z
+/// (x − x_d, …).
 struct SignalCatalog {
   std::vector<std::string> names;
   /// Empty for this run: s_* of pid, λ of a law without gains (their cells are empty).
@@ -52,8 +53,8 @@ class Recorder final : public RowSink {
   RowSink* next_;
 };
 
-/// The derived signals of one sample, as timeseries.csv writes them: e_x, e_y, e_z, e_p,
-/// tilt_deg (docs/requirements.md#signals).
+/// The derived signals of one sample: e_x, e_y, e_z, e_p, tilt_deg; timeseries.csv writes the
+/// last two (docs/requirements.md#signals).
 void derived_signals(const Vec12& x, const ControlOutput& c, double (&out)[5]) noexcept;
 
 }  // namespace quadtwist::requirements
