@@ -89,6 +89,9 @@ add_library(quadtwist
   src/tune/read_parameters.cpp
   src/tune/parameters.cpp
   src/tune/optimize.cpp
+  src/falsify/read.cpp
+  src/falsify/search.cpp
+  src/falsify/run_all.cpp
   src/study/controller_name.cpp
   src/study/survival.cpp
   src/study/executor.cpp
@@ -111,6 +114,7 @@ add_library(quadtwist
   src/report/campaign_figures.cpp
   src/report/envelope.cpp
   src/report/tuning.cpp
+  src/report/falsify.cpp
   src/report/tuned_comparison.cpp
   src/report/reproduce_paper.cpp
   src/report/reproduce_finding.cpp
@@ -207,7 +211,7 @@ set_property(SOURCE src/io/scenario_plant.cpp APPEND PROPERTY COMPILE_DEFINITION
 
 include(GNUInstallDirs)
 add_executable(quadtwist_cli app/main.cpp app/run.cpp app/check.cpp app/compare.cpp app/reproduce.cpp app/campaign.cpp
-  app/mpi_ranks.cpp app/tune.cpp app/export.cpp)
+  app/mpi_ranks.cpp app/tune.cpp app/export.cpp app/falsify.cpp)
 set_target_properties(quadtwist_cli PROPERTIES OUTPUT_NAME quadtwist)
 # MPI campaigns (docs/campaigns.md): when OpenMPI is found, `mpirun -np K quadtwist campaign ...`
 # shares the flights among K ranks; without a launcher it runs as one process. MPI lives in the

@@ -16,6 +16,7 @@
 
 #include "campaign.hpp"
 #include "commands.hpp"
+#include "falsify.hpp"
 #include "mpi_ranks.hpp"
 #include "quadtwist/html/report.hpp"
 #include "quadtwist/io/presets.hpp"
@@ -180,6 +181,34 @@ int main(int argc, char** argv) {
   tune->add_flag("--no-plots", tun.no_plots, "do not draw figures");
   tune->add_flag("--no-html", tun.no_html, no_html_doc);
 
+  FalsifyArgs fal;
+  CLI::App* falsify = app.add_subcommand(
+      "falsify",
+      "search a box of scenario values for the world that breaks a requirement: the lowest "
+      "robustness, and counterexamples that `run` flies again (docs/falsify.md)");
+  falsify->add_option("FILE", fal.file, "falsification file (YAML)")->required();
+  falsify->add_option("--out", fal.out, "output directory (default results/<file stem>)");
+  falsify->add_option("--set", fal.sets, "override a key of the base scenario: KEY=VALUE")
+      ->type_name("KEY=VALUE");
+  falsify
+      ->add_option("--jobs,-j", fal.jobs,
+                   "threads (default: all cores); results do not depend on it")
+      ->check(CLI::Range(0, 4096));
+  falsify
+      ->add_option("--budget", fal.budget,
+                   "evaluations per run, replacing the file's optimizer.max_evaluations")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{10'000'000}));
+  falsify->add_option("--runs", fal.runs, "independent searches, replacing the file's runs")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{100'000}));
+  falsify->add_option("--algorithm", fal.algorithm,
+                      "search with this algorithm, replacing the file's optimizer.algorithm "
+                      "(auto, random, lhs, bobyqa, neldermead, cobyla, sbplx, crs2, isres, esch, "
+                      "direct_l)");
+  falsify->add_flag("--resume", fal.resume,
+                    "continue an interrupted falsification in --out (finished runs are kept)");
+  falsify->add_flag("--quiet,-q", fal.quiet, "no progress on stderr");
+  falsify->add_flag("--no-plots", fal.no_plots, "do not draw figures");
+
   CLI::App* report = app.add_subcommand(
       "report", "(re)write report.html of an existing output folder (docs/report-html.md)");
   std::string report_dir;
@@ -256,6 +285,7 @@ int main(int argc, char** argv) {
       }
       return cmd_tune(tun);
     }
+    if (*falsify) return cmd_falsify(fal);
     if (*report) {
       const auto r = quadtwist::html::write_report(report_dir, &std::cerr);
       fmt::print("wrote {} ({} folder, {:.1f} MB{})\n", r.html.string(), r.kind, r.bytes / 1e6,

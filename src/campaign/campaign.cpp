@@ -17,6 +17,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "../detail/base_file.hpp"
 #include "../detail/base_leaves.hpp"
 #include "../detail/yaml_reader.hpp"
 #include "contenders.hpp"
@@ -201,19 +202,10 @@ Campaign parse_campaign(const std::string& text, const std::string& source,
       {"base", "set", "flights", "seed", "controllers", "vary", "success", "target", "sweep"});
   // The base scenario.
   c.base = cn["base"] ? r.string(cn["base"], "campaign.base") : std::string("paper");
-  if (auto p = find_preset(c.base)) {
-    c.base_text = std::string(p->yaml);
-    c.base_source = fmt::format("preset {}", c.base);
-  } else {
-    fs::path bp(c.base);
-    const fs::path beside = fs::path(source).parent_path() / bp;
-    std::error_code ec;
-    if (bp.is_relative() && !fs::exists(bp, ec) && fs::exists(beside, ec)) bp = beside;
-    if (!fs::is_regular_file(bp, ec)) {
-      r.fail("campaign.base", fmt::format("'{}' is neither a preset nor a scenario file", c.base));
-    }
-    c.base_text = read_text(bp);
-    c.base_source = bp.string();
+  {
+    const detail::BaseFile b = detail::read_base_file(r, c.base, source, "campaign.base");
+    c.base_text = b.text;
+    c.base_source = b.source;
   }
   // docs/campaigns.md#base-overrides: the file's `set` map moves the base, before --set.
   c.file_sets = override_lines(r, cn["set"], "campaign.set", false);

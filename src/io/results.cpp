@@ -29,10 +29,10 @@ const std::vector<std::string>& timeseries_columns() {
   static const std::vector<std::string> kCols = [] {
     // e_p and tilt_deg (after psi_d) are the values requirements read
     // (docs/requirements.md#signals).
-    std::vector<std::string> c = {"t",     "x",   "y",   "z",     "phi",   "theta",   "psi",
-                                  "vx",    "vy",  "vz",  "dphi",  "dtheta", "dpsi",   "x_d",
-                                  "y_d",   "z_d", "phi_d", "theta_d", "psi_d", "e_p", "tilt_deg",
-                                  "u1",    "u2",  "u3",  "u4"};
+    std::vector<std::string> c = {"t",   "x",   "y",     "z",       "phi",    "theta", "psi",
+                                  "vx",  "vy",  "vz",    "dphi",    "dtheta", "dpsi",  "x_d",
+                                  "y_d", "z_d", "phi_d", "theta_d", "psi_d",  "e_p",   "tilt_deg",
+                                  "u1",  "u2",  "u3",    "u4"};
     for (const char* prefix : {"s_", "lambda1_", "lambda2_"}) {
       for (std::string_view a : kAxisNames) c.push_back(prefix + std::string(a));
     }

@@ -35,6 +35,11 @@ struct Context {
 /// The built-in parameters of `controller` (default_parameters), resolved and checked.
 [[nodiscard]] std::vector<Parameter> builtin_parameters(const Context& cx,
                                                         const std::string& controller);
+/// Resolves a parameter's path (`key`, `key[i]`, `key[a:b]`) against the leaves of the base
+/// (a numeric scenario key; fails naming `errkey`); the bounds are left for the caller.
+[[nodiscard]] Parameter resolve_parameter(const detail::Reader& r, const std::string& path,
+                                          const std::string& errkey,
+                                          const std::map<std::string, YAML::Node>& leaves);
 /// Fails when two parameters tune the same element, or a flight set's `vary` draws one.
 void check_overlaps(const detail::Reader& r, const std::vector<Parameter>& ps,
                     const std::string& prefix, const std::vector<const FlightSet*>& sets);

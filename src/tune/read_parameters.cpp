@@ -160,6 +160,11 @@ void check_parameter(const Context& cx, const Parameter& p, const std::string& k
 
 }  // namespace
 
+Parameter resolve_parameter(const Reader& r, const std::string& path, const std::string& errkey,
+                            const std::map<std::string, YAML::Node>& leaves) {
+  return resolve_path(r, path, errkey, leaves);
+}
+
 void check_overlaps(const Reader& r, const std::vector<Parameter>& ps, const std::string& prefix,
                     const std::vector<const FlightSet*>& sets) {
   for (std::size_t i = 0; i < ps.size(); ++i) {

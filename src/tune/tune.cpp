@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "../campaign/contenders.hpp"
+#include "../detail/base_file.hpp"
 #include "../detail/base_leaves.hpp"
 #include "../detail/yaml_reader.hpp"
 #include "internal.hpp"
@@ -143,20 +144,11 @@ Tuning parse_tuning(const std::string& text, const std::string& source,
                 "objective", "evaluate_on", "validate_on", "aggregate", "optimizer"});
   // The base scenario (a preset, or a file; a relative path is also looked up beside this file).
   t.base = tn["base"] ? r.string(tn["base"], "tune.base") : std::string("paper");
-  if (auto p = find_preset(t.base)) {
-    t.base_text = std::string(p->yaml);
-    t.base_source = fmt::format("preset {}", t.base);
-  } else {
-    fs::path bp(t.base);
-    const fs::path beside = fs::path(source).parent_path() / bp;
-    std::error_code ec;
-    if (bp.is_relative() && !fs::exists(bp, ec) && fs::exists(beside, ec)) bp = beside;
-    if (!fs::is_regular_file(bp, ec)) {
-      r.fail("tune.base", fmt::format("'{}' is neither a preset nor a scenario file", t.base));
-    }
-    t.base_text = read_text(bp);
-    t.base_source = bp.string();
-    t.base = bp.string();
+  {
+    const detail::BaseFile b = detail::read_base_file(r, t.base, source, "tune.base");
+    t.base_text = b.text;
+    t.base_source = b.source;
+    t.base = b.base;
   }
   // docs/campaigns.md#base-overrides: the file's `set` map moves the base, before --set.
   t.file_sets = campaign::override_lines(r, tn["set"], "tune.set", false);

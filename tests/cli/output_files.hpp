@@ -125,10 +125,10 @@ inline bool parse_double(const std::string& s, double& v) {
 
 /// The docs/metrics.md#outputs-of-a-run required columns, in order.
 inline std::vector<std::string> spec_columns() {
-  std::vector<std::string> c = {
-      "t",    "x",   "y",   "z",   "phi",   "theta",   "psi",   "vx", "vy", "vz", "dphi", "dtheta",
-      "dpsi", "x_d", "y_d", "z_d", "phi_d", "theta_d", "psi_d", "e_p", "tilt_deg",
-      "u1",   "u2",  "u3",  "u4"};
+  std::vector<std::string> c = {"t",   "x",   "y",     "z",       "phi",    "theta", "psi",
+                                "vx",  "vy",  "vz",    "dphi",    "dtheta", "dpsi",  "x_d",
+                                "y_d", "z_d", "phi_d", "theta_d", "psi_d",  "e_p",   "tilt_deg",
+                                "u1",  "u2",  "u3",    "u4"};
   for (const char* prefix : {"s_", "lambda1_", "lambda2_"}) {
     for (const char* a : {"x", "y", "z", "phi", "theta", "psi"})
       c.push_back(std::string(prefix) + a);

@@ -1,0 +1,52 @@
+// quadtwist — internal: the base scenario of a campaign, tuning or falsification file
+// (docs/campaigns.md#the-campaign-file): a preset name, or a scenario file (a relative path is
+// also looked up beside the file that names it). Not installed.
+#pragma once
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "quadtwist/io/presets.hpp"
+#include "yaml_reader.hpp"
+
+namespace quadtwist::detail {
+
+struct BaseFile {
+  std::string base;    ///< the preset name, or the scenario file's path as found
+  std::string text;    ///< its YAML text
+  std::string source;  ///< as error messages name it: `preset NAME` or the path
+};
+
+/// Reads the base `base` named at `key` of the file `source`; fails naming `key` when it is
+/// neither a preset nor a readable file.
+inline BaseFile read_base_file(const Reader& r, const std::string& base, const std::string& source,
+                               const std::string& key) {
+  namespace fs = std::filesystem;
+  BaseFile b;
+  if (auto p = find_preset(base)) {
+    b.base = base;
+    b.text = std::string(p->yaml);
+    b.source = fmt::format("preset {}", base);
+    return b;
+  }
+  fs::path bp(base);
+  const fs::path beside = fs::path(source).parent_path() / bp;
+  std::error_code ec;
+  if (bp.is_relative() && !fs::exists(bp, ec) && fs::exists(beside, ec)) bp = beside;
+  if (!fs::is_regular_file(bp, ec)) {
+    r.fail(key, fmt::format("'{}' is neither a preset nor a scenario file", base));
+  }
+  std::ifstream in(bp, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  b.base = bp.string();
+  b.text = ss.str();
+  b.source = bp.string();
+  return b;
+}
+
+}  // namespace quadtwist::detail
