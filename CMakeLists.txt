@@ -108,6 +108,7 @@ add_library(quadtwist
   src/study/reproduce_tuned.cpp
   src/study/reproduce_survival.cpp
   src/study/reproduce_crazyflie.cpp
+  src/study/reproduce_worst.cpp
   src/report/number.cpp
   src/report/figures.cpp
   src/report/campaign.cpp
@@ -123,6 +124,7 @@ add_library(quadtwist
   src/report/reproduce_tuned.cpp
   src/report/reproduce_survival.cpp
   src/report/reproduce_crazyflie.cpp
+  src/report/reproduce_worst.cpp
 )
 add_library(quadtwist::quadtwist ALIAS quadtwist)
 target_include_directories(quadtwist PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -106,6 +106,8 @@ struct ReproduceArgs {
   std::int64_t survival_flights = 40;
   /// Flights per sweep point of section 9.2, "which law survives on a Crazyflie" (0 skips it).
   std::int64_t crazyflie_flights = 40;
+  /// Evaluations per contender of section 10, "the worst world for each law" (0 skips it).
+  std::int64_t falsify_budget = 30;
 };
 
 /// Removes the SVG figures and the figures' data files (`*_data*.csv`, `plot_data*.csv`,

@@ -139,6 +139,7 @@ int cmd_falsify(const FalsifyArgs& a) {
   }
   fs::remove_all(out / kJournal, ec);  // finished: nothing left to resume
   fmt::print("falsify: report {}\n", (out / "report.md").string());
+  print_html_line(write_html_safe(out, a.no_html));
   return kExitOk;
 }
 

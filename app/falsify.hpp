@@ -19,6 +19,7 @@ struct FalsifyArgs {
   std::string algorithm;    ///< not empty: replaces falsify.optimizer.algorithm
   bool resume = false;
   bool quiet = false, no_plots = false;
+  bool no_html = false;
 };
 int cmd_falsify(const FalsifyArgs& a);
 

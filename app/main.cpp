@@ -127,9 +127,15 @@ int main(int argc, char** argv) {
                    "skips it; `quadtwist campaign campaigns/envelope-crazyflie.yaml` as written)")
       ->check(CLI::Range(0, 1000000))
       ->default_val(40);
+  reproduce
+      ->add_option("--falsify-budget", rep.falsify_budget,
+                   "evaluations per contender of section 10, the worst world for each law inside "
+                   "its own section-9 margins (0 skips it; docs/falsify.md)")
+      ->check(CLI::Range(0, 100000))
+      ->default_val(30);
   reproduce->add_flag("--full", rep.full,
                       "keep everything: full-rate time series, SVG figures and the figures' "
-                      "data files (several hundred MB instead of about 48 MB)");
+                      "data files (several hundred MB instead of about 55 MB)");
   reproduce
       ->add_option("--jobs,-j", rep.jobs,
                    "threads (default: all cores); results do not depend on it")
@@ -208,6 +214,7 @@ int main(int argc, char** argv) {
                     "continue an interrupted falsification in --out (finished runs are kept)");
   falsify->add_flag("--quiet,-q", fal.quiet, "no progress on stderr");
   falsify->add_flag("--no-plots", fal.no_plots, "do not draw figures");
+  falsify->add_flag("--no-html", fal.no_html, no_html_doc);
 
   CLI::App* report = app.add_subcommand(
       "report", "(re)write report.html of an existing output folder (docs/report-html.md)");

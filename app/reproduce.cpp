@@ -35,6 +35,7 @@ study::ReproduceOptions reproduce_options(const ReproduceArgs& a) {
   o.flights = a.flights;
   o.tune_budget = a.tune_budget;
   o.survival_flights = a.survival_flights;
+  o.falsify_budget = a.falsify_budget;
   o.crazyflie_flights = a.crazyflie_flights;
   return o;
 }
@@ -81,12 +82,19 @@ int cmd_reproduce(const ReproduceArgs& a) {
   // 9. Which law survives (docs/campaigns.md#which-law-survives).
   report::SectionText survival;
   bool survival_run = false;
+  report::SectionText worst;
   {
     const study::SurvivalRuns runs = study::run_survival(o, log);
     const std::vector<bool> envelopes =
         report::write_survival_section(runs, out, o.plots, o.jobs, &std::cerr);
     survival = report::survival_text(study::survival_section_data(runs), envelopes, o.plots);
     survival_run = !runs.skipped;
+    // 10. The worst world for each law, inside its own section-9 margins (docs/falsify.md).
+    const study::WorstRuns w = study::run_worst(o, runs, log);
+    report::write_worst_section(
+        w, out, o.plots, &std::cerr,
+        report::FalsifyOutputOptions{a.full ? 1 : std::int64_t{a.timeseries_every}, a.full});
+    worst = report::worst_text(w);
   }
   md += survival.markdown;
   // 9.2 Which law survives on a Crazyflie (docs/campaigns.md#which-law-survives-on-a-crazyflie).
@@ -100,6 +108,7 @@ int cmd_reproduce(const ReproduceArgs& a) {
     crazyflie_run = !runs.skipped;
   }
   md += crazyflie.markdown;
+  md += worst.markdown;
   // The campaigns' and tunings' figures keep only their PNGs unless --full.
   if (!a.full) {
     std::vector<fs::path> folders = {out, out / "campaign" / "paper-law",
@@ -123,6 +132,28 @@ int cmd_reproduce(const ReproduceArgs& a) {
                 "figures and their data; `quadtwist run runs/<preset>/<controller>/scenario.yaml` "
                 "re-runs one flight at full rate.\n",
                 every, 1e3 * every * paper.scenario().sample_time);
+  // The verdicts at a glance, first (the sections follow with their numbers).
+  {
+    std::string head = "## Verdicts at a glance\n\n";
+    std::vector<std::string> lines = report::paper_console(paper);
+    lines.push_back(fmt::format("claim 6 robust (campaign): {} (dead band: {})",
+                                study::to_string(c6.verdict),
+                                study::to_string(c6.dead_band_verdict)));
+    for (const auto* sec : {&realistic, &tuned, &survival, &crazyflie, &worst}) {
+      for (const std::string& l : sec->console) lines.push_back(l);
+    }
+    for (std::string l : lines) {
+      const auto b = l.find_first_not_of(' ');
+      l = b == std::string::npos ? std::string() : l.substr(b);
+      // "name:   value" → "name: value"
+      if (const auto c = l.find(":  "); c != std::string::npos) {
+        const auto v = l.find_first_not_of(' ', c + 1);
+        l = l.substr(0, c + 1) + " " + (v == std::string::npos ? std::string() : l.substr(v));
+      }
+      if (!l.empty()) head += "- " + l + "\n";
+    }
+    md = head + "\n" + md;
+  }
   write_file_atomic(out / "report.md", md);
   fmt::print("reproduce: {} runs; report {}\n", paper.runs.size(), (out / "report.md").string());
   for (const std::string& line : report::paper_console(paper)) fmt::print("{}\n", line);
@@ -132,6 +163,7 @@ int cmd_reproduce(const ReproduceArgs& a) {
   for (const std::string& line : tuned.console) fmt::print("{}\n", line);
   for (const std::string& line : survival.console) fmt::print("{}\n", line);
   for (const std::string& line : crazyflie.console) fmt::print("{}\n", line);
+  for (const std::string& line : worst.console) fmt::print("{}\n", line);
   print_html_line(write_html_safe(out, a.no_html));
   return kExitOk;
 }

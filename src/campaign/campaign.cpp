@@ -5,6 +5,7 @@
 #include "quadtwist/campaign/campaign.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -197,15 +198,25 @@ Campaign parse_campaign(const std::string& text, const std::string& source,
   r.check_keys(root, "", {"campaign"});
   const YAML::Node cn = root["campaign"];
   if (!cn) r.fail("campaign", "missing (a campaign file is `campaign: {base: …, flights: …}`)");
-  r.check_keys(
-      cn, "campaign",
-      {"base", "set", "flights", "seed", "controllers", "vary", "success", "target", "sweep"});
+  r.check_keys(cn, "campaign",
+               {"base", "set", "flights", "seed", "controllers", "vary", "success", "target",
+                "sweep", "requirements"});
   // The base scenario.
   c.base = cn["base"] ? r.string(cn["base"], "campaign.base") : std::string("paper");
   {
     const detail::BaseFile b = detail::read_base_file(r, c.base, source, "campaign.base");
-    c.base_text = b.text;
+    c.base_text = detail::with_requirements(r, b.text, cn["requirements"], "campaign.requirements");
     c.base_source = b.source;
+  }
+  // A requirement of this file is named as the file's key.
+  try {
+    (void)parse_scenario(c.base_text, c.base_source, {});
+  } catch (const InputError& e) {
+    if (e.key().starts_with("requirements.") && cn["requirements"] &&
+        cn["requirements"][e.key().substr(13)]) {
+      throw InputError(source, "campaign." + e.key(), e.reason());
+    }
+    throw;
   }
   // docs/campaigns.md#base-overrides: the file's `set` map moves the base, before --set.
   c.file_sets = override_lines(r, cn["set"], "campaign.set", false);
@@ -215,6 +226,7 @@ Campaign parse_campaign(const std::string& text, const std::string& source,
   const Scenario base = parse_scenario(c.base_text, c.base_source, c.sets);
   c.base_resolved = to_yaml(base);
   c.duration = base.duration;
+  for (const Requirement& q : base.requirements) c.requirements.push_back(q.name);
   // Flights, seed, controllers.
   if (!cn["flights"]) r.fail("campaign.flights", "missing (the number of flights)");
   c.flights = r.positive_int(cn["flights"], "campaign.flights");
@@ -278,11 +290,42 @@ Campaign parse_campaign(const std::string& text, const std::string& source,
   }
   if (auto v = cn["success"]; v && !v.IsNull()) {
     r.require_map(v, "campaign.success");
+    // docs/requirements.md#outputs: `requirement: NAME` (or a list) among the bounds.
+    auto requirement_names = [&](const YAML::Node& n, const std::string& key) {
+      std::vector<std::string> out;
+      const auto one = [&](const YAML::Node& e, const std::string& k) {
+        const std::string q = r.string(e, k);
+        if (std::find(c.requirements.begin(), c.requirements.end(), q) == c.requirements.end()) {
+          const std::string near = nearest(q, c.requirements);
+          r.fail(k, fmt::format(
+                        "no requirement '{}' in the base or this file{}{}", q,
+                        c.requirements.empty()
+                            ? std::string(" (there are none: add `requirements: {NAME: "
+                                          "formula}`)")
+                            : fmt::format(" (they are: {})", fmt::join(c.requirements, ", ")),
+                        near.empty() ? std::string() : fmt::format("; did you mean '{}'?", near)));
+        }
+        out.push_back(q);
+      };
+      if (n.IsSequence()) {
+        if (n.size() == 0) r.fail(key, "an empty list of requirements");
+        for (std::size_t i = 0; i < n.size(); ++i) one(n[i], fmt::format("{}[{}]", key, i));
+      } else {
+        one(n, key);
+      }
+      return out;
+    };
+    std::vector<std::string> reqs;  // the requirements of the criterion `bounds` last read
     auto bounds = [&](const YAML::Node& m, const std::string& at) {
       std::vector<std::pair<std::string, double>> out;
+      reqs.clear();
       for (const auto& kv : m) {
         const std::string name = kv.first.Scalar();
         const std::string key = at + "." + name;
+        if (name == "requirement") {
+          reqs = requirement_names(kv.second, key);
+          continue;
+        }
         if (kv.second.IsMap()) {
           r.fail(key,
                  "mixes named criteria (maps) and metric bounds: give either "
@@ -319,11 +362,14 @@ Campaign parse_campaign(const std::string& text, const std::string& source,
           r.fail("campaign.success." + name,
                  "a criterion name is letters, digits, '_' and '-' (it names a column)");
         }
-        c.criteria.push_back({name, bounds(kv.second, "campaign.success." + name)});
+        auto b = bounds(kv.second, "campaign.success." + name);
+        c.criteria.push_back({name, std::move(b), reqs});
       }
       c.success = c.criteria.front().bounds;
+      c.success_requirements = c.criteria.front().requirements;
     } else {
       c.success = bounds(v, "campaign.success");
+      c.success_requirements = reqs;
     }
   }
   if (auto v = cn["target"]) {

@@ -1,5 +1,6 @@
 #include "quadtwist/campaign/flight.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -16,6 +17,19 @@ using nlohmann::json;
 json num_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 double from_json(const json& j) {
   return j.is_null() ? std::numeric_limits<double>::infinity() : j.get<double>();
+}
+/// A robustness in a record: a number, or "inf", "-inf", "nan" (exact either way).
+json rho_json(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0.0 ? "inf" : "-inf";
+  return v;
+}
+double rho_from_json(const json& j) {
+  if (j.is_number()) return j.get<double>();
+  const std::string s = j.get<std::string>();
+  if (s == "inf") return std::numeric_limits<double>::infinity();
+  if (s == "-inf") return -std::numeric_limits<double>::infinity();
+  return std::numeric_limits<double>::quiet_NaN();
 }
 }  // namespace
 
@@ -34,6 +48,11 @@ std::string record_json(const FlightRecord& r) {
   j["metrics"] = m;
   j["lambda1_final"] = r.lambda1_final ? json(*r.lambda1_final) : json(nullptr);
   j["lambda1_max"] = r.lambda1_max ? json(*r.lambda1_max) : json(nullptr);
+  if (!r.rho.empty()) {  // only with requirements: other campaigns keep their records
+    json q = json::array();
+    for (double v : r.rho) q.push_back(rho_json(v));
+    j["rho"] = q;
+  }
   j["success"] = r.success;
   if (!r.criteria.empty()) j["criteria"] = r.criteria;  // only with named criteria
   return j.dump(-1, ' ', false, json::error_handler_t::replace);
@@ -62,6 +81,10 @@ bool parse_record(const std::string& line, FlightRecord& r) {
     } else {
       r.lambda1_final.reset();
       r.lambda1_max.reset();
+    }
+    r.rho.clear();
+    if (j.contains("rho")) {
+      for (const json& v : j["rho"]) r.rho.push_back(rho_from_json(v));
     }
     r.success = j.at("success").get<bool>();
     r.criteria.clear();
@@ -95,15 +118,30 @@ FlightRecord record_of(const Campaign& c, const FlightDraw& d, const std::string
     rec.lambda1_max =
         std::vector<double>(r.metrics.lambda1_max.data(), r.metrics.lambda1_max.data() + 6);
   }
-  auto passes = [&](const std::vector<std::pair<std::string, double>>& bounds) {
+  for (const std::string& name : c.requirements) {
+    double rho = std::numeric_limits<double>::quiet_NaN();
+    for (const RequirementResult& q : r.requirements) {
+      if (q.name == name) rho = q.robustness;
+    }
+    rec.rho.push_back(rho);
+  }
+  // A requirement holds when ρ ≥ 0 and the flight did not diverge (docs/requirements.md).
+  auto holds = [&](const std::string& name) {
+    const auto it = std::find(c.requirements.begin(), c.requirements.end(), name);
+    return rec.ok && it != c.requirements.end() &&
+           rec.rho[static_cast<std::size_t>(it - c.requirements.begin())] >= 0.0;
+  };
+  auto passes = [&](const std::vector<std::pair<std::string, double>>& bounds,
+                    const std::vector<std::string>& requirements) {
     bool ok = rec.ok;
     for (const auto& [m, bound] : bounds) {
       if (!(metric_value(r, m, sc.duration) <= bound)) ok = false;
     }
+    for (const std::string& q : requirements) ok = ok && holds(q);
     return ok;
   };
-  rec.success = passes(c.success);
-  for (const Criterion& k : c.criteria) rec.criteria.push_back(passes(k.bounds));
+  rec.success = passes(c.success, c.success_requirements);
+  for (const Criterion& k : c.criteria) rec.criteria.push_back(passes(k.bounds, k.requirements));
   // docs/campaigns.md: what the files hold is what the outputs use — round-trip through the text.
   FlightRecord back;
   (void)parse_record(record_json(rec), back);
@@ -132,7 +170,9 @@ std::vector<FlightRecord> fly_lanes(const Campaign& c, std::span<const FlightDra
     const std::shared_ptr<const TimeInputs> table = inputs ? inputs->get(scs[i]) : nullptr;
     // The longest run of flights from i that can share a lane group.
     std::vector<const Scenario*> group = {&scs[i]};
-    while (group.size() < width && i + group.size() < scs.size() &&
+    // The lanes record no requirement signals: a flight with requirements flies alone
+    // (docs/decisions.md#requirements-requirements-docsrequirementsmd).
+    while (scs[i].requirements.empty() && group.size() < width && i + group.size() < scs.size() &&
            batch::compatible(scs[i], scs[i + group.size()])) {
       group.push_back(&scs[i + group.size()]);
     }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
 
 #include <filesystem>
 #include <fstream>
@@ -47,6 +48,32 @@ inline BaseFile read_base_file(const Reader& r, const std::string& base, const s
   b.text = ss.str();
   b.source = bp.string();
   return b;
+}
+
+/// The base's text with the requirements of a campaign, tuning or falsification file (the map
+/// at `key`, NAME: formula) added; a name in both is the file's. The formulas are checked when
+/// the base is read.
+inline std::string with_requirements(const Reader& r, const std::string& base_text,
+                                     const YAML::Node& reqs, const std::string& key) {
+  if (!reqs || reqs.IsNull()) return base_text;
+  r.require_map(reqs, key);
+  YAML::Node root = YAML::Load(base_text);
+  if (!root.IsMap()) return base_text;  // the base's own validation reports it
+  if (!root["requirements"] || root["requirements"].IsNull()) {
+    root["requirements"] = YAML::Node(YAML::NodeType::Map);
+  }
+  YAML::Node q = root["requirements"];
+  for (const auto& kv : reqs) {
+    const std::string name = kv.first.Scalar();
+    if (!kv.second.IsScalar()) {
+      r.fail(key + "." + name,
+             fmt::format("expected a formula (a string), got {}", describe_node(kv.second)));
+    }
+    q[name] = kv.second.Scalar();
+  }
+  YAML::Emitter em;
+  em << root;
+  return em.c_str();
 }
 
 }  // namespace quadtwist::detail

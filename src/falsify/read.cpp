@@ -39,31 +39,6 @@ std::uint64_t read_seed(const Reader& r, const YAML::Node& v, const std::string&
   }
 }
 
-/// The base text with the file's requirements added (a name of the base is replaced).
-std::string with_requirements(const Reader& r, const std::string& base_text,
-                              const YAML::Node& reqs) {
-  if (!reqs || reqs.IsNull()) return base_text;
-  r.require_map(reqs, "falsify.requirements");
-  YAML::Node root = YAML::Load(base_text);
-  if (!root.IsMap()) return base_text;  // the base's own validation reports it
-  YAML::Node q = root["requirements"];
-  if (!q || q.IsNull()) {
-    root["requirements"] = YAML::Node(YAML::NodeType::Map);
-    q = root["requirements"];
-  }
-  for (const auto& kv : reqs) {
-    const std::string name = kv.first.Scalar();
-    if (!kv.second.IsScalar()) {
-      r.fail("falsify.requirements." + name,
-             fmt::format("expected a formula (a string), got {}", describe_node(kv.second)));
-    }
-    q[name] = kv.second.Scalar();
-  }
-  YAML::Emitter em;
-  em << root;
-  return em.c_str();
-}
-
 /// Keys a --set line of `lines` sets (the text before '=').
 bool sets_key(const std::vector<std::string>& lines, const std::string& key) {
   return std::any_of(lines.begin(), lines.end(), [&](const std::string& l) {
@@ -116,7 +91,7 @@ Problem parse_problem(const std::string& text, const std::string& source,
   t.base = fn["base"] ? r.string(fn["base"], "falsify.base") : std::string("paper");
   {
     const detail::BaseFile b = detail::read_base_file(r, t.base, source, "falsify.base");
-    t.base_text = with_requirements(r, b.text, fn["requirements"]);
+    t.base_text = detail::with_requirements(r, b.text, fn["requirements"], "falsify.requirements");
     t.base_source = b.source;
     t.base = b.base;
   }
@@ -237,6 +212,55 @@ Problem parse_problem(const std::string& text, const std::string& source,
     SearchValue s;
     s.name = kv.first.Scalar();
     const std::string key = "falsify.search." + s.name;
+    if (s.name == "wind.profile") {
+      // An input signal: 3 values per knot, each in [low_j, high_j] of its component.
+      r.require_map(kv.second, key);
+      r.check_keys(kv.second, key, {"times", "low", "high"});
+      if (sets_key(t.file_sets, "wind.profile")) {
+        r.fail(key, "'wind.profile' is both searched and set in falsify.set");
+      }
+      const YAML::Node ts = kv.second["times"];
+      if (!ts || !ts.IsSequence() || ts.size() == 0) {
+        r.fail(key + ".times", "expected a non-empty list of times [s]");
+      }
+      for (std::size_t i = 0; i < ts.size(); ++i) {
+        const double v = r.number(ts[i], fmt::format("{}.times[{}]", key, i));
+        if (i > 0 && !(v > p.profile_times.back())) {
+          r.fail(fmt::format("{}.times[{}]", key, i),
+                 fmt::format("the times must increase strictly, got {} after {}", v,
+                             p.profile_times.back()));
+        }
+        p.profile_times.push_back(v);
+      }
+      double lo[3], hi[3];
+      for (const auto& [which, arr] : {std::pair{"low", lo}, std::pair{"high", hi}}) {
+        const YAML::Node b = kv.second[which];
+        const std::string bkey = fmt::format("{}.{}", key, which);
+        if (!b || !b.IsSequence() || b.size() != 3) {
+          r.fail(bkey, "expected [wx, wy, wz] in m/s, one bound per component");
+        }
+        for (std::size_t j = 0; j < 3; ++j) arr[j] = r.number(b[j], fmt::format("{}[{}]", bkey, j));
+      }
+      for (std::size_t j = 0; j < 3; ++j) {
+        if (!(lo[j] < hi[j])) {
+          r.fail(key, fmt::format("low must be less than high in every component, got [{}, {}] "
+                                  "for component {}",
+                                  lo[j], hi[j], j));
+        }
+      }
+      for (std::size_t i = 0; i < p.profile_times.size(); ++i) {
+        for (int j = 0; j < 3; ++j) {
+          SearchValue e;
+          e.name = fmt::format("wind.profile.values[{}][{}]", i, j);
+          e.lower = lo[j];
+          e.upper = hi[j];
+          e.knot = static_cast<int>(i);
+          e.component = j;
+          p.search.push_back(std::move(e));
+        }
+      }
+      continue;
+    }
     std::vector<std::string> paths;
     if (kv.second.IsMap()) {
       r.check_keys(kv.second, key, {"keys", "range"});
@@ -287,7 +311,7 @@ Problem parse_problem(const std::string& text, const std::string& source,
         // The others at their base value (the base's element, clamped into the box).
         for (std::size_t k = 0; k < p.search.size(); ++k) {
           if (k == i) continue;
-          const double b = p.search[k].targets.front().base;
+          const double b = p.search[k].targets.empty() ? 0.0 : p.search[k].targets.front().base;
           if (std::isfinite(b)) x[k] = std::clamp(b, p.search[k].lower, p.search[k].upper);
         }
         try {
@@ -348,13 +372,30 @@ Scenario point_scenario(const Problem& p, std::size_t c, const std::vector<doubl
   tune::ControllerTuning ct;
   ct.controller = p.controllers[c];
   std::vector<double> xe;
+  std::vector<Vec3> profile(p.profile_times.size(), Vec3::Zero());
   for (std::size_t i = 0; i < p.search.size(); ++i) {
-    for (const tune::Parameter& t : p.search[i].targets) {
+    const SearchValue& s = p.search[i];
+    if (s.knot >= 0) profile[static_cast<std::size_t>(s.knot)][s.component] = x[i];
+    for (const tune::Parameter& t : s.targets) {
       ct.parameters.push_back(t);
       xe.push_back(x[i]);
     }
   }
-  return tune::tuned_scenario(p.base, ct, xe);
+  if (p.profile_times.empty()) return tune::tuned_scenario(p.base, ct, xe);
+  // The searched profile, after the base's sets (docs/falsify.md#an-input-signal).
+  std::string line = "wind.profile={times: [";
+  for (std::size_t i = 0; i < p.profile_times.size(); ++i) {
+    line += fmt::format("{}{}", i ? ", " : "", p.profile_times[i]);
+  }
+  line += "], values: [";
+  for (std::size_t i = 0; i < profile.size(); ++i) {
+    line +=
+        fmt::format("{}[{}, {}, {}]", i ? ", " : "", profile[i][0], profile[i][1], profile[i][2]);
+  }
+  line += "]}";
+  tune::Tuning t = p.base;
+  t.sets.push_back(line);
+  return tune::tuned_scenario(t, ct, xe);
 }
 
 }  // namespace quadtwist::falsify

@@ -54,16 +54,23 @@ std::string render_page(const PageData& page) {
   h += "</head>\n<body>\n";
   h += "<h1>" + escape(page.title) + "</h1>\n";
   h += "<nav id=\"qt-nav\"></nav>\n<div id=\"qt-banner\"></div>\n";
-  h += "<div id=\"qt-plots\"></div>\n";
-  h += "<section id=\"qt-report-section\"><h2 id=\"report\">Report</h2>\n<div id=\"qt-report\">\n";
-  h += page.report_html;
+  std::string report =
+      "<section id=\"qt-report-section\"><h2 id=\"report\">Report</h2>\n<div id=\"qt-report\">\n";
+  report += page.report_html;
   if (!page.nested_reports.empty()) {
-    h += "<h3>Reports of the nested folders</h3>\n<ul>\n";
+    report += "<h3>Reports of the nested folders</h3>\n<ul>\n";
     for (const auto& r : page.nested_reports)
-      h += "<li><a href=\"" + escape(r) + "\">" + escape(r) + "</a></li>\n";
-    h += "</ul>\n";
+      report += "<li><a href=\"" + escape(r) + "\">" + escape(r) + "</a></li>\n";
+    report += "</ul>\n";
   }
-  h += "</div></section>\n";
+  report += "</div></section>\n";
+  // The main job's page opens on its verdicts (the report), its runs' plots after them
+  // (docs/report-html.md#what-the-page-shows); every other page opens on its plots.
+  if (page.kind == "reproduce") {
+    h += report + "<div id=\"qt-plots\"></div>\n";
+  } else {
+    h += "<div id=\"qt-plots\"></div>\n" + report;
+  }
   h += "<script type=\"application/json\" id=\"qt-data\">" + script_safe(page.data_json) +
        "</script>\n";
   h += "<script>\n" + std::string(kPageScript) + "\n</script>\n</body>\n</html>\n";

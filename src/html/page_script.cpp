@@ -339,7 +339,7 @@ R.command = function (ci, i) { return flightCommand(D.campaigns[ci], i); };
 });
 
 // ---- tuning: the objective of every evaluation and the best so far -----------------------
-if (D.history && D.history.objective) {
+if (D.kind !== 'falsify' && D.history && D.history.objective) {
   const h = D.history, s = section('tuning', 'Tuning convergence');
   const x = h.evaluation ? h.evaluation.map(num) : h.objective.map(function (_, i) { return i; });
   const traces = [{type: 'scatter', mode: 'markers', x: x, y: h.objective.map(num), name: 'objective',
@@ -352,6 +352,52 @@ if (D.history && D.history.objective) {
   s.appendChild(d);
   plot(d, traces, {title: {text: 'Objective of every evaluation', font: {size: 14}}, xaxis: {title: {text: 'evaluation'}},
     yaxis: {type: 'log', title: {text: 'objective'}}, height: 320});
+}
+
+// ---- falsification: the robustness of every evaluation per run, the searched values coloured
+// by it (docs/falsify.md#outputs); the worst point's flight is among the runs above ----------
+if (D.kind === 'falsify' && D.history && D.history.controller) {
+  const h = D.history, s = section('falsify', 'Falsification');
+  // A falsification's page opens on its search; the worst point's flight follows.
+  $plots.insertBefore(s, $plots.firstChild);
+  const req = 'rho_' + (D.falsify && D.falsify.requirement ? D.falsify.requirement : '');
+  const fixed = ['controller', 'run', 'evaluation', 'status'];
+  const searched = Object.keys(h).filter(function (k) { return fixed.indexOf(k) < 0 && k.indexOf('rho_') !== 0; });
+  const ctls = [];
+  h.controller.forEach(function (c) { if (ctls.indexOf(c) < 0) ctls.push(c); });
+  const rhoOf = function (i) { const v = num(h[req] ? h[req][i] : NaN); return isFinite(v) ? v : NaN; };
+  ctls.forEach(function (c, ci) {
+    const idx = [];
+    h.controller.forEach(function (x, i) { if (x === c) idx.push(i); });
+    const runs = [];
+    idx.forEach(function (i) { if (runs.indexOf(h.run[i]) < 0) runs.push(h.run[i]); });
+    let last = 1;
+    const traces = runs.map(function (r, ri) {
+      const ii = idx.filter(function (i) { return h.run[i] === r; });
+      ii.forEach(function (i) { last = Math.max(last, num(h.evaluation[i])); });
+      return {type: 'scatter', mode: 'lines+markers', x: ii.map(function (i) { return num(h.evaluation[i]); }),
+        y: ii.map(rhoOf), name: 'run ' + r, line: {color: COLORS[ri % COLORS.length], width: 1},
+        marker: {size: 5, color: COLORS[ri % COLORS.length]}};
+    });
+    traces.push({type: 'scatter', mode: 'lines', x: [1, last], y: [0, 0], name: 'ρ = 0 (below: falsified)',
+      line: {color: '#d62728', dash: 'dash'}});
+    const d = el('div', {class: 'plot', id: 'plot-falsify' + ci + '-rho'});
+    s.appendChild(d);
+    plot(d, traces, {title: {text: c + ': robustness of every evaluation', font: {size: 14}},
+      xaxis: {title: {text: 'evaluation'}}, yaxis: {title: {text: 'robustness ρ'}}, height: 320});
+    searched.forEach(function (k, kj) {
+      const d2 = el('div', {class: 'plot', id: 'plot-falsify' + ci + '-value' + kj});
+      s.appendChild(d2);
+      plot(d2, [{type: 'scatter', mode: 'markers', x: idx.map(function (i) { return num(h.evaluation[i]); }),
+        y: idx.map(function (i) { return num(h[k][i]); }),
+        text: idx.map(function (i) { return 'run ' + h.run[i] + ', ρ = ' + h[req][i]; }),
+        hovertemplate: '%{y}<br>%{text}<extra></extra>',
+        marker: {size: 6, color: idx.map(rhoOf), colorscale: 'RdYlBu', showscale: true,
+          colorbar: {title: {text: 'ρ'}}}}],
+        {title: {text: c + ': ' + k + ', coloured by robustness', font: {size: 14}},
+          xaxis: {title: {text: 'evaluation'}}, yaxis: {title: {text: k}}, height: 260, showlegend: false});
+    });
+  });
 }
 
 Promise.all(pending).then(finish, function (e) { R.errors.push(String(e)); finish(); });

@@ -229,6 +229,8 @@ json campaign_entry(const fs::path& dir, const fs::path& root) {
 
 std::string detect_kind(const fs::path& dir) {
   if (fs::exists(dir / "flights.csv")) return "campaign";
+  if (fs::exists(dir / "history.csv") && fs::is_directory(dir / "counterexamples"))
+    return "falsify";
   if (fs::exists(dir / "history.csv") || fs::exists(dir / "tuned.yaml")) return "tune";
   if (fs::exists(dir / "report.md") && fs::is_directory(dir / "runs")) return "reproduce";
   if (fs::exists(dir / "comparison.csv") || fs::exists(dir / "comparison.json")) return "compare";
@@ -296,6 +298,15 @@ ReportResult write_report(const fs::path& dir_in, std::ostream* warn) {
     if (fs::exists(d / "timeseries.csv")) runs.push_back(run_entry(d, dir));
     if (fs::exists(d / "flights.csv")) campaigns.push_back(campaign_entry(d, dir));
   }
+  // A falsification's worst points, flown again (docs/falsify.md#outputs): its runs.
+  if (kind == "falsify" && fs::is_directory(dir / "worst", ec)) {
+    std::vector<fs::path> worst;
+    for (const auto& e : fs::directory_iterator(dir / "worst", ec)) {
+      if (fs::exists(e.path() / "timeseries.csv")) worst.push_back(e.path());
+    }
+    std::sort(worst.begin(), worst.end());
+    for (const auto& d : worst) runs.push_back(run_entry(d, dir));
+  }
   data["runs"] = std::move(runs);
   data["campaigns"] = std::move(campaigns);
   if (fs::exists(dir / "history.csv")) {
@@ -308,6 +319,8 @@ ReportResult write_report(const fs::path& dir_in, std::ostream* warn) {
     }
     data["history"] = std::move(cols);
   }
+  if (kind == "falsify" && fs::exists(dir / "summary.json"))
+    data["falsify"] = read_json(dir / "summary.json");
   // The Markdown report of the folder (report.md, or comparison.md of a compare), else the
   // run's summary.
   std::string md;

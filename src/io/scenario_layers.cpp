@@ -48,6 +48,35 @@ void read_wind(const Reader& r, const YAML::Node& n, Scenario& sc) {
   r.check_section(n, "wind");
   WindParams& w = sc.wind;
   if (auto v = n["mean"]) w.mean = r.key_vec<3>(v, "wind.mean");
+  if (auto p = n["profile"]) {
+    // docs/realistic-world.md#wind-profile: {times: [t0 < t1 < …], values: [[wx, wy, wz], …]}.
+    w.profile_times.clear();
+    w.profile_values.clear();
+    if (!p.IsNull()) {
+      r.check_section(p, "wind.profile");
+      const YAML::Node ts = p["times"], vs = p["values"];
+      if (!ts || !ts.IsSequence() || ts.size() == 0) {
+        r.fail("wind.profile.times", fmt::format("expected a non-empty list of times [s], got {}",
+                                                 ts ? describe_node(ts) : std::string("nothing")));
+      }
+      if (!vs || !vs.IsSequence() || vs.size() != ts.size()) {
+        r.fail("wind.profile.values",
+               fmt::format("expected one [wx, wy, wz] per time ({} of them), got {}", ts.size(),
+                           vs ? describe_node(vs) : std::string("nothing")));
+      }
+      for (std::size_t i = 0; i < ts.size(); ++i) {
+        const std::string key = fmt::format("wind.profile.times[{}]", i);
+        const double t = r.number(ts[i], key);
+        if (i > 0 && !(t > w.profile_times.back())) {
+          r.fail(key, fmt::format("the times must increase strictly, got {} after {}", t,
+                                  w.profile_times.back()));
+        }
+        w.profile_times.push_back(t);
+        w.profile_values.push_back(
+            r.vec<3>(vs[i], fmt::format("wind.profile.values[{}]", i), false, "wx, wy, wz in m/s"));
+      }
+    }
+  }
   if (auto g = n["gusts"]) {
     w.gusts.clear();  // docs/scenario-reference.md: lists replace
     if (!g.IsNull()) {
@@ -226,6 +255,19 @@ void add_layers(YNode& root, const Scenario& sc) {
     gusts.items.push_back(std::move(e));
   }
   wind.add("gusts", std::move(gusts));
+  // Only with a profile: every scenario without one resolves as it did.
+  if (!w.profile_times.empty()) {
+    YNode prof = map(/*flow=*/false);
+    YNode times = list(/*flow=*/true);
+    YNode values = list(/*flow=*/false);
+    for (std::size_t i = 0; i < w.profile_times.size(); ++i) {
+      times.items.push_back(number(w.profile_times[i]));
+      values.items.push_back(vec3(w.profile_values[i]));
+    }
+    prof.add("times", std::move(times));
+    prof.add("values", std::move(values));
+    wind.add("profile", std::move(prof));
+  }
   const TurbulenceParams& t = w.turbulence;
   YNode turb = map(/*flow=*/true);
   turb.add("model", plain(t.model == TurbulenceModel::kDryden ? "dryden" : "none"));

@@ -49,6 +49,53 @@ std::string worst_name(const FlightRecord& r) {
                      : fmt::format("flight-{}-sweep{}-{}.yaml", r.flight, r.sweep, r.sweep_index);
 }
 
+/// A robustness in a CSV cell: the shortest round trip, or `inf`, `-inf`, `nan` as text.
+std::string robustness_cell(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0.0 ? "inf" : "-inf";
+  return fmt::format("{}", v);
+}
+
+/// Per requirement of one controller's flights: how many hold (a diverged flight holds
+/// nothing), and the mean / median / p95 of the finite robustness values, with the count of
+/// the others (docs/requirements.md#outputs).
+json requirement_stats(const campaign::Campaign& c, const std::vector<FlightRecord>& recs,
+                       const std::string& ctl) {
+  json out = json::object();
+  for (std::size_t q = 0; q < c.requirements.size(); ++q) {
+    std::vector<double> v;
+    std::int64_t n = 0, holds = 0, non_finite = 0;
+    for (const FlightRecord& r : recs) {
+      if (r.controller != ctl || q >= r.rho.size()) continue;
+      ++n;
+      if (r.ok && r.rho[q] >= 0.0) ++holds;
+      if (std::isfinite(r.rho[q])) {
+        v.push_back(r.rho[q]);
+      } else {
+        ++non_finite;
+      }
+    }
+    double sum = 0.0;
+    for (double x : v) sum += x;  // flight order
+    const double mean = v.empty() ? 0.0 : sum / static_cast<double>(v.size());
+    std::sort(v.begin(), v.end());
+    const campaign::Interval w = campaign::wilson_interval(holds, n);
+    auto nn = [&](double x) { return v.empty() ? json(nullptr) : json(x); };
+    out[c.requirements[q]] = {
+        {"flights", n},
+        {"holds", holds},
+        {"rate", n ? static_cast<double>(holds) / static_cast<double>(n) : 0.0},
+        {"wilson_95", {w.low, w.high}},
+        {"finite", v.size()},
+        {"non_finite", non_finite},
+        {"mean", nn(mean)},
+        {"median", nn(campaign::percentile_sorted(v, 0.5))},
+        {"p95", nn(campaign::percentile_sorted(v, 0.95))},
+        {"min", nn(v.empty() ? 0.0 : v.front())}};
+  }
+  return out;
+}
+
 }  // namespace
 
 void write_campaign_outputs(const fs::path& dir, const campaign::Campaign& c,
@@ -69,6 +116,7 @@ void write_campaign_outputs(const fs::path& dir, const campaign::Campaign& c,
     for (const char* ax : {"x", "y", "z", "phi", "theta", "psi"})
       csv += fmt::format(",{}{}", g, ax);
   }
+  for (const std::string& q : c.requirements) csv.append(",rho_").append(q);
   csv += "\n";
   for (const FlightRecord& r : recs) {
     if (swept) {
@@ -85,6 +133,7 @@ void write_campaign_outputs(const fs::path& dir, const campaign::Campaign& c,
       for (int i = 0; i < 6; ++i)
         csv.append(",").append(*g ? csv_number((**g)[static_cast<std::size_t>(i)]) : std::string());
     }
+    for (double v : r.rho) csv.append(",").append(robustness_cell(v));
     csv += "\n";
   }
   write_file_atomic(dir / "flights.csv", csv);
@@ -126,6 +175,7 @@ void write_campaign_outputs(const fs::path& dir, const campaign::Campaign& c,
           {"max", v.empty() ? json(nullptr) : json(v.back())}};
     }
     j["metrics"] = mj;
+    if (!c.requirements.empty()) j["requirements"] = requirement_stats(c, recs, ctl);
     std::vector<const FlightRecord*> mine;
     for (const FlightRecord& r : recs) {
       if (r.controller == ctl) mine.push_back(&r);
@@ -208,6 +258,8 @@ void write_campaign_outputs(const fs::path& dir, const campaign::Campaign& c,
       c.base, c.sets.empty() ? "" : " with --set", c.flights, c.controllers.size(),
       fmt::join(c.controllers, ", "), c.seed, c.duration);
   for (const auto& [m, b] : c.success) md += fmt::format(", {} ≤ {}", m, b);
+  for (const std::string& q : c.success_requirements)
+    md += fmt::format(", requirement `{}` holds", q);
   if (!c.criteria.empty()) {
     md += fmt::format(" (criterion `{}`, the first of", c.criteria[0].name);
     for (const campaign::Criterion& k : c.criteria) {
@@ -269,6 +321,28 @@ void write_campaign_outputs(const fs::path& dir, const campaign::Campaign& c,
   md +=
       "\nThe RMSE statistics are over the flights that did not diverge. Every metric's mean, "
       "median, p95 and max are in `summary.json`; every run is a row of `flights.csv`.\n\n";
+  if (!c.requirements.empty()) {
+    // docs/requirements.md#outputs: a diverged flight holds nothing; ρ statistics over the
+    // finite values.
+    md +=
+        "## Requirements\n\nA requirement holds in a flight when its robustness ρ ≥ 0 and the "
+        "flight did not diverge; the median and p95 of ρ are over the finite values (`rho_NAME` "
+        "in `flights.csv`).\n\n| controller | requirement | holds | median ρ | p95 ρ | non-finite "
+        "|\n|---|---|---|---|---|---|\n";
+    for (const std::string& ctl : c.controllers) {
+      const json rs = requirement_stats(c, recs, ctl);
+      for (const std::string& q : c.requirements) {
+        const json& e = rs.at(q);
+        auto num = [](const json& x) {
+          return x.is_null() ? std::string(kNoValue) : fmt::format("{:.4g}", x.get<double>());
+        };
+        md += fmt::format("| {} | `{}` | {}/{} | {} | {} | {} |\n", ctl, q,
+                          e["holds"].get<std::int64_t>(), e["flights"].get<std::int64_t>(),
+                          num(e["median"]), num(e["p95"]), e["non_finite"].get<std::int64_t>());
+      }
+    }
+    md += "\n";
+  }
   md +=
       "## Worst flights\n\nDiverged flights first (earliest first), then the largest steady "
       "RMSE. Each file re-runs with `quadtwist run FILE`.\n\n";

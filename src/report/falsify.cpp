@@ -270,7 +270,8 @@ std::string falsify_summary_json(const Problem& p, const std::vector<RunRecord>&
 }
 
 void write_falsify_outputs(const fs::path& dir, const Problem& p,
-                           const std::vector<RunRecord>& runs, bool plots, std::ostream* log) {
+                           const std::vector<RunRecord>& runs, bool plots, std::ostream* log,
+                           const FalsifyOutputOptions& options) {
   const std::size_t q = p.requirement_index;
   std::error_code ec;
   fs::create_directories(dir / "counterexamples", ec);
@@ -310,6 +311,9 @@ void write_falsify_outputs(const fs::path& dir, const Problem& p,
   for (const auto& s : p.search) {
     std::string keys;
     for (const auto& t : s.targets) keys += (keys.empty() ? "`" : ", `") + t.path + "`";
+    if (s.knot >= 0)
+      keys = fmt::format("`wind.profile` at t = {} s",
+                         p.profile_times[static_cast<std::size_t>(s.knot)]);
     md += fmt::format("| `{}` | {} | {} | {} |\n", s.name, keys, s.lower, s.upper);
   }
   md +=
@@ -344,9 +348,15 @@ void write_falsify_outputs(const fs::path& dir, const Problem& p,
       ls.scenario = falsify::point_scenario(p, c, w.evaluations[w.best].values);
       ls.source = counterexample_name(p, w);  // relative: the folder may move
       ls.name = fmt::format("{}-run{}", file_label(p, c), w.run);
-      (void)run_and_write(ls, wdir, true);
+      // The figures from every row, the CSV thinned as asked.
+      SeriesColumns series;
+      RunOutputOptions ro;
+      ro.every = options.timeseries_every;
+      ro.series = gp ? &series : nullptr;
+      (void)run_and_write(ls, wdir, ro);
       bool drawn = false;
-      if (gp) drawn = run_figures(wdir, log);
+      if (gp)
+        drawn = run_figures(wdir, ls.scenario, series, log, PlotOptions{options.svg, options.svg});
       md += fmt::format("\nThe lowest point (run {}) flown again: `worst/{}/`{}.\n", w.run,
                         file_label(p, c), drawn ? " (figures in its `figures/`)" : "");
     } catch (const InputError& e) {

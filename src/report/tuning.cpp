@@ -30,6 +30,10 @@ using study::TunedController;
 namespace detail {
 
 std::string objective_text(const tune::Tuning& t) {
+  if (!t.objective.requirement().empty()) {
+    return fmt::format("clamp(−ρ, −P, P) of requirement `{}` (maximize `{}`)",
+                       t.objective.requirement(), t.objective.metric);
+  }
   std::string s = fmt::format("`{}`", t.objective.metric);
   for (const auto& [m, w] : t.objective.plus) s += fmt::format(" + {}·`{}`", w, m);
   return s;
@@ -173,6 +177,7 @@ std::string tuning_summary_json(const tune::Tuning& t, const TunedController& tc
   j["parameters"] = pj;
   json oj = {{"metric", t.objective.metric}, {"plus", json::object()}};
   for (const auto& [m, w] : t.objective.plus) oj["plus"][m] = w;
+  if (!t.objective.requirement().empty()) oj["maximize"] = t.objective.metric;
   j["objective"] = oj;
   j["aggregate"] = tune::to_string(t.aggregate_by);
   j["evaluate_on"] = t.evaluation.nominal

@@ -59,8 +59,16 @@ double records_objective(const tune::Tuning& t, const std::vector<FlightRecord>&
   std::vector<double> values;
   for (const FlightRecord& r : recs) {
     std::vector<double> parts;
-    for (const std::string& m : t.objective.part_names())
-      parts.push_back(r.metrics[metric_index(m)]);
+    if (!t.objective.requirement().empty()) {
+      // The flight's ρ, in the order of the base's requirements (flight.hpp).
+      const auto it =
+          std::find(t.requirements.begin(), t.requirements.end(), t.objective.requirement());
+      const auto q = static_cast<std::size_t>(it - t.requirements.begin());
+      parts.push_back(q < r.rho.size() ? r.rho[q] : std::numeric_limits<double>::quiet_NaN());
+    } else {
+      for (const std::string& m : t.objective.part_names())
+        parts.push_back(r.metrics[metric_index(m)]);
+    }
     values.push_back(tune::score(t.objective, r.ok, r.diverged_at, duration, parts).value);
   }
   return tune::aggregate(t.aggregate_by, values);

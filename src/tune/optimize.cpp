@@ -104,7 +104,15 @@ Scenario flight_scenario(const Tuning& t, const FlightSet& set, const Controller
 
 FlightOutcome score(const Objective& o, const RunResult& r, double duration) {
   std::vector<double> parts;
-  for (const std::string& m : o.part_names()) parts.push_back(metric_value(r, m, duration));
+  if (!o.requirement().empty()) {
+    double rho = std::numeric_limits<double>::quiet_NaN();
+    for (const RequirementResult& q : r.requirements) {
+      if (q.name == o.requirement()) rho = q.robustness;
+    }
+    parts.push_back(rho);
+  } else {
+    for (const std::string& m : o.part_names()) parts.push_back(metric_value(r, m, duration));
+  }
   return score(o, r.status == RunStatus::kOk, r.diverged_at, duration, std::move(parts));
 }
 
@@ -113,6 +121,13 @@ FlightOutcome score(const Objective& o, bool ok, double diverged_at, double dura
   FlightOutcome out;
   out.ok = ok;
   out.parts = std::move(parts);
+  if (!o.requirement().empty()) {
+    // Maximize ρ: minimize clamp(−ρ, −P, P); a diverged flight or a NaN ρ gets P.
+    out.diverged_at = ok ? 0.0 : diverged_at;
+    const double rho = out.parts[0];
+    out.value = ok && !std::isnan(rho) ? std::clamp(-rho, -kPenalty, kPenalty) : kPenalty;
+    return out;
+  }
   if (!out.ok) {
     // J_f = P·(1 + (T − t_d)/T): the earlier the divergence, the larger (docs/tuning.md: finite).
     const double td = std::clamp(diverged_at, 0.0, duration);

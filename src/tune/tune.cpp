@@ -4,6 +4,7 @@
 #include "quadtwist/tune/tune.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -76,6 +77,10 @@ FlightSet make_campaign(const Tuning& t, std::int64_t flights, std::uint64_t see
   c["controllers"].push_back(controller_law(t, t.controller).first);
   if (vary && vary.IsDefined() && !vary.IsNull()) c["vary"] = YAML::Clone(vary);
   if (success && success.IsDefined() && !success.IsNull()) c["success"] = YAML::Clone(success);
+  // The tuning file's requirements fly with every flight of the set.
+  for (const Requirement& q : parse_scenario(t.base_text, t.base_source, {}).requirements) {
+    c["requirements"][q.name] = q.formula;
+  }
   YAML::Emitter em;
   em << root;
   FlightSet fs;
@@ -139,16 +144,27 @@ Tuning parse_tuning(const std::string& text, const std::string& source,
   r.check_keys(root, "", {"tune"});
   const YAML::Node tn = root["tune"];
   if (!tn) r.fail("tune", "missing (a tuning file is `tune: {base: …, parameters: …}`)");
-  r.check_keys(tn, "tune",
-               {"base", "set", "controller", "controllers", "parameters", "parameters_for",
-                "objective", "evaluate_on", "validate_on", "aggregate", "optimizer"});
+  r.check_keys(
+      tn, "tune",
+      {"base", "set", "controller", "controllers", "parameters", "parameters_for", "objective",
+       "evaluate_on", "validate_on", "aggregate", "optimizer", "requirements"});
   // The base scenario (a preset, or a file; a relative path is also looked up beside this file).
   t.base = tn["base"] ? r.string(tn["base"], "tune.base") : std::string("paper");
   {
     const detail::BaseFile b = detail::read_base_file(r, t.base, source, "tune.base");
-    t.base_text = b.text;
+    t.base_text = detail::with_requirements(r, b.text, tn["requirements"], "tune.requirements");
     t.base_source = b.source;
     t.base = b.base;
+  }
+  // A requirement of this file is named as the file's key.
+  try {
+    (void)parse_scenario(t.base_text, t.base_source, {});
+  } catch (const InputError& e) {
+    if (e.key().starts_with("requirements.") && tn["requirements"] &&
+        tn["requirements"][e.key().substr(13)]) {
+      throw InputError(source, "tune." + e.key(), e.reason());
+    }
+    throw;
   }
   // docs/campaigns.md#base-overrides: the file's `set` map moves the base, before --set.
   t.file_sets = campaign::override_lines(r, tn["set"], "tune.set", false);
@@ -157,6 +173,7 @@ Tuning parse_tuning(const std::string& text, const std::string& source,
   t.sets.insert(t.sets.end(), sets.begin(), sets.end());
   const Scenario base = parse_scenario(t.base_text, t.base_source, t.sets);
   t.controller = std::string(to_string(base.controller.type));
+  for (const Requirement& q : base.requirements) t.requirements.push_back(q.name);
   // docs/tuning.md#contenders: law names or {name: LABEL, set: {controller.KEY: …}}.
   {
     std::vector<campaign::Contender> cs;
@@ -205,6 +222,23 @@ Tuning parse_tuning(const std::string& text, const std::string& source,
   if (!tn["objective"]) r.fail("tune.objective", "missing (e.g. {metric: itae_p})");
   if (const YAML::Node o = tn["objective"]; o.IsScalar()) {
     t.objective.metric = metric(o, "tune.objective");
+  } else if (o.IsMap() && o["maximize"]) {
+    // docs/requirements.md#outputs: {maximize: rho_NAME}.
+    r.check_keys(o, "tune.objective", {"maximize"});
+    const std::string m = r.string(o["maximize"], "tune.objective.maximize");
+    const std::string name = m.starts_with("rho_") ? m.substr(4) : std::string();
+    if (std::find(t.requirements.begin(), t.requirements.end(), name) == t.requirements.end()) {
+      std::vector<std::string> names;
+      for (const std::string& q : t.requirements) names.push_back("rho_" + q);
+      r.fail("tune.objective.maximize",
+             fmt::format("'{}' is not the robustness of a requirement of the base or this file "
+                         "(maximize takes rho_NAME{}){}",
+                         m,
+                         names.empty() ? std::string("; there are no requirements")
+                                       : fmt::format(": {}", fmt::join(names, ", ")),
+                         did_you_mean(m, names)));
+    }
+    t.objective.metric = m;
   } else {
     r.check_keys(o, "tune.objective", {"metric", "plus"});
     if (!o["metric"]) r.fail("tune.objective.metric", "missing (a metric name, e.g. itae_p)");

@@ -1,5 +1,6 @@
 #include "quadtwist/wind/wind.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -157,8 +158,28 @@ WindField::WindField(const WindParams& p, double ts, std::uint64_t seed)
   if (p.turbulence.model == TurbulenceModel::kDryden) turb_.emplace(p.turbulence, p.mean, ts, seed);
 }
 
+Vec3 WindParams::profile(double t) const noexcept {
+  const std::vector<double>& ts = profile_times;
+  if (ts.empty()) return Vec3::Zero();
+  if (t <= ts.front()) return profile_values.front();
+  if (t >= ts.back()) return profile_values.back();
+  // The last knot at or before t.
+  const auto i =
+      static_cast<std::size_t>(std::upper_bound(ts.begin(), ts.end(), t) - ts.begin()) - 1;
+  const Vec3& a = profile_values[i];
+  const Vec3& b = profile_values[i + 1];
+  const double dt = ts[i + 1] - ts[i], tau = t - ts[i];
+  Vec3 out;
+  for (int j = 0; j < 3; ++j) {
+    const double slope = (b[j] - a[j]) / dt;
+    out[j] = a[j] + slope * tau;
+  }
+  return out;
+}
+
 Vec3 WindField::sample(std::int64_t k, double t) noexcept {
   Vec3 w = p_.mean;
+  if (!p_.profile_times.empty()) w += p_.profile(t);
   for (const GustParams& g : p_.gusts) {
     w += g.amplitude * gust_shape(t - g.t_start, g.rise, g.hold, g.fall);
   }

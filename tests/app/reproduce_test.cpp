@@ -103,6 +103,33 @@ TEST(Reproduce, SectionNineFliesTheStudyFileAndStatesItsVerdictsFromItsOwnEnvelo
   }
   EXPECT_EQ(at_base.size(), 18u) << "9 contenders × 2 flights";
   for (const auto& [k, v] : at_base) EXPECT_EQ(v.size(), 1u) << k.first << " flight " << k.second;
+
+  // Section 10: each contender with a tracks margin searched over its own margin box.
+  EXPECT_EQ(r.report.rfind("## Verdicts at a glance", 0), 0u) << r.report.substr(0, 200);
+  const auto s10 = r.report.find("## 10. The worst world for each law");
+  ASSERT_NE(s10, std::string::npos);
+  EXPECT_NE(r.report.find("**Verdict.**", s10), std::string::npos);
+  EXPECT_NE(r.cli.out.find("worst world (section 10):"), std::string::npos) << r.cli.out;
+  // With 2 flights per point no margin clears the 90 % Wilson bound: nobody is searched here
+  // (study/reproduce_worst_test.cpp builds the boxes from given margins).
+  EXPECT_NE(r.report.find("Not searched (no margin): paper, dead band", s10), std::string::npos);
+  if (!fs::exists(r.dir / "worst-world")) return;
+  for (const auto& e : fs::directory_iterator(r.dir / "worst-world")) {
+    const json fs_summary = read_json(e.path() / "summary.json");
+    EXPECT_EQ(fs_summary.at("requirement"), "tracks");
+    EXPECT_EQ(fs_summary.at("algorithm"), "auto");
+    const json& c = fs_summary.at("controllers").begin().value();
+    const std::string label = fs_summary.at("controllers").begin().key();
+    EXPECT_NE(r.report.find("| " + label + " | `", s10), std::string::npos) << label;
+    // The counterexample re-runs to the same robustness, bit for bit.
+    const fs::path yaml = e.path() / c.at("worst").at("counterexample").get<std::string>();
+    const CommandResult rr = run_cli("run '" + yaml.string() + "' --out '" +
+                                     (r.dir / "rerun").string() + "' --no-plots --no-timeseries");
+    ASSERT_LE(rr.exit_code, 3) << rr.err;
+    EXPECT_EQ(read_json(r.dir / "rerun" / "summary.json")["requirements"]["tracks"]["robustness"],
+              c.at("worst").at("robustness"))
+        << label;
+  }
 }
 
 TEST(Reproduce, ReportStatesAVerdictForEachClaimWithTheRunsNumbers) {

@@ -158,6 +158,15 @@ def layer_cases():
                   ['wind.mean=[1,0,0]', 'wind.turbulence.w20=23.15',
                    'wind.gusts=[{t_start: 1, rise: 0.5, hold: 0.5, fall: 0.5, '
                    'amplitude: [0, 3, 0]}]']))
+    C.append(case('wind: profile alone (knots off the sample grid, held before and after)',
+                  'paper-deadband', [D(3)] + DRAG +
+                  ['wind.profile={times: [0.2003, 1, 1.7], values: [[0, 0, 0], [3, -1, 0.5], '
+                   '[-2, 2, 0]]}']))
+    C.append(case('wind: profile + mean + gust + dryden', 'paper-deadband', [D(3)] + DRAG +
+                  [DRYDEN, 'wind.mean=[1,0,0]',
+                   'wind.profile={times: [0, 2.5], values: [[0, 1, 0], [2, -1, 0.3]]}',
+                   'wind.gusts=[{t_start: 1, rise: 0.5, hold: 0.5, fall: 0.5, '
+                   'amplitude: [0, 3, 0]}]']))
     C.append(case('dryden defaults (w20 7.72, 3 m), mean [2,0,0], seed 1', 'paper-deadband',
                   [D(3)] + DRAG + [DRYDEN, 'wind.mean=[2,0,0]']))
     C.append(case('dryden severe, altitude 20, airspeed 5, heading 0.7, no mean, seed 42',

@@ -259,12 +259,29 @@ class Dryden:
 class Wind:
     def __init__(self, sc):
         self.mean = list(sc.wind_mean)
+        self.profile_times = sc.profile_times
+        self.profile_values = sc.profile_values
         self.gusts = sc.gusts
         self.dryden = Dryden(sc) if sc.turb_model == 'dryden' else None
+
+    def profile(self, t):
+        """The profile at t: held outside [t_0, t_n], linear between the knots."""
+        ts, vs = self.profile_times, self.profile_values
+        if t <= ts[0]:
+            return list(vs[0])
+        if t >= ts[-1]:
+            return list(vs[-1])
+        i = max(j for j in range(len(ts)) if ts[j] <= t)
+        return [vs[i][c] + ((vs[i + 1][c] - vs[i][c]) / (ts[i + 1] - ts[i])) * (t - ts[i])
+                for c in range(3)]
 
     def at_sample(self, t):
         """w_k at t_k = t; must be called once per sample, in order."""
         w = list(self.mean)
+        if self.profile_times:
+            p = self.profile(t)
+            for i in range(3):
+                w[i] += p[i]
         for t0, rise, hold, fall, amp in self.gusts:
             gs = gust_shape(t - t0, rise, hold, fall)
             for i in range(3):

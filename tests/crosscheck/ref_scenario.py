@@ -173,6 +173,14 @@ class Scenario:
             raise ValueError('seed: %r' % self.seed)
         w = _get(d, 'wind', {})
         self.wind_mean = [float(a) for a in _get(w, 'mean', [0, 0, 0])]
+        # docs/realistic-world.md#wind-profile: knots (t_i, v_i), held outside, linear between
+        prof = _get(w, 'profile', None) or {}
+        self.profile_times = [float(t) for t in prof.get('times', [])] if prof else []
+        self.profile_values = ([[float(a) for a in v] for v in prof.get('values', [])]
+                               if prof else [])
+        if len(self.profile_values) != len(self.profile_times) or any(
+                b <= a for a, b in zip(self.profile_times, self.profile_times[1:])):
+            raise ValueError('wind.profile: %r' % prof)
         self.gusts = []   # (t_start, rise, hold, fall, amplitude[3])
         for gst in _get(w, 'gusts', []) or []:
             amp = gst.get('amplitude')
@@ -192,6 +200,7 @@ class Scenario:
         self.turb_heading = None if a is None else float(a)
         # the wind columns exist when the wind is not identically zero (brief)
         self.has_wind = (any(v != 0.0 for v in self.wind_mean) or bool(self.gusts) or
+                         bool(self.profile_times) or
                          self.turb_model == 'dryden')
         ac = _get(d, 'actuators', {})
         self.act_model = _get(ac, 'model', 'ideal')

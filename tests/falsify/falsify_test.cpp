@@ -173,6 +173,43 @@ TEST(Falsify, WholeSampleKeysAreRoundedToTheSampleTime) {
   EXPECT_EQ(sc.sensors.velocity.delay, 0.009);
 }
 
+TEST(Falsify, AWindProfileIsSearchedAsThreeValuesPerKnot) {
+  const falsify::Problem p = falsify::parse_problem(R"yaml(falsify:
+  base: paper-deadband
+  set: {duration: 2}
+  requirements: {near: "always[1, 2] (e_p <= 0.05)"}
+  search:
+    wind.profile: {times: [0, 1.5], low: [-1, -2, -0.5], high: [1, 2, 0.5]}
+    vehicle.drag: [0.1, 0.5]
+)yaml",
+                                                    "t.yaml", {});
+  ASSERT_EQ(p.search.size(), 7u);
+  EXPECT_EQ(p.search[0].name, "wind.profile.values[0][0]");
+  EXPECT_EQ(p.search[5].name, "wind.profile.values[1][2]");
+  EXPECT_EQ(p.search[4].lower, -2.0);
+  EXPECT_EQ(p.search[4].upper, 2.0);
+  EXPECT_EQ(p.search[6].name, "vehicle.drag");
+  const std::vector<double> x = {0.1, -0.2, 0.3, 0.4, -0.5, 0.25, 0.2};
+  const Scenario sc = falsify::point_scenario(p, 0, x);
+  ASSERT_EQ(sc.wind.profile_times, (std::vector<double>{0.0, 1.5}));
+  EXPECT_EQ(sc.wind.profile_values[0], Vec3(0.1, -0.2, 0.3));
+  EXPECT_EQ(sc.wind.profile_values[1], Vec3(0.4, -0.5, 0.25));
+  EXPECT_EQ(sc.vehicle.drag, 0.2);
+  EXPECT_TRUE(sc.wind.active());
+  try {
+    (void)falsify::parse_problem(R"yaml(falsify:
+  base: paper-deadband
+  requirements: {near: "always (e_p <= 0.05)"}
+  search:
+    wind.profile: {times: [0, 1.5], low: [-1, 2, -0.5], high: [1, 2, 0.5]}
+)yaml",
+                                 "t.yaml", {});
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "falsify.search.wind.profile");
+  }
+}
+
 std::map<std::string, std::string> files_of(const fs::path& dir) {
   std::map<std::string, std::string> out;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
@@ -186,10 +223,10 @@ TEST(FalsifyCli, CounterexamplesReRunBitForBitAndJobsDoNotChangeAByte) {
   const fs::path file = dir / "f.yaml";
   test::write_text(file, problem_text(0.016, "auto", 20, 3));
   const auto a = test::run_cli("falsify " + file.string() + " --out " + (dir / "a").string() +
-                               " --jobs 1 --no-plots");
+                               " --jobs 1 --no-plots --no-html");
   ASSERT_EQ(a.exit_code, 0) << a.err;
   const auto b = test::run_cli("falsify " + file.string() + " --out " + (dir / "b").string() +
-                               " --jobs 2 --no-plots -q");
+                               " --jobs 2 --no-plots --no-html -q");
   ASSERT_EQ(b.exit_code, 0) << b.err;
   EXPECT_NE(a.err.find("falsify astsmc run 1/3: "), std::string::npos) << a.err;
   const auto fa = files_of(dir / "a"), fb = files_of(dir / "b");

@@ -1,6 +1,6 @@
 # report.html opened in Debian's headless Chromium (tests/html/browser_check.py): one CTest
 # case per folder kind; each skips (exit 77) when chromium or the plotting library is absent.
-foreach(kind run compare campaign tune no-assets)
+foreach(kind run compare campaign tune falsify no-assets)
   add_test(NAME html.browser.${kind}
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/html/browser_check.py
                    --quadtwist $<TARGET_FILE:quadtwist_cli> --kind ${kind}

@@ -181,6 +181,11 @@ def make_folder(kind, q, work):
              "-q", "--no-plots", "--no-html",
              "-j", "2"])
         return d, ["plot-tuning-history"]
+    if kind == "falsify":
+        run([q, "falsify", os.path.join(HERE, "data", "tiny-falsify.yaml"), "--out", d, "-q",
+             "--no-plots", "--no-html", "-j", "2"])
+        # ρ per evaluation, the two searched values coloured by ρ, the worst point's flight.
+        return d, ["plot-falsify0-rho", "plot-falsify0-value0", "plot-falsify0-value1"] + series
     if kind == "no-assets":
         run([q, "run", "paper-deadband", "--set", "duration=1", "--out", d, "--no-plots", "--no-html"])
         return d, []
@@ -249,7 +254,7 @@ def main():
     ap.add_argument("--screenshot", help="with --measure: write the page top as this PNG")
     ap.add_argument("--query", default="", help="with --measure: a query string such as ?gl=1")
     ap.add_argument("--kind",
-                    choices=["run", "compare", "campaign", "tune", "no-assets"])
+                    choices=["run", "compare", "campaign", "tune", "falsify", "no-assets"])
     ap.add_argument("--shots", help="directory for the screenshots")
     a = ap.parse_args()
     exe = find_chromium()

@@ -180,3 +180,45 @@ def test_campaign_write_report_names_the_flights(tmp_path, stand_in_assets):
     for r in rows:  # every flight's seed is on the page (its points name their flight)
         assert r["seed"] in html
     assert "worst/astsmc/flight-" in html
+
+
+FALSIFY = {"falsify": {
+    "base": "paper-deadband",
+    "set": {"duration": 8},
+    "requirements": {"near": "always[5, 8] (e_p <= 0.016)", "calm": "always (tilt_deg <= 60)"},
+    "requirement": "near",
+    "search": {"controller.model.mass": [0.5, 1.5], "vehicle.drag": [0, 1.5]},
+    "optimizer": {"algorithm": "auto", "max_evaluations": 12, "seed": 1},
+    "runs": 2,
+}}
+
+
+def test_falsify_equals_the_cli_summary_and_history(tmp_path):
+    f = tmp_path / "f.yaml"
+    f.write_text(json.dumps(FALSIFY))  # JSON is YAML
+    cli("falsify", str(f), "--out", str(tmp_path / "o"), "--quiet", "--no-plots", cwd=tmp_path)
+    res = quadtwist.falsify(str(f), jobs=2)
+    assert res["summary"] == json.load(open(tmp_path / "o" / "summary.json"))
+    rows = list(csv.DictReader(open(tmp_path / "o" / "history.csv")))
+    h = res["history"]
+    assert len(rows) == len(h["evaluation"]) == len(h["controller"])
+    for i, row in enumerate(rows):
+        assert h["controller"][i] == row["controller"] and h["status"][i] == row["status"]
+        assert h["run"][i] == int(row["run"]) and h["evaluation"][i] == int(row["evaluation"])
+        for k in ("controller.model.mass", "vehicle.drag", "rho_near", "rho_calm"):
+            assert h[k][i] == float(row[k]), k  # "inf"/"-inf"/"nan" read as floats too
+    # The same from a dict, on one thread: the same result.
+    again = quadtwist.falsify(FALSIFY, jobs=1)
+    assert again["summary"] == res["summary"]
+
+
+def test_campaign_records_hold_each_requirements_robustness(tmp_path):
+    c = {"campaign": {"base": "paper-deadband", "set": {"duration": 8},
+                      "requirements": {"near": "always[5, 8] (e_p <= 0.016)"},
+                      "flights": 3, "controllers": ["astsmc"],
+                      "vary": {"controller.model.mass": {"uniform": [0.5, 1.5]}},
+                      "success": {"requirement": "near"}}}
+    res = quadtwist.campaign(c, jobs=2)
+    rho = res["records"]["astsmc"]["rho_near"]
+    assert rho.dtype == np.float64 and len(rho) == 3
+    assert list(res["records"]["astsmc"]["success"]) == [bool(v >= 0) for v in rho]

@@ -63,6 +63,9 @@ struct Sweep {
 struct Criterion {
   std::string name;
   std::vector<std::pair<std::string, double>> bounds;
+  /// Requirements that must hold too (`requirement: NAME` or `requirement: [A, B]`,
+  /// docs/requirements.md): robustness ≥ 0 and the flight not diverged.
+  std::vector<std::string> requirements;
 };
 
 struct Campaign {
@@ -91,6 +94,10 @@ struct Campaign {
   std::map<std::string, std::vector<std::string>> contender_sets;
   std::vector<VaryKey> vary;                            ///< in file order
   std::vector<std::pair<std::string, double>> success;  ///< metric ≤ bound, and status ok
+  std::vector<std::string> success_requirements;        ///< and these requirements hold
+  /// The base's requirements (with the file's `requirements`), in order: each flight's
+  /// robustness is recorded (flights.csv `rho_NAME`, docs/requirements.md#outputs).
+  std::vector<std::string> requirements;
   /// Named criteria (`success: {NAME: {metric: bound}}`), empty for a single criterion; the
   /// first is also `success`.
   std::vector<Criterion> criteria;

@@ -27,6 +27,9 @@ struct FlightRecord {
   std::string reason;           ///< why it diverged, when !ok
   std::vector<double> metrics;  ///< in the order of metric_names(); +∞ when diverged
   std::optional<std::vector<double>> lambda1_final, lambda1_max;  ///< 6 each, astsmc/stsmc
+  /// Robustness of each of the campaign's requirements (Campaign::requirements order; −∞ when
+  /// diverged, docs/requirements.md).
+  std::vector<double> rho;
   bool success = false;        ///< status ok and every `success` metric ≤ its bound
   std::vector<bool> criteria;  ///< each named criterion (empty for a single criterion)
 };

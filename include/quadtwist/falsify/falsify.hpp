@@ -55,6 +55,9 @@ struct SearchValue {
   std::vector<tune::Parameter> targets;  ///< the keys (or vector elements) it sets
   double lower = 0.0, upper = 1.0;
   bool whole_samples = false;  ///< a multiple of Ts (rounded to the nearest)
+  /// An element of the searched wind profile (`wind.profile: {times, low, high}`,
+  /// docs/falsify.md#an-input-signal): knot i, component j; −1 otherwise (then targets is used).
+  int knot = -1, component = -1;
 };
 
 struct Problem {
@@ -68,6 +71,7 @@ struct Problem {
   std::string formula;                         ///< its formula
   std::size_t requirement_index = 0;           ///< into requirement_names
   std::vector<SearchValue> search;             ///< in file order
+  std::vector<double> profile_times;           ///< the searched wind profile's knots (or none)
   std::string algorithm = "auto";
   std::int64_t max_evaluations = 200;
   std::uint64_t seed = 1;

@@ -47,9 +47,15 @@ struct FalsifyStats {
 /// Writes every file into dir; `runs` hold every (controller, run) pair in that order. The
 /// worst point of each controller is flown again into dir/worst/LABEL (its run outputs and,
 /// with `plots`, figures). A missing gnuplot is one warning line on `log`.
+/// How the worst point's flight is written: its timeseries.csv keeps every n-th row (1: all;
+/// the figures are drawn from every row), and the figures as PNG and SVG or PNG only.
+struct FalsifyOutputOptions {
+  std::int64_t timeseries_every = 1;
+  bool svg = true;
+};
 void write_falsify_outputs(const std::filesystem::path& dir, const falsify::Problem& p,
                            const std::vector<falsify::RunRecord>& runs, bool plots,
-                           std::ostream* log);
+                           std::ostream* log, const FalsifyOutputOptions& options = {});
 
 /// The journal of one finished run (JSON, exact: the resumed outputs are the same bytes).
 [[nodiscard]] std::string run_record_json(const falsify::RunRecord& r);

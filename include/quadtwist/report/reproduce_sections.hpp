@@ -13,9 +13,11 @@
 #include <vector>
 
 #include "quadtwist/plot/plot.hpp"
+#include "quadtwist/report/falsify.hpp"
 #include "quadtwist/study/reproduce_realistic.hpp"
 #include "quadtwist/study/reproduce_survival.hpp"
 #include "quadtwist/study/reproduce_tuned.hpp"
+#include "quadtwist/study/reproduce_worst.hpp"
 
 namespace quadtwist::report {
 
@@ -99,5 +101,17 @@ struct RealisticFigures {
 /// (shown only when `plots`).
 [[nodiscard]] SectionText survival_text(const study::SurvivalSectionData& d,
                                         const std::vector<bool>& envelopes, bool plots);
+
+// ---- Section 10, the worst world for each law ----
+
+/// Writes each searched contender's falsification into out/worst-world/CONTENDER/ (the files
+/// of `quadtwist falsify`, report/falsify.hpp; the worst flight's series thinned and its
+/// figures as `options` say); nothing when skipped.
+void write_worst_section(const study::WorstRuns& runs, const std::filesystem::path& out, bool plots,
+                         std::ostream* log, const FalsifyOutputOptions& options = {});
+
+/// Section 10 of report.md: per contender its box, ρ at the base point and with each axis
+/// alone at its margin, what the search found, and the verdict.
+[[nodiscard]] SectionText worst_text(const study::WorstRuns& runs);
 
 }  // namespace quadtwist::report

@@ -64,8 +64,14 @@ enum class Aggregate { kMean, kP95, kMax };
 [[nodiscard]] double aggregate(Aggregate a, const std::vector<double>& v);
 
 struct Objective {
-  std::string metric;                                ///< m₀
+  std::string metric;                                ///< m₀ (`rho_NAME` when maximizing ρ)
   std::vector<std::pair<std::string, double>> plus;  ///< (mᵢ, wᵢ)
+  /// `{maximize: rho_NAME}` (docs/requirements.md#outputs) sets metric to `rho_NAME`: NAME
+  /// here; J_f = clamp(−ρ, −P, P), and P for a diverged flight or a NaN ρ. Empty: the metric
+  /// objective (no metric name starts with `rho_`).
+  [[nodiscard]] std::string requirement() const {
+    return metric.starts_with("rho_") ? metric.substr(4) : std::string();
+  }
   /// m₀ then each mᵢ: the parts recorded in history.csv.
   [[nodiscard]] std::vector<std::string> part_names() const;
 };
@@ -105,6 +111,8 @@ struct Tuning {
   std::vector<std::string> sets;
   std::vector<std::string> file_sets;  ///< the `tune.set` lines alone
   std::string controller;              ///< the file's controller (a law name or a label)
+  /// The base's requirements (with the file's `requirements`), in order.
+  std::vector<std::string> requirements;
   /// Labelled contenders of the file (`tune.controller` or `tune.controllers` entries
   /// `{name: LABEL, set: {...}}`, docs/tuning.md#contenders): LABEL → the --set lines it
   /// stands for, applied after `sets` and before the tuned values.

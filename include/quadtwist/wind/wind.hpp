@@ -1,5 +1,9 @@
-// quadtwist — wind in the world frame [m/s] (docs/realistic-world.md#wind): w = mean + Σ gusts +
-// turbulence.
+// quadtwist — wind in the world frame [m/s] (docs/realistic-world.md#wind): w = mean + profile +
+// Σ gusts + turbulence.
+//
+// Profile (an input signal, docs/realistic-world.md#wind-profile): knots t_0 < t_1 < … < t_n with
+// vectors v_0 … v_n, held outside [t_0, t_n], linear in between: for t_i ≤ t < t_{i+1},
+//   profile(t) = v_i + ((v_{i+1} − v_i)/(t_{i+1} − t_i))·(t − t_i)      (per component).
 //
 // Wind acts only through the drag on the air-relative velocity (plant/paper.hpp):
 //   m v̇ = −k_f (v − w) + u_xyz + m d.
@@ -52,13 +56,19 @@ struct TurbulenceParams {
 };
 
 struct WindParams {
-  Vec3 mean = Vec3::Zero();  ///< [m/s]
+  Vec3 mean = Vec3::Zero();           ///< [m/s]
+  std::vector<double> profile_times;  ///< [s], strictly increasing; empty: no profile
+  std::vector<Vec3> profile_values;   ///< [m/s], one per time
   std::vector<GustParams> gusts;
   TurbulenceParams turbulence;
-  /// False when w ≡ 0 (no mean, no gust, no turbulence): the ideal world of the paper.
+  /// False when w ≡ 0 (no mean, no profile, no gust, no turbulence): the ideal world of the
+  /// paper.
   [[nodiscard]] bool active() const noexcept {
-    return !mean.isZero(0.0) || !gusts.empty() || turbulence.model != TurbulenceModel::kNone;
+    return !mean.isZero(0.0) || !profile_times.empty() || !gusts.empty() ||
+           turbulence.model != TurbulenceModel::kNone;
   }
+  /// The profile at t (the header's formula); zero without one.
+  [[nodiscard]] Vec3 profile(double t) const noexcept;
 };
 
 /// The 1-cosine gust shape g(τ) ∈ [0, 1] (docs/realistic-world.md#wind).

@@ -151,5 +151,14 @@ objective, each part, diverged, failed, best_so_far) and, with `controllers`, co
 summary.json of the tuned controllers compared). write_report(dir) writes the CLI's
 folder.)doc");
 
+  m.def("falsify", &falsify_run, py::arg("source"), py::arg("jobs") = py::none(),
+        R"doc(Searches a box of scenario values for the world that breaks a requirement (as
+`quadtwist falsify`, without files; docs/falsify.md): `source` is a falsification file path or
+a dict of its YAML (with its `falsify:` key or the inner map); the searches run on up to
+`jobs` threads (None or 0 = all cores), the GIL released, and the result does not depend on
+it. Returns a dict: summary (the dict of the CLI's summary.json) and history (history.csv by
+column: controller and status as lists; run, evaluation, each searched value and each
+rho_NAME as numpy float arrays, ±inf and nan as floats).)doc");
+
   bind_controller(m);
 }

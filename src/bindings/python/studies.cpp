@@ -15,9 +15,11 @@
 #include "convert.hpp"
 #include "quadtwist/campaign/campaign.hpp"
 #include "quadtwist/campaign/flight.hpp"
+#include "quadtwist/falsify/falsify.hpp"
 #include "quadtwist/html/report.hpp"
 #include "quadtwist/metrics/named.hpp"
 #include "quadtwist/report/campaign.hpp"
+#include "quadtwist/report/falsify.hpp"
 #include "quadtwist/report/tuning.hpp"
 #include "quadtwist/study/campaign_run.hpp"
 #include "quadtwist/study/controller_name.hpp"
@@ -111,6 +113,53 @@ std::string write_tune_report(const py::object& self, const fs::path& dir, bool 
 
 }  // namespace
 
+/// docs/falsify.md from Python: the falsification file (a path, or a dict of its YAML), every
+/// search run as by `quadtwist falsify` on up to `jobs` threads, without files.
+py::object falsify_run(const py::object& source, const py::object& jobs) {
+  std::string text;
+  falsify::Problem p;
+  if (const auto path = file_or_text(source, "falsify", text)) {
+    p = falsify::load_problem(*path, {});
+  } else {
+    p = falsify::parse_problem(text, "<dict>", {});
+  }
+  const int threads = jobs.is_none() ? 0 : jobs.cast<int>();
+  std::vector<falsify::RunRecord> runs;
+  {
+    py::gil_scoped_release nogil;
+    runs = falsify::run_all(p, threads);
+  }
+  py::dict out;
+  out["summary"] = py::module_::import("json").attr("loads")(report::falsify_summary_json(p, runs));
+  // history.csv column by column: controller and status as lists, the numbers as arrays.
+  py::list controller, status;
+  std::vector<double> run, evaluation;
+  std::vector<std::vector<double>> values(p.search.size()), rho(p.requirement_names.size());
+  for (const falsify::RunRecord& r : runs) {
+    for (const falsify::Evaluation& e : r.evaluations) {
+      controller.append(p.controllers[r.controller]);
+      status.append(falsify::to_string(e.status));
+      run.push_back(static_cast<double>(r.run));
+      evaluation.push_back(static_cast<double>(e.number));
+      for (std::size_t i = 0; i < values.size(); ++i) values[i].push_back(e.values[i]);
+      for (std::size_t q = 0; q < rho.size(); ++q) rho[q].push_back(e.rho[q]);
+    }
+  }
+  py::dict h;
+  h["controller"] = controller;
+  h["run"] = to_numpy(std::move(run));
+  h["evaluation"] = to_numpy(std::move(evaluation));
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    h[py::str(p.search[i].name)] = to_numpy(std::move(values[i]));
+  }
+  for (std::size_t q = 0; q < rho.size(); ++q) {
+    h[py::str("rho_" + p.requirement_names[q])] = to_numpy(std::move(rho[q]));
+  }
+  h["status"] = status;
+  out["history"] = h;
+  return out;
+}
+
 /// docs/campaigns.md from Python: the campaign file (a path, or a dict of the file's YAML: with
 /// its `campaign:` key or the inner map), every (flight, controller) flown as by
 /// `quadtwist campaign`, the records returned column by column.
@@ -174,6 +223,12 @@ py::object campaign_run(const py::object& source, const py::object& set, int job
     }
     for (std::size_t j = 0; j < metrics.size(); ++j)
       cols[py::str(metrics[j])] = column([j](const auto& r) { return r.metrics[j]; });
+    // docs/requirements.md#outputs: each requirement's robustness as floats (±inf, nan).
+    for (std::size_t q = 0; q < c.requirements.size(); ++q) {
+      cols[py::str("rho_" + c.requirements[q])] = column([q](const auto& r) {
+        return q < r.rho.size() ? r.rho[q] : std::numeric_limits<double>::quiet_NaN();
+      });
+    }
     per_controller[py::str(c.controllers[k])] = cols;
     const study::FlightStats& st = stats[k];
     py::dict sd;

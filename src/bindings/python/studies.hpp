@@ -9,6 +9,7 @@ namespace py = pybind11;
 
 /// See the docstrings in module.cpp.
 py::object campaign_run(const py::object& source, const py::object& set, int jobs);
+py::object falsify_run(const py::object& source, const py::object& jobs);
 py::object tune_run(const py::object& source, const py::object& budget,
                     const py::object& controllers, int jobs, const py::object& set);
 
