@@ -7,6 +7,7 @@
 
 #include "quadtwist/batch/lanes.hpp"
 #include "quadtwist/metrics/named.hpp"
+#include "quadtwist/requirements/robustness_json.hpp"
 #include "quadtwist/sim/simulator.hpp"
 
 namespace quadtwist::campaign {
@@ -17,19 +18,6 @@ using nlohmann::json;
 json num_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 double from_json(const json& j) {
   return j.is_null() ? std::numeric_limits<double>::infinity() : j.get<double>();
-}
-/// A robustness in a record: a number, or "inf", "-inf", "nan" (exact either way).
-json rho_json(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0.0 ? "inf" : "-inf";
-  return v;
-}
-double rho_from_json(const json& j) {
-  if (j.is_number()) return j.get<double>();
-  const std::string s = j.get<std::string>();
-  if (s == "inf") return std::numeric_limits<double>::infinity();
-  if (s == "-inf") return -std::numeric_limits<double>::infinity();
-  return std::numeric_limits<double>::quiet_NaN();
 }
 }  // namespace
 
@@ -50,7 +38,7 @@ std::string record_json(const FlightRecord& r) {
   j["lambda1_max"] = r.lambda1_max ? json(*r.lambda1_max) : json(nullptr);
   if (!r.rho.empty()) {  // only with requirements: other campaigns keep their records
     json q = json::array();
-    for (double v : r.rho) q.push_back(rho_json(v));
+    for (double v : r.rho) q.push_back(requirements::robustness_json<json>(v));  // exact either way
     j["rho"] = q;
   }
   j["success"] = r.success;
@@ -84,7 +72,7 @@ bool parse_record(const std::string& line, FlightRecord& r) {
     }
     r.rho.clear();
     if (j.contains("rho")) {
-      for (const json& v : j["rho"]) r.rho.push_back(rho_from_json(v));
+      for (const json& v : j["rho"]) r.rho.push_back(requirements::robustness_from_json(v));
     }
     r.success = j.at("success").get<bool>();
     r.criteria.clear();

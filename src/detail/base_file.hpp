@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -48,6 +49,20 @@ inline BaseFile read_base_file(const Reader& r, const std::string& base, const s
   b.text = ss.str();
   b.source = bp.string();
   return b;
+}
+
+/// An optimizer's or a flight set's seed at `key`: digits only, at most 2^64 − 1 (the rule of
+/// a scenario's `seed`, docs/realistic-world.md#random-numbers).
+inline std::uint64_t read_seed(const Reader& r, const YAML::Node& v, const std::string& key) {
+  const std::string s = v.IsScalar() ? v.Scalar() : std::string();
+  if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos || s.size() > 20) {
+    r.fail(key, fmt::format("must be a non-negative integer, got {}", describe_node(v)));
+  }
+  try {
+    return std::stoull(s);
+  } catch (const std::exception&) {
+    r.fail(key, fmt::format("must be at most 2^64 - 1, got {}", s));
+  }
 }
 
 /// The base's text with the requirements of a campaign, tuning or falsification file (the map

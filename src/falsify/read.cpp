@@ -27,18 +27,6 @@ using detail::Reader;
 
 namespace {
 
-std::uint64_t read_seed(const Reader& r, const YAML::Node& v, const std::string& key) {
-  const std::string s = v.IsScalar() ? v.Scalar() : std::string();
-  if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos || s.size() > 20) {
-    r.fail(key, fmt::format("must be a non-negative integer, got {}", describe_node(v)));
-  }
-  try {
-    return std::stoull(s);
-  } catch (const std::exception&) {
-    r.fail(key, fmt::format("must be at most 2^64 - 1, got {}", s));
-  }
-}
-
 /// Keys a --set line of `lines` sets (the text before '=').
 bool sets_key(const std::vector<std::string>& lines, const std::string& key) {
   return std::any_of(lines.begin(), lines.end(), [&](const std::string& l) {
@@ -180,7 +168,7 @@ Problem parse_problem(const std::string& text, const std::string& source,
         r.fail("falsify.optimizer.max_evaluations", "more than 1e7 evaluations");
       }
     }
-    if (auto v = o["seed"]) p.seed = read_seed(r, v, "falsify.optimizer.seed");
+    if (auto v = o["seed"]) p.seed = detail::read_seed(r, v, "falsify.optimizer.seed");
   }
   if (auto v = fn["runs"]) {
     p.runs = r.positive_int(v, "falsify.runs");

@@ -18,6 +18,7 @@
 #include "csv_row.hpp"
 #include "quadtwist/io/scenario_io.hpp"
 #include "quadtwist/requirements/evaluate.hpp"
+#include "quadtwist/requirements/robustness_json.hpp"
 #include "scenario_tree.hpp"
 
 namespace quadtwist {
@@ -44,19 +45,12 @@ const std::vector<std::string>& timeseries_columns() {
 
 namespace {
 
-/// A robustness as summary.json writes it (docs/requirements.md#outputs): a number, or "inf",
-/// "-inf", "nan".
-json robustness_json(double rho) {
-  if (std::isnan(rho)) return "nan";
-  if (std::isinf(rho)) return rho > 0.0 ? "inf" : "-inf";
-  return rho;
-}
-
 json requirements_json(const std::vector<RequirementResult>& results) {
   json out = json::object();
   for (const RequirementResult& q : results) {
-    out[q.name] = {
-        {"formula", q.formula}, {"robustness", robustness_json(q.robustness)}, {"holds", q.holds}};
+    out[q.name] = {{"formula", q.formula},
+                   {"robustness", requirements::robustness_json<json>(q.robustness)},
+                   {"holds", q.holds}};
   }
   return out;
 }

@@ -14,6 +14,7 @@
 #include "envelope.hpp"
 #include "quadtwist/io/results.hpp"
 #include "quadtwist/report/number.hpp"
+#include "quadtwist/requirements/robustness_json.hpp"
 #include "quadtwist/study/controller_name.hpp"
 #include "quadtwist/study/envelope.hpp"
 #include "quadtwist/study/stats.hpp"
@@ -47,13 +48,6 @@ bool worse(const FlightRecord& a, const FlightRecord& b) {
 std::string worst_name(const FlightRecord& r) {
   return r.sweep < 0 ? fmt::format("flight-{}.yaml", r.flight)
                      : fmt::format("flight-{}-sweep{}-{}.yaml", r.flight, r.sweep, r.sweep_index);
-}
-
-/// A robustness in a CSV cell: the shortest round trip, or `inf`, `-inf`, `nan` as text.
-std::string robustness_cell(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0.0 ? "inf" : "-inf";
-  return fmt::format("{}", v);
 }
 
 /// Per requirement of one controller's flights: how many hold (a diverged flight holds
@@ -133,7 +127,7 @@ void write_campaign_outputs(const fs::path& dir, const campaign::Campaign& c,
       for (int i = 0; i < 6; ++i)
         csv.append(",").append(*g ? csv_number((**g)[static_cast<std::size_t>(i)]) : std::string());
     }
-    for (double v : r.rho) csv.append(",").append(robustness_cell(v));
+    for (double v : r.rho) csv.append(",").append(requirements::robustness_text(v));
     csv += "\n";
   }
   write_file_atomic(dir / "flights.csv", csv);

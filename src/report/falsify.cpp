@@ -14,6 +14,7 @@
 #include "quadtwist/plot/gnuplot.hpp"
 #include "quadtwist/report/figures.hpp"
 #include "quadtwist/report/number.hpp"
+#include "quadtwist/requirements/robustness_json.hpp"
 #include "quadtwist/study/controller_name.hpp"
 
 namespace quadtwist::report {
@@ -25,20 +26,6 @@ using falsify::Problem;
 using falsify::RunRecord;
 
 namespace {
-
-json rho_json(double rho) {
-  if (std::isnan(rho)) return "nan";
-  if (std::isinf(rho)) return rho > 0.0 ? "inf" : "-inf";
-  return rho;
-}
-
-double rho_from(const json& j) {
-  if (j.is_number()) return j.get<double>();
-  const std::string s = j.get<std::string>();
-  if (s == "inf") return std::numeric_limits<double>::infinity();
-  if (s == "-inf") return -std::numeric_limits<double>::infinity();
-  return std::numeric_limits<double>::quiet_NaN();
-}
 
 json point_json(const Problem& p, const Evaluation& e) {
   json o = json::object();
@@ -153,12 +140,6 @@ bool plot_controller(const fs::path& fig, const Problem& p, std::size_t c,
 
 }  // namespace
 
-std::string robustness_text(double rho) {
-  if (std::isnan(rho)) return "nan";
-  if (std::isinf(rho)) return rho > 0.0 ? "inf" : "-inf";
-  return fmt::format("{}", rho);
-}
-
 FalsifyStats falsify_stats(const Problem& p, const std::vector<const RunRecord*>& runs) {
   FalsifyStats s;
   s.runs = static_cast<std::int64_t>(runs.size());
@@ -247,7 +228,7 @@ std::string falsify_summary_json(const Problem& p, const std::vector<RunRecord>&
       if (r->evaluations.empty()) continue;
       const Evaluation& b = r->evaluations[r->best];
       best.push_back({{"run", r->run},
-                      {"robustness", rho_json(b.rho[q])},
+                      {"robustness", requirements::robustness_json<json>(b.rho[q])},
                       {"evaluation", b.number},
                       {"point", point_json(p, b)}});
     }
@@ -256,7 +237,7 @@ std::string falsify_summary_json(const Problem& p, const std::vector<RunRecord>&
       const RunRecord& w = *rs[s.worst];
       const Evaluation& b = w.evaluations[w.best];
       o["worst"] = {{"run", w.run},
-                    {"robustness", rho_json(b.rho[q])},
+                    {"robustness", requirements::robustness_json<json>(b.rho[q])},
                     {"evaluation", b.number},
                     {"point", point_json(p, b)},
                     {"counterexample", counterexample_name(p, w)}};
@@ -387,7 +368,7 @@ std::string run_record_json(const RunRecord& r) {
   json es = json::array();
   for (const Evaluation& e : r.evaluations) {
     json rho = json::array();
-    for (double v : e.rho) rho.push_back(rho_json(v));
+    for (double v : e.rho) rho.push_back(requirements::robustness_json<json>(v));
     es.push_back({{"number", e.number},
                   {"values", e.values},
                   {"rho", rho},
@@ -409,7 +390,7 @@ bool parse_run_record(const Problem& p, const std::string& text, RunRecord& r) {
       Evaluation v;
       v.number = e.at("number").get<std::int64_t>();
       v.values = e.at("values").get<std::vector<double>>();
-      for (const json& x : e.at("rho")) v.rho.push_back(rho_from(x));
+      for (const json& x : e.at("rho")) v.rho.push_back(requirements::robustness_from_json(x));
       const std::string st = e.at("status").get<std::string>();
       v.status = st == "ok"         ? falsify::Status::kOk
                  : st == "diverged" ? falsify::Status::kDiverged

@@ -52,18 +52,6 @@ std::string read_text(const fs::path& p) {
   return ss.str();
 }
 
-std::uint64_t read_seed(const Reader& r, const YAML::Node& v, const std::string& key) {
-  const std::string s = v.IsScalar() ? v.Scalar() : std::string();
-  if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos || s.size() > 20) {
-    r.fail(key, fmt::format("must be a non-negative integer, got {}", describe_node(v)));
-  }
-  try {
-    return std::stoull(s);
-  } catch (const std::exception&) {
-    r.fail(key, fmt::format("must be at most 2^64 - 1, got {}", s));
-  }
-}
-
 /// A campaign over the base: flights, seed, vary, success (docs/campaigns.md draws).
 FlightSet make_campaign(const Tuning& t, std::int64_t flights, std::uint64_t seed,
                         const YAML::Node& vary, const YAML::Node& success,
@@ -285,7 +273,7 @@ Tuning parse_tuning(const std::string& text, const std::string& source,
         r.fail("tune.optimizer.max_evaluations", "more than 1e8 evaluations");
       }
     }
-    if (auto v = o["seed"]) t.optimizer.seed = read_seed(r, v, "tune.optimizer.seed");
+    if (auto v = o["seed"]) t.optimizer.seed = detail::read_seed(r, v, "tune.optimizer.seed");
   }
   // Evaluation and validation sets.
   YAML::Node eval_vary, eval_success;
@@ -303,7 +291,7 @@ Tuning parse_tuning(const std::string& text, const std::string& source,
     if (!c["flights"])
       r.fail("tune.evaluate_on.campaign.flights", "missing (the number of flights)");
     eval_flights = r.positive_int(c["flights"], "tune.evaluate_on.campaign.flights");
-    if (c["seed"]) eval_seed = read_seed(r, c["seed"], "tune.evaluate_on.campaign.seed");
+    if (c["seed"]) eval_seed = detail::read_seed(r, c["seed"], "tune.evaluate_on.campaign.seed");
     if (c["vary"]) eval_vary.reset(c["vary"]);
     if (c["success"]) eval_success.reset(c["success"]);
     t.evaluation = make_campaign(t, eval_flights, eval_seed, eval_vary, eval_success,
@@ -320,7 +308,7 @@ Tuning parse_tuning(const std::string& text, const std::string& source,
     if (auto v = tn["validate_on"]) {
       r.check_keys(v, "tune.validate_on", {"flights", "seed", "vary", "success"});
       if (v["flights"]) flights = r.positive_int(v["flights"], "tune.validate_on.flights");
-      if (v["seed"]) seed = read_seed(r, v["seed"], "tune.validate_on.seed");
+      if (v["seed"]) seed = detail::read_seed(r, v["seed"], "tune.validate_on.seed");
       if (v["vary"]) vary.reset(v["vary"]);
       if (v["success"]) success.reset(v["success"]);
     }

@@ -10,11 +10,12 @@
 #include <vector>
 
 #include "quadtwist/falsify/falsify.hpp"
+#include "quadtwist/requirements/robustness_json.hpp"
 
 namespace quadtwist::report {
 
 /// A robustness as text: the shortest round trip, or `inf`, `-inf`, `nan`.
-[[nodiscard]] std::string robustness_text(double rho);
+using requirements::robustness_text;
 
 /// What one controller's runs found (the statistics of summary.json).
 struct FalsifyStats {
