@@ -30,6 +30,13 @@ inline void flatten(const YAML::Node& n, const std::string& path,
     return;
   }
   if (n.IsSequence()) {
+    // A list of vectors (wind.profile.values): each element is a leaf, `path[i]`.
+    bool vectors = n.size() > 0;
+    for (const auto& e : n) vectors = vectors && e.IsSequence();
+    if (vectors) {
+      for (std::size_t i = 0; i < n.size(); ++i) out[fmt::format("{}[{}]", path, i)] = n[i];
+      return;
+    }
     bool maps = n.size() > 0;
     for (const auto& e : n) {
       if (!e.IsScalar()) {

@@ -211,6 +211,8 @@ std::optional<YAML::Node> plain_value(std::string_view value) {
 /// Whether `--set KEY=…` may address `key`: a key or section of the schema, with list
 /// indices (`faults[0].scale`), or a whole element of a list of maps (`faults[0]`).
 bool settable(const std::string& key) {
+  // A schema path with its `[i]` placeholder is not an element (`faults[0].type` is).
+  if (key.find("[i]") != std::string::npos) return false;
   if (find_key(key) != nullptr) return true;
   if (key.empty() || key.back() != ']') return false;
   const std::size_t br = key.rfind('[');

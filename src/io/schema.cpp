@@ -17,8 +17,18 @@ namespace {
 
 #include "schema_table.inc"
 
+/// Whether the list at `list` (a normalized path) declares its elements as keys (`LIST[i]`).
+bool element_keys(const std::string& list) {
+  const std::string k = list + "[i]";
+  for (const KeyInfo& key : kKeys) {
+    if (key.path == k) return true;
+  }
+  return false;
+}
+
 /// `disturbance[3].omega` → `disturbance[i].omega`: a list index followed by a key. A
-/// trailing index (a vector element) is left as it is, so it finds no key.
+/// trailing index (a vector element) is left as it is, so it finds no key — unless the list
+/// declares its elements as keys (`wind.profile.values[2]` → `wind.profile.values[i]`).
 std::string normalized(std::string_view path) {
   std::string out;
   out.reserve(path.size());
@@ -26,8 +36,13 @@ std::string normalized(std::string_view path) {
   while (i < path.size()) {
     if (path[i] == '[') {
       const std::size_t close = path.find(']', i);
-      if (close != std::string_view::npos && close > i + 1 && close + 1 < path.size() &&
-          path[close + 1] == '.' &&
+      // `[N].` inside a path, or a trailing `[N]` when the list's elements are keys themselves
+      // (wind.profile.values[i]).
+      const bool inner =
+          close != std::string_view::npos && close + 1 < path.size() && path[close + 1] == '.';
+      const bool trailing =
+          close != std::string_view::npos && close + 1 == path.size() && element_keys(out);
+      if (close != std::string_view::npos && close > i + 1 && (inner || trailing) &&
           path.substr(i + 1, close - i - 1).find_first_not_of("0123456789") ==
               std::string_view::npos) {
         out += "[i]";

@@ -607,6 +607,13 @@ constexpr KeyInfo kKeys[] = {
      .type = KeyType::kList,
      .unit = "m/s",
      .doc = "one [wx, wy, wz] per time, world frame"},
+    {.path = "wind.profile.values[i]",
+     .type = KeyType::kVector,
+     .size = 3,
+     .unit = "m/s",
+     .components = "wx, wy, wz in m/s",
+     .doc = "the wind at times[i]; `--set`, `vary`, `sweep`, `tune` and `falsify` address it as "
+            "wind.profile.values[i] and its components as wind.profile.values[i][j]"},
     {.path = "wind.gusts",
      .type = KeyType::kList,
      .nullable = true,

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "quadtwist/io/results.hpp"
+#include "quadtwist/requirements/robustness_json.hpp"
 
 namespace quadtwist::report {
 
@@ -48,6 +49,10 @@ json row_json(const RunRecord& r) {
   j["events_thrust_floor"] = r.result.events.thrust_floor;
   j["events_asin_clamp"] = r.result.events.asin_clamp;
   j["dir"] = r.dir.string();
+  // docs/requirements.md#outputs: each requirement's robustness (columns after the others).
+  for (const RequirementResult& q : r.result.requirements) {
+    j["rho_" + q.name] = requirements::robustness_json<json>(q.robustness);
+  }
   return j;
 }
 
@@ -66,7 +71,11 @@ void write_comparison(const fs::path& dir, const std::string& title,
   for (const RunRecord& r : runs) rows.push_back(row_json(r));
   // CSV: the row fields in a fixed order.
   std::vector<std::string> keys;
-  for (const auto& [k, v] : rows.front().items()) keys.push_back(k);
+  for (const auto& [k, v] : rows.front().items()) {
+    if (!k.starts_with("rho_")) keys.push_back(k);
+  }
+  for (const RequirementResult& q : runs.front().result.requirements)
+    keys.push_back("rho_" + q.name);
   std::string csv;
   for (std::size_t i = 0; i < keys.size(); ++i) csv += (i ? "," : "") + keys[i];
   csv += "\n";

@@ -38,6 +38,8 @@ void flatten(const YAML::Node& n, const std::string& path, std::map<std::string,
   } else if (n.IsSequence()) {
     // Elements of a list of maps: their keys as PATH[i].KEY.
     for (const auto& e : n) {
+      // A list of vectors (wind.profile.values): its elements as PATH[i].
+      if (e.IsSequence()) out.insert_or_assign(path + "[i]", static_cast<const YAML::Node&>(e));
       if (!e.IsMap()) continue;
       for (const auto& kv : e) flatten(kv.second, path + "[i]." + kv.first.Scalar(), out);
     }
@@ -191,6 +193,10 @@ std::vector<std::string> sets_for(const KeyInfo& k, const std::string& v) {
     if (key == "type") elem = fmt::format("type: {}", v);
     sets.push_back(fmt::format("{}=[{{{}}}]", list, elem));
     return sets;
+  }
+  if (path == "wind.profile.values[i]") {  // an element of the list of vectors
+    return {"wind.profile={times: [0, 1], values: [[0, 0, 0], [0, 0, 0]]}",
+            "wind.profile.values[1]=[1, 2, 3]"};
   }
   if (path.starts_with("plant.mujoco")) {  // the model and its body, then the key
     sets.push_back("plant=" + mujoco_plant());

@@ -122,6 +122,35 @@ TEST(RequirementsCampaign, FlightsCsvHoldsEachFlightsRobustnessAndSuccessUsesIt)
             test::read_text(dir / "a" / "summary.json"));
 }
 
+TEST(RequirementsCampaign, ComparisonCsvEndsWithEachRunsRobustness) {
+  const fs::path dir = test::fresh_dir("req_compare");
+  const auto r = test::run_cli("compare " + std::string(QUADTWIST_SOURCE_DIR) +
+                               "/scenarios/requirements-helix.yaml --controllers astsmc,pid "
+                               "--set duration=6 --no-plots --no-html --no-timeseries --out " +
+                               (dir / "o").string());
+  ASSERT_LE(r.exit_code, 3) << r.err;
+  const auto rows = csv_rows(test::read_text(dir / "o" / "comparison.csv"));
+  ASSERT_EQ(rows.size(), 3u);
+  const std::vector<std::string> tail(rows[0].end() - 4, rows[0].end());
+  EXPECT_EQ(tail,
+            (std::vector<std::string>{"rho_tracks", "rho_settles", "rho_level", "rho_gentle"}));
+  const auto ctl = static_cast<std::size_t>(
+      std::find(rows[0].begin(), rows[0].end(), "controller") - rows[0].begin());
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const std::string c = rows[i][ctl];
+    const json s = json::parse(test::read_text(dir / "o" / c / "summary.json"));
+    for (std::size_t q = 0; q < 4; ++q) {
+      const json& rho = s["requirements"][tail[q].substr(4)]["robustness"];
+      const std::string cell = rows[i][rows[0].size() - 4 + q];
+      if (rho.is_number()) {
+        EXPECT_EQ(std::stod(cell), rho.get<double>()) << c << " " << tail[q];
+      } else {
+        EXPECT_EQ(cell, rho.get<std::string>()) << c << " " << tail[q];
+      }
+    }
+  }
+}
+
 TEST(RequirementsCampaign, ACriterionNamingAnUnknownRequirementIsBadInput) {
   std::string text = kCampaign;
   text.replace(text.find("requirement: near"), 17, "requirement: nera");

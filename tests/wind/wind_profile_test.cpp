@@ -5,7 +5,9 @@
 
 #include <cmath>
 
+#include "quadtwist/campaign/campaign.hpp"
 #include "quadtwist/io/scenario_io.hpp"
+#include "quadtwist/io/schema.hpp"
 #include "quadtwist/sim/simulator.hpp"
 #include "quadtwist/wind/wind.hpp"
 
@@ -63,6 +65,37 @@ TEST(WindProfile, AddsToTheMeanAndAloneTurnsTheWindColumnsOn) {
   EXPECT_EQ(to_yaml(load_scenario("paper-deadband").scenario).find("profile"), std::string::npos);
 }
 
+TEST(WindProfile, ItsValuesAreKeysForSetVaryAndTune) {
+  const LoadedScenario ls = load_scenario(
+      "paper-deadband", {"wind.profile={times: [0, 1], values: [[0, 0, 0], [1, 2, 0]]}",
+                         "wind.profile.values[1]=[3, -2, 0.5]"});
+  EXPECT_EQ(ls.scenario.wind.profile_values[1], Vec3(3, -2, 0.5));
+  EXPECT_EQ(ls.scenario.wind.profile_values[0], Vec3(0, 0, 0));
+  const KeyInfo* k = find_key("wind.profile.values[1]");
+  ASSERT_NE(k, nullptr);
+  EXPECT_EQ(k->type, KeyType::kVector);
+  EXPECT_EQ(find_key("vehicle.inertia[1]"), nullptr);  // a vector element is still no key
+  // A campaign varies a component and sweeps another; each flight flies its drawn values.
+  const campaign::Campaign c = campaign::parse_campaign(R"yaml(campaign:
+  base: paper-deadband
+  set: {duration: 1, wind.profile: {times: [0, 1], values: [[0, 0, 0], [1, 2, 0]]}}
+  flights: 3
+  controllers: [astsmc]
+  vary:
+    "wind.profile.values[1][0]": {uniform: [-2, 2]}
+  sweep:
+    - {key: "wind.profile.values[0][1]", values: [0, 1.5]}
+)yaml",
+                                                        "c.yaml", {});
+  for (std::int64_t i = 0; i < 3; ++i) {
+    const campaign::FlightDraw d = campaign::draw_flight(c, i, campaign::SweepPoint{0, 1});
+    const Scenario sc = campaign::flight_scenario(c, d, "astsmc");
+    EXPECT_EQ(sc.wind.profile_values[1][0], d.values[0]) << i;
+    EXPECT_EQ(sc.wind.profile_values[0][1], 1.5) << i;
+    EXPECT_EQ(sc.wind.profile_values[1][1], 2.0) << i;
+  }
+}
+
 TEST(WindProfile, BadInputNamesTheKey) {
   const struct {
     const char* set;
@@ -74,6 +107,9 @@ TEST(WindProfile, BadInputNamesTheKey) {
       {"wind.profile={times: [0], values: [[0, 0]]}", "wind.profile.values[0]"},
       {"wind.profile={times: [0], values: [[0, 0, .nan]]}", "wind.profile.values[0][2]"},
       {"wind.profile={times: [0], vals: [[0, 0, 0]]}", "wind.profile.vals"},
+      // The schema's placeholder is not an element: one line naming it, not a crash.
+      {"wind.profile.values[i]=[1, 2, 3]", "wind.profile.values[i]"},
+      {"faults[i].type=rotor", "faults[i].type"},
   };
   for (const auto& c : cases) {
     try {
