@@ -369,10 +369,10 @@ if (D.kind === 'falsify' && D.history && D.history.controller) {
   ctls.forEach(function (c, ci) {
     const idx = [];
     h.controller.forEach(function (x, i) { if (x === c) idx.push(i); });
-    const runs = [];
-    idx.forEach(function (i) { if (runs.indexOf(h.run[i]) < 0) runs.push(h.run[i]); });
+    const numbers = [];  // the runs of this controller
+    idx.forEach(function (i) { if (numbers.indexOf(h.run[i]) < 0) numbers.push(h.run[i]); });
     let last = 1;
-    const traces = runs.map(function (r, ri) {
+    const traces = numbers.map(function (r, ri) {
       const ii = idx.filter(function (i) { return h.run[i] === r; });
       ii.forEach(function (i) { last = Math.max(last, num(h.evaluation[i])); });
       return {type: 'scatter', mode: 'lines+markers', x: ii.map(function (i) { return num(h.evaluation[i]); }),
@@ -397,6 +397,25 @@ if (D.kind === 'falsify' && D.history && D.history.controller) {
         {title: {text: c + ': ' + k + ', coloured by robustness', font: {size: 14}},
           xaxis: {title: {text: 'evaluation'}}, yaxis: {title: {text: k}}, height: 260, showlegend: false});
     });
+    // The worst point's flight (worst/LABEL/): each signal the requirement bounds, with its bound.
+    const label = 'worst/' + c.replace(/[^A-Za-z0-9_-]/g, '_');
+    const ri = runs.findIndex(function (r) { return r.name === label; });
+    const formula = D.falsify && D.falsify.formula ? D.falsify.formula : '';
+    const re = /([A-Za-z_][A-Za-z0-9_]*)\s*(<=|>=|<|>)\s*(-?[0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?)/g;
+    let m;
+    let ai = 0;
+    while (ri >= 0 && (m = re.exec(formula)) !== null) {
+      const t = col(ri, 't'), y = col(ri, m[1]);
+      if (!t || !y) continue;
+      const bound = Number(m[3]);
+      const d3 = el('div', {class: 'plot', id: 'plot-falsify' + ci + '-bound' + ai++});
+      s.appendChild(d3);
+      plot(d3, [{type: LINE, mode: 'lines', x: t, y: y, name: m[1], line: {width: 1.2, color: COLORS[0]}},
+        {type: 'scatter', mode: 'lines', x: [t[0], t[t.length - 1]], y: [bound, bound],
+          name: m[2] + ' ' + m[3], line: {color: '#d62728', dash: 'dash'}}],
+        {title: {text: c + ', the lowest point flown again: ' + m[1] + ' against its bound', font: {size: 14}},
+          xaxis: {title: {text: 't [s]'}}, yaxis: {title: {text: m[1]}}, height: 280});
+    }
   });
 }
 

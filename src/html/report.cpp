@@ -33,9 +33,9 @@ constexpr const char* kLibrary = "plotly.min.js";
 /// timeseries.csv (velocities, measured state, allocation) stay in the CSV.
 const std::vector<std::string>& run_columns() {
   static const std::vector<std::string> cols = [] {
-    std::vector<std::string> c = {"t",     "x",   "y",     "z",   "x_d",   "y_d",
-                                  "z_d",   "phi", "theta", "psi", "phi_d", "theta_d",
-                                  "psi_d", "u1",  "u2",    "u3",  "u4"};
+    std::vector<std::string> c = {"t",   "x",     "y",   "z",     "x_d",     "y_d",   "z_d",
+                                  "phi", "theta", "psi", "phi_d", "theta_d", "psi_d", "u1",
+                                  "u2",  "u3",    "u4",  "e_p",   "tilt_deg"};
     for (const char* a : {"x", "y", "z", "phi", "theta", "psi"}) c.push_back(std::string("s_") + a);
     for (const char* l : {"lambda1_", "lambda2_"})
       for (const char* a : {"x", "y", "z", "phi", "theta", "psi"}) c.push_back(std::string(l) + a);

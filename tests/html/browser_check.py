@@ -184,8 +184,10 @@ def make_folder(kind, q, work):
     if kind == "falsify":
         run([q, "falsify", os.path.join(HERE, "data", "tiny-falsify.yaml"), "--out", d, "-q",
              "--no-plots", "--no-html", "-j", "2"])
-        # ρ per evaluation, the two searched values coloured by ρ, the worst point's flight.
-        return d, ["plot-falsify0-rho", "plot-falsify0-value0", "plot-falsify0-value1"] + series
+        # ρ per evaluation, the two searched values coloured by ρ, the worst point's flight and
+        # the signal the requirement bounds, with its bound.
+        return d, ["plot-falsify0-rho", "plot-falsify0-value0", "plot-falsify0-value1",
+                   "plot-falsify0-bound0"] + series
     if kind == "no-assets":
         run([q, "run", "paper-deadband", "--set", "duration=1", "--out", d, "--no-plots", "--no-html"])
         return d, []
