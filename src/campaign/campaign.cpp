@@ -208,16 +208,8 @@ Campaign parse_campaign(const std::string& text, const std::string& source,
     c.base_text = detail::with_requirements(r, b.text, cn["requirements"], "campaign.requirements");
     c.base_source = b.source;
   }
-  // A requirement of this file is named as the file's key.
-  try {
-    (void)parse_scenario(c.base_text, c.base_source, {});
-  } catch (const InputError& e) {
-    if (e.key().starts_with("requirements.") && cn["requirements"] &&
-        cn["requirements"][e.key().substr(13)]) {
-      throw InputError(source, "campaign." + e.key(), e.reason());
-    }
-    throw;
-  }
+  (void)detail::parse_base_with_requirements(c.base_text, c.base_source, {}, cn["requirements"],
+                                             source, "campaign");
   // docs/campaigns.md#base-overrides: the file's `set` map moves the base, before --set.
   c.file_sets = override_lines(r, cn["set"], "campaign.set", false);
   check_base_sets(r, c.file_sets, "campaign.set", c.base_text, c.base_source);

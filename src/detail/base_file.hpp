@@ -13,6 +13,7 @@
 #include <string>
 
 #include "quadtwist/io/presets.hpp"
+#include "quadtwist/io/scenario_io.hpp"
 #include "yaml_reader.hpp"
 
 namespace quadtwist::detail {
@@ -89,6 +90,24 @@ inline std::string with_requirements(const Reader& r, const std::string& base_te
   YAML::Emitter em;
   em << root;
   return em.c_str();
+}
+
+/// Parses the base (with the file's requirements added, with_requirements) under `sets`; a
+/// fault in a requirement of the file is named as the file's key: `PREFIX.requirements.NAME`
+/// of `source`, with its caret.
+inline Scenario parse_base_with_requirements(const std::string& base_text,
+                                             const std::string& base_source,
+                                             const std::vector<std::string>& sets,
+                                             const YAML::Node& reqs, const std::string& source,
+                                             const std::string& prefix) {
+  try {
+    return parse_scenario(base_text, base_source, sets);
+  } catch (const InputError& e) {
+    if (e.key().starts_with("requirements.") && reqs && reqs.IsMap() && reqs[e.key().substr(13)]) {
+      throw InputError(source, prefix + "." + e.key(), e.reason());
+    }
+    throw;
+  }
 }
 
 }  // namespace quadtwist::detail

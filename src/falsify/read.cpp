@@ -83,17 +83,9 @@ Problem parse_problem(const std::string& text, const std::string& source,
     t.base_source = b.source;
     t.base = b.base;
   }
-  // A requirement of this file is named as the file's key.
   const auto parse_base = [&](const std::vector<std::string>& lines) {
-    try {
-      return parse_scenario(t.base_text, t.base_source, lines);
-    } catch (const InputError& e) {
-      if (e.key().starts_with("requirements.") && fn["requirements"] &&
-          fn["requirements"][e.key().substr(13)]) {
-        throw InputError(source, "falsify." + e.key(), e.reason());
-      }
-      throw;
-    }
+    return detail::parse_base_with_requirements(t.base_text, t.base_source, lines,
+                                                fn["requirements"], source, "falsify");
   };
   (void)parse_base({});
   t.file_sets = campaign::override_lines(r, fn["set"], "falsify.set", false);

@@ -144,16 +144,8 @@ Tuning parse_tuning(const std::string& text, const std::string& source,
     t.base_source = b.source;
     t.base = b.base;
   }
-  // A requirement of this file is named as the file's key.
-  try {
-    (void)parse_scenario(t.base_text, t.base_source, {});
-  } catch (const InputError& e) {
-    if (e.key().starts_with("requirements.") && tn["requirements"] &&
-        tn["requirements"][e.key().substr(13)]) {
-      throw InputError(source, "tune." + e.key(), e.reason());
-    }
-    throw;
-  }
+  (void)detail::parse_base_with_requirements(t.base_text, t.base_source, {}, tn["requirements"],
+                                             source, "tune");
   // docs/campaigns.md#base-overrides: the file's `set` map moves the base, before --set.
   t.file_sets = campaign::override_lines(r, tn["set"], "tune.set", false);
   campaign::check_base_sets(r, t.file_sets, "tune.set", t.base_text, t.base_source);
